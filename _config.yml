@@ -1,0 +1,52 @@
+# Jupyter Book 1.x configuration.  The notebooks are committed executed, so the
+# build never runs code: it renders the stored outputs.
+title: "Robot Mechanics and Control"
+author: "The robolib authors"
+copyright: "2026"
+only_build_toc_files: true
+exclude_patterns: [".venv", "_build", "README.md", "CONTRIBUTING.md", "tests", "bench", "tools", "**.ipynb_checkpoints"]
+
+execute:
+  execute_notebooks: "off"
+
+parse:
+  myst_enable_extensions: [amsmath, colon_fence, dollarmath, deflist, substitution]
+
+bibtex_bibfiles:
+  - book/references.bib
+
+repository:
+  url: https://github.com/robolib-book/robolib-book
+  path_to_book: ""
+  branch: main
+
+html:
+  use_repository_button: true
+  use_issues_button: false
+  use_edit_page_button: false
+  use_multitoc_numbering: false
+
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: "https://mybinder.org"
+  jupyterhub_url: "https://hub.example.org"
+  colab_url: "https://colab.research.google.com"
+  thebe: false
+
+latex:
+  latex_documents:
+    targetname: book.tex
+
+sphinx:
+  extra_extensions:
+    - sphinx_exercise
+    - sphinx_proof
+    - offline_assets
+  local_extensions:
+    offline_assets: book/_ext
+  config:
+    html_show_copyright: false
+    html_last_updated_fmt: ""
+    nb_render_image_options: {}
+    myst_heading_anchors: 3
+    bibtex_reference_style: author_year

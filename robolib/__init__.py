@@ -1,0 +1,9 @@
+"""robolib: the tested code behind the book's chapters.
+
+One module per chapter of Craig's *Introduction to Robotics* (3rd ed.):
+``transforms`` (Ch 2), ``kinematics`` and ``models`` (Ch 3), ``inverse`` (Ch 4),
+``velocity`` (Ch 5), ``dynamics`` (Ch 6), ``control`` (Ch 9) and ``vision``,
+with ``symbolic`` (sympy twins), ``plotting``, ``widgets`` and ``checks``.
+"""
+
+__version__ = "0.1.0"

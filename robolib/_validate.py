@@ -1,0 +1,95 @@
+"""Input checks shared by every robolib module.
+
+Each helper converts its argument to a float array and raises a ``TypeError``
+or ``ValueError`` that names the argument, what was expected and what came.
+"""
+
+import numbers
+
+import numpy as np
+
+#: Tolerance on ``R @ R.T - I`` (largest absolute entry) below which a matrix
+#: counts as orthonormal.  Hand-typed matrices with four decimals, like the
+#: ones printed in the notes, are off by about 1e-4, so they need an explicit,
+#: looser ``tol``.
+ROTATION_TOL = 1e-6
+
+
+def _describe(x):
+    arr = np.asarray(x) if not isinstance(x, np.ndarray) else x
+    return f"{type(x).__name__} of shape {arr.shape}" if arr.ndim else repr(x)
+
+
+def as_float_array(x, name):
+    """``x`` as a float ndarray; non-numeric input is a ``TypeError``."""
+    if isinstance(x, (str, bytes)) or x is None:
+        raise TypeError(f"{name} must be numeric, got {type(x).__name__} {x!r}")
+    try:
+        arr = np.asarray(x, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name} must be numeric, got {type(x).__name__}: {exc}") from None
+    return arr
+
+
+def check_finite(arr, name):
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got a value that is NaN or infinite: {arr!r}")
+    return arr
+
+
+def as_scalar(x, name):
+    """A finite real number."""
+    if isinstance(x, bool) or not (isinstance(x, numbers.Real) or np.ndim(x) == 0):
+        raise TypeError(f"{name} must be a real number, got {_describe(x)}")
+    value = float(as_float_array(x, name))
+    check_finite(np.array(value), name)
+    return value
+
+
+def as_vector(x, n, name):
+    """A finite float vector of shape ``(n,)``."""
+    arr = as_float_array(x, name)
+    if arr.shape != (n,):
+        raise ValueError(f"{name} must have shape ({n},), got shape {arr.shape}")
+    return check_finite(arr, name)
+
+
+def as_matrix(x, shape, name):
+    """A finite float array of exactly ``shape``."""
+    arr = as_float_array(x, name)
+    if arr.shape != tuple(shape):
+        raise ValueError(f"{name} must have shape {tuple(shape)}, got shape {arr.shape}")
+    return check_finite(arr, name)
+
+
+def as_rotation(R, name="R", tol=ROTATION_TOL):
+    """A proper rotation matrix: 3 x 3, finite, orthonormal within ``tol``, det = +1."""
+    R = as_matrix(R, (3, 3), name)
+    err = np.max(np.abs(R @ R.T - np.eye(3)))
+    if err > tol:
+        raise ValueError(
+            f"{name} must be orthonormal (max |R R^T - I| <= {tol:g}), got max |R R^T - I| = {err:.3g}"
+        )
+    det = np.linalg.det(R)
+    if det < 0:
+        raise ValueError(f"{name} must be a proper rotation with det = +1, got a reflection (det = {det:.6g})")
+    return R
+
+
+def as_transform(T, name="T", tol=ROTATION_TOL):
+    """A homogeneous transform: 4 x 4, last row (0, 0, 0, 1), rotation block orthonormal."""
+    T = as_matrix(T, (4, 4), name)
+    if np.max(np.abs(T[3] - [0.0, 0.0, 0.0, 1.0])) > tol:
+        raise ValueError(f"{name} must be homogeneous with last row [0, 0, 0, 1], got {T[3].tolist()}")
+    as_rotation(T[:3, :3], f"the rotation block of {name}", tol)
+    return T
+
+
+def as_joint_array(q, n, name="q"):
+    """Joint values of shape ``(n,)`` or a batch ``(m, n)``; returns ``(q2d, batched)``."""
+    arr = as_float_array(q, name)
+    if arr.ndim == 1 and arr.shape == (n,):
+        return check_finite(arr[None, :], name), False
+    if arr.ndim == 2 and arr.shape[1] == n:
+        return check_finite(arr, name), True
+    raise ValueError(f"{name} must have shape ({n},) or (m, {n}), got shape {arr.shape}")

@@ -1,0 +1,90 @@
+"""Sliders: live ipywidgets in a kernel, and a kernel-free scrubber for the HTML book.
+
+A live slider calls Python on every move, so it needs a running kernel.  The
+HTML book has none; there :func:`scrubber` stands in.  It renders one picture
+per value of a parameter ahead of time and embeds them, with a range input
+and a few lines of inline JavaScript that swap the picture.  The output is
+self-contained: it makes no network request and works offline.
+
+Chapter-specific explorers (``fk_explorer``, ``pd_explorer``,
+``threshold_explorer`` ...) are added here, each a live ipywidgets version
+and a :func:`scrubber` counterpart.
+"""
+
+import base64
+import hashlib
+import html
+import io
+import json
+
+import numpy as np
+
+__all__ = ["scrubber", "figure_to_png", "Scrubber"]
+
+
+def figure_to_png(fig, dpi=72):
+    """The figure as PNG bytes, without the timestamp or software tags that change between runs."""
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None})
+    return buf.getvalue()
+
+
+class Scrubber:
+    """The HTML of a kernel-free slider; displays itself in a notebook."""
+
+    def __init__(self, html_text):
+        self.html = html_text
+
+    def _repr_html_(self):
+        return self.html
+
+    def __repr__(self):
+        return "Scrubber (a slider that works without a kernel; shown as HTML)"
+
+
+def scrubber(fig, update, values, label, *, fmt="{:.3g}", initial=None, alt="", dpi=72):
+    """A kernel-free slider over ``values``: one pre-rendered picture per value.
+
+    ``update(value)`` redraws ``fig`` for one value of the parameter.  The
+    figure is closed afterwards, so that the notebook does not also show it.
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots(); line, = ax.plot([0, 1], [0, 0])
+    >>> s = scrubber(fig, lambda v: line.set_ydata([0, v]), [0, 1], "slope")
+    >>> "type=\\"range\\"" in s.html
+    True
+    """
+    import matplotlib.pyplot as plt
+
+    values = list(values)
+    if len(values) < 2:
+        raise ValueError(f"values must hold at least 2 parameter values, got {len(values)}")
+    if not alt:
+        raise ValueError("alt must describe the picture for readers who cannot see it, got an empty string")
+    frames = []
+    for v in values:
+        update(v)
+        frames.append("data:image/png;base64," + base64.b64encode(figure_to_png(fig, dpi)).decode("ascii"))
+    plt.close(fig)
+    start = len(values) // 2 if initial is None else int(np.argmin([abs(v - initial) for v in values]))
+    labels = [fmt.format(v) for v in values]
+    # A content hash, not a random id, so the same input gives the same HTML.
+    uid = "scrub-" + hashlib.sha1(("".join(frames[:1]) + label + "".join(labels)).encode()).hexdigest()[:10]
+    label_html = html.escape(label)
+    text = f"""<div class="robolib-scrubber" id="{uid}">
+<img class="robolib-scrubber-frame" src="{frames[start]}" alt="{html.escape(alt)}" style="max-width:100%">
+<div><label>{label_html} <input type="range" min="0" max="{len(values) - 1}" step="1" value="{start}" aria-label="{label_html}" style="width:60%;vertical-align:middle"></label>
+<output>{html.escape(labels[start])}</output></div>
+<script type="application/json" class="robolib-scrubber-data">{json.dumps({"frames": frames, "labels": labels})}</script>
+<script>(function () {{
+  var root = document.getElementById("{uid}");
+  var data = JSON.parse(root.querySelector(".robolib-scrubber-data").textContent);
+  var img = root.querySelector("img"), out = root.querySelector("output");
+  root.querySelector("input").addEventListener("input", function () {{
+    img.src = data.frames[this.value]; out.textContent = data.labels[this.value];
+  }});
+}})();</script>
+</div>"""
+    return Scrubber(text)
+

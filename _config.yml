@@ -50,3 +50,5 @@ sphinx:
     nb_render_image_options: {}
     myst_heading_anchors: 3
     bibtex_reference_style: author_year
+    html_context:
+      default_mode: auto

@@ -39,7 +39,7 @@ def check_finite(arr, name):
 
 def as_scalar(x, name):
     """A finite real number."""
-    if isinstance(x, bool) or not (isinstance(x, numbers.Real) or np.ndim(x) == 0):
+    if isinstance(x, (bool, str, bytes)) or x is None or not (isinstance(x, numbers.Real) or np.ndim(x) == 0):
         raise TypeError(f"{name} must be a real number, got {_describe(x)}")
     value = float(as_float_array(x, name))
     check_finite(np.array(value), name)

@@ -1,0 +1,154 @@
+"""The built book, as a reader's browser sees it.
+
+Serves _build/html on 127.0.0.1 and opens every page in headless Chromium
+(Debian's /usr/bin/chromium, driven by playwright).  A page fails on any
+request outside the book's own server, on a console error, on an image without
+alt text, and, for chapters, on math that MathJax did not typeset or on a
+kernel-free slider that does not change its picture when moved.
+
+Run `make book` first; `make test` does.
+"""
+
+import functools
+import http.server
+import threading
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+HTML = ROOT / "_build" / "html"
+CHROMIUM = "/usr/bin/chromium"
+# Flags that keep Chromium from phoning home on a machine without a network.
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--disable-default-apps",
+]
+
+PAGES = sorted(p.relative_to(HTML).as_posix() for p in HTML.glob("*/*.html") if p.parent.name in ("book", "notebooks"))
+CHAPTERS = [p for p in PAGES if p.startswith("notebooks/")]
+
+pytestmark = pytest.mark.skipif(not HTML.joinpath("index.html").exists(), reason="the book is not built: run `make book`")
+
+
+class QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+@pytest.fixture(scope="session")
+def base_url():
+    handler = functools.partial(QuietHandler, directory=str(HTML))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    yield f"http://127.0.0.1:{server.server_address[1]}/"
+    server.shutdown()
+
+
+@pytest.fixture(scope="session")
+def browser():
+    from playwright.sync_api import sync_playwright
+
+    if not Path(CHROMIUM).exists():
+        pytest.fail(f"{CHROMIUM} is missing: install Debian's chromium package (make test does)")
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
+        yield b
+        b.close()
+
+
+class PageVisit:
+    """Opens one page and records what it asked for and what it complained about."""
+
+    def __init__(self, browser, base_url, path, width=1280, height=900):
+        self.base_url = base_url
+        self.outside, self.errors = [], []
+        self.context = browser.new_context(viewport={"width": width, "height": height})
+        self.page = self.context.new_page()
+        self.page.on("request", self._on_request)
+        self.page.on("console", lambda msg: msg.type == "error" and self.errors.append(msg.text))
+        self.page.on("pageerror", lambda exc: self.errors.append(str(exc)))
+        self.page.goto(base_url + path, wait_until="load")
+        self.page.wait_for_load_state("networkidle")
+
+    def _on_request(self, request):
+        url = request.url
+        if not (url.startswith(self.base_url) or url.startswith(("data:", "blob:", "about:"))):
+            self.outside.append(url)
+
+    def wait_for_math(self):
+        self.page.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=20000)
+        self.page.evaluate("() => MathJax.startup.promise")
+        return self.page.locator("mjx-container").count()
+
+    def close(self):
+        self.context.close()
+
+
+@pytest.fixture
+def visit(browser, base_url):
+    opened = []
+
+    def open_page(path, **kw):
+        v = PageVisit(browser, base_url, path, **kw)
+        opened.append(v)
+        return v
+
+    yield open_page
+    for v in opened:
+        v.close()
+
+
+def test_the_book_has_its_pages():
+    assert "book/intro.html" in PAGES
+    assert len(CHAPTERS) >= 8, CHAPTERS
+
+
+@pytest.mark.parametrize("path", ["index.html"] + PAGES)
+def test_page_is_self_contained_and_clean(visit, path):
+    v = visit(path)
+    v.page.wait_for_timeout(300)
+    assert v.outside == [], f"{path} requested outside resources: {v.outside}"
+    assert v.errors == [], f"{path} logged console errors: {v.errors}"
+    missing_alt = v.page.eval_on_selector_all(
+        "img", "imgs => imgs.filter(i => !(i.getAttribute('alt') || '').trim()).map(i => i.src.slice(0, 80))"
+    )
+    assert missing_alt == [], f"{path} has images without alt text: {missing_alt}"
+
+
+@pytest.mark.parametrize("path", CHAPTERS)
+def test_chapter_math_is_typeset(visit, path):
+    v = visit(path)
+    assert v.wait_for_math() > 0, f"{path}: MathJax typeset no math"
+    assert v.page.locator("mjx-merror").count() == 0, f"{path}: MathJax reported a TeX error"
+    assert v.outside == [], f"{path} requested outside resources while typesetting: {v.outside}"
+
+
+@pytest.mark.parametrize("path", CHAPTERS)
+def test_kernel_free_sliders_change_the_picture(visit, path):
+    v = visit(path)
+    scrubbers = v.page.locator(".robolib-scrubber")
+    for i in range(scrubbers.count()):
+        s = scrubbers.nth(i)
+        img, slider = s.locator("img"), s.locator("input[type=range]")
+        before = img.get_attribute("src")
+        last = int(slider.get_attribute("max"))
+        target = 0 if int(slider.input_value()) != 0 else last
+        slider.fill(str(target))  # sets the value and fires the input event, as a drag does
+        after = img.get_attribute("src")
+        assert after != before, f"{path}: scrubber {i} did not change its picture when moved to {target}"
+        assert s.locator("output").inner_text().strip(), f"{path}: scrubber {i} shows no value"
+
+
+def test_search_works_offline(visit):
+    v = visit("search.html?q=rotation")
+    v.page.wait_for_selector("#search-results li, ul.search li", timeout=20000)
+    assert v.page.locator("ul.search li").count() > 0
+    assert v.outside == []

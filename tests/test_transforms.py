@@ -1,0 +1,263 @@
+"""Tests of robolib.transforms (Craig Chapter 2), against scipy's Rotation where it computes the same thing."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.spatial.transform import Rotation
+
+from robolib import transforms as tf
+
+angles = st.floats(-np.pi, np.pi, allow_nan=False)
+unit_axes = (
+    st.tuples(*[st.floats(-1, 1, allow_nan=False)] * 3)
+    .map(np.array)
+    .filter(lambda v: np.linalg.norm(v) > 1e-3)
+    .map(lambda v: v / np.linalg.norm(v))
+)
+
+
+@st.composite
+def rotations(draw):
+    k = draw(unit_axes)
+    return tf.rot_axis(k, draw(st.floats(0, np.pi)))
+
+
+@st.composite
+def transforms(draw):
+    p = draw(st.tuples(*[st.floats(-10, 10, allow_nan=False)] * 3))
+    return tf.transform(draw(rotations()), p)
+
+
+# --- elementary rotations and the notes' in-text examples -------------------------------
+
+
+@pytest.mark.parametrize("fn, axis", [(tf.rotx, "x"), (tf.roty, "y"), (tf.rotz, "z")])
+@given(theta=angles)
+def test_elementary_rotations_match_scipy(fn, axis, theta):
+    np.testing.assert_allclose(fn(theta), Rotation.from_euler(axis, theta).as_matrix(), atol=1e-12)
+
+
+def test_rotation_operator_example():
+    # Rotating (0, 2, 0) about Z by 30 degrees gives (-1, 1.732, 0).
+    np.testing.assert_allclose(tf.rotz(np.radians(30)) @ [0, 2, 0], [-1.0, np.sqrt(3), 0.0], atol=1e-12)
+
+
+def test_general_mapping_example():
+    # ^A P = ^A_B R ^B P + ^A P_BORG with R = Rz(30 deg), P_BORG = (1, 3, 4), ^B P = (1, 2, 3).
+    T = tf.transform(tf.rotz(np.radians(30)), [1, 3, 4])
+    P = tf.transform_point(T, [1, 2, 3])
+    expected = [np.cos(np.pi / 6) - 2 * np.sin(np.pi / 6) + 1, np.sin(np.pi / 6) + 2 * np.cos(np.pi / 6) + 3, 7]
+    np.testing.assert_allclose(P, expected, atol=1e-12)
+    assert abs(P[1] - 5.23) < 5e-3 and abs(P[2] - 7.0) < 1e-12
+
+
+def test_rotations_do_not_commute():
+    A, B = tf.rotz(np.radians(30)), tf.rotx(np.radians(30))
+    assert np.max(np.abs(A @ B - B @ A)) > 0.1
+
+
+# --- angle-axis -----------------------------------------------------------------------------
+
+
+@given(k=unit_axes, theta=st.floats(-2 * np.pi, 2 * np.pi))
+def test_rot_axis_matches_scipy_rotvec(k, theta):
+    np.testing.assert_allclose(tf.rot_axis(k, theta), Rotation.from_rotvec(k * theta).as_matrix(), atol=1e-12)
+
+
+def test_rot_axis_normalises_and_rejects_a_zero_axis():
+    np.testing.assert_allclose(tf.rot_axis([0, 0, 5], 0.3), tf.rotz(0.3), atol=1e-15)
+    with pytest.raises(ValueError, match="k must be a non-zero axis"):
+        tf.rot_axis([0, 0, 0], 1.0)
+
+
+@settings(max_examples=300)
+@given(k=unit_axes, theta=st.floats(1e-6, np.pi - 1e-6))
+def test_angle_axis_round_trip(k, theta):
+    k2, theta2 = tf.to_angle_axis(tf.rot_axis(k, theta))
+    assert abs(theta2 - theta) < 1e-9
+    np.testing.assert_allclose(k2, k, atol=1e-8)
+
+
+@given(R=rotations())
+def test_angle_axis_agrees_with_scipy(R):
+    k, theta = tf.to_angle_axis(R)
+    rotvec = Rotation.from_matrix(R).as_rotvec()
+    assert abs(theta - np.linalg.norm(rotvec)) < 1e-9
+    np.testing.assert_allclose(tf.rot_axis(k, theta), R, atol=1e-9)
+
+
+@pytest.mark.parametrize("theta", [0.0, 1e-12, 1e-7, np.pi - 1e-7, np.pi - 1e-12, np.pi])
+@pytest.mark.parametrize("k", [[0, 0, 1], [1, 0, 0], [1 / np.sqrt(3)] * 3, [0.6, -0.8, 0.0]])
+def test_angle_axis_exact_at_the_ends(theta, k):
+    R = tf.rot_axis(k, theta)
+    k2, theta2 = tf.to_angle_axis(R)
+    assert abs(theta2 - theta) < 1e-12
+    # the axis is determined (up to sign at exactly pi) except at theta = 0
+    if theta > 1e-9:
+        sign = 1.0 if theta < np.pi else np.sign(np.dot(k2, k))
+        np.testing.assert_allclose(sign * k2, k, atol=1e-9)
+    np.testing.assert_allclose(tf.rot_axis(k2, theta2), R, atol=1e-12)
+
+
+def test_textbook_formula_fails_where_the_robust_one_does_not():
+    k = np.array([0.6, -0.8, 0.0])
+    # At a half turn eq. 2.82 divides 0 by 0.
+    k_book, _ = tf.to_angle_axis_textbook(tf.rot_axis(k, np.pi))
+    assert not np.all(np.isfinite(k_book)) or np.linalg.norm(k_book - k) > 1e-3
+    # Just short of a half turn the textbook axis loses about half its digits.
+    R = tf.rot_axis(k, np.pi - 1e-7)
+    k_book, th_book = tf.to_angle_axis_textbook(R)
+    k_good, th_good = tf.to_angle_axis(R)
+    assert np.linalg.norm(k_good - k) < 1e-12
+    assert np.linalg.norm(k_book - k) > 1e3 * np.linalg.norm(k_good - k)
+
+
+# --- transforms -------------------------------------------------------------------------------
+
+
+@given(T=transforms())
+def test_inverse_undoes_the_transform(T):
+    np.testing.assert_allclose(tf.inverse(T) @ T, np.eye(4), atol=1e-12)
+    np.testing.assert_allclose(T @ tf.inverse(T), np.eye(4), atol=1e-12)
+    np.testing.assert_allclose(tf.inverse(T), np.linalg.inv(T), atol=1e-10)
+
+
+@given(T=transforms(), v=st.tuples(*[st.floats(-5, 5, allow_nan=False)] * 3))
+def test_free_vectors_ignore_the_translation(T, v):
+    np.testing.assert_allclose(tf.rotate_vector(T, v), T[:3, :3] @ v, atol=1e-12)
+    np.testing.assert_allclose(tf.transform_point(T, v) - T[:3, 3], tf.rotate_vector(T, v), atol=1e-9)
+
+
+def test_translation_operator_moves_a_point():
+    np.testing.assert_allclose(tf.transform_point(tf.translation([1, 2, 3]), [1, 1, 1]), [2, 3, 4])
+
+
+# --- three-angle sets -------------------------------------------------------------------------
+
+
+@given(g=angles, b=angles, a=angles)
+def test_fixed_xyz_matches_scipy_extrinsic_xyz(g, b, a):
+    np.testing.assert_allclose(tf.fixed_xyz(g, b, a), Rotation.from_euler("xyz", [g, b, a]).as_matrix(), atol=1e-12)
+
+
+@given(a=angles, b=angles, g=angles)
+def test_euler_zyx_matches_scipy_intrinsic_ZYX(a, b, g):
+    np.testing.assert_allclose(tf.euler_zyx(a, b, g), Rotation.from_euler("ZYX", [a, b, g]).as_matrix(), atol=1e-12)
+
+
+@given(a=angles, b=angles, g=angles)
+def test_euler_zyz_matches_scipy_intrinsic_ZYZ(a, b, g):
+    np.testing.assert_allclose(tf.euler_zyz(a, b, g), Rotation.from_euler("ZYZ", [a, b, g]).as_matrix(), atol=1e-12)
+
+
+@given(g=angles, b=st.floats(-np.pi / 2 + 1e-3, np.pi / 2 - 1e-3), a=angles)
+def test_fixed_xyz_round_trip_off_the_singularity(g, b, a):
+    g2, b2, a2 = tf.to_fixed_xyz(tf.fixed_xyz(g, b, a))
+    np.testing.assert_allclose([g2, b2, a2], [g, b, a], atol=1e-9)
+
+
+@given(R=rotations())
+def test_every_extraction_reproduces_the_matrix(R):
+    np.testing.assert_allclose(tf.fixed_xyz(*tf.to_fixed_xyz(R)), R, atol=1e-9)
+    np.testing.assert_allclose(tf.euler_zyx(*tf.to_euler_zyx(R)), R, atol=1e-9)
+    np.testing.assert_allclose(tf.euler_zyz(*tf.to_euler_zyz(R)), R, atol=1e-9)
+    a, b, g = tf.to_euler_zyz(R)
+    assert 0.0 <= b <= np.pi
+
+
+@pytest.mark.parametrize("beta", [np.pi / 2, -np.pi / 2])
+def test_fixed_xyz_gimbal_lock_uses_craigs_convention(beta):
+    R = tf.fixed_xyz(0.4, beta, 0.3)
+    g, b, a = tf.to_fixed_xyz(R)
+    assert a == 0.0 and abs(b - beta) < 1e-12
+    np.testing.assert_allclose(tf.fixed_xyz(g, b, a), R, atol=1e-12)
+    # only alpha - gamma (beta = +90) or alpha + gamma (beta = -90) is determined
+    expected = 0.4 - 0.3 if beta > 0 else 0.4 + 0.3
+    assert abs(g - expected) < 1e-12
+
+
+@pytest.mark.parametrize("beta", [0.0, np.pi])
+def test_euler_zyz_gimbal_lock_uses_craigs_convention(beta):
+    R = tf.euler_zyz(0.3, beta, 0.5)
+    a, b, g = tf.to_euler_zyz(R)
+    assert a == 0.0 and abs(b - beta) < 1e-12
+    np.testing.assert_allclose(tf.euler_zyz(a, b, g), R, atol=1e-12)
+
+
+def test_euler_zyx_is_fixed_xyz_reversed():
+    np.testing.assert_allclose(tf.euler_zyx(0.1, 0.2, 0.3), tf.fixed_xyz(0.3, 0.2, 0.1), atol=1e-15)
+
+
+# --- Cayley and skew ----------------------------------------------------------------------------
+
+
+@given(s=st.tuples(*[st.floats(-5, 5, allow_nan=False)] * 3).map(np.array))
+def test_cayley_gives_a_rotation_of_angle_two_atan_norm(s):
+    R = tf.cayley(s)
+    assert tf.is_rotation(R, 1e-9)
+    k, theta = tf.to_angle_axis(R)
+    assert abs(theta - 2 * np.arctan(np.linalg.norm(s))) < 1e-8
+    np.testing.assert_allclose(tf.to_cayley(R), s, atol=1e-6 * (1 + np.linalg.norm(s) ** 2))
+
+
+def test_cayley_matches_the_formula_with_a_skew_matrix():
+    s = np.array([0.1, -0.2, 0.3])
+    S, I = tf.skew(s), np.eye(3)
+    np.testing.assert_allclose(tf.cayley(s), np.linalg.inv(I - S) @ (I + S), atol=1e-14)
+
+
+def test_to_cayley_rejects_a_half_turn():
+    with pytest.raises(ValueError, match="half turn"):
+        tf.to_cayley(tf.rotx(np.pi))
+
+
+@given(v=st.tuples(*[st.floats(-5, 5, allow_nan=False)] * 3), w=st.tuples(*[st.floats(-5, 5, allow_nan=False)] * 3))
+def test_skew_is_the_cross_product(v, w):
+    np.testing.assert_allclose(tf.skew(v) @ w, np.cross(v, w), atol=1e-9)
+    np.testing.assert_allclose(tf.unskew(tf.skew(v)), v)
+
+
+@given(R=rotations())
+def test_rotations_are_proper_orthonormal(R):
+    np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-12)
+    assert abs(np.linalg.det(R) - 1) < 1e-12
+    assert tf.is_rotation(R)
+
+
+# --- bad input ----------------------------------------------------------------------------------
+
+
+def test_non_orthonormal_matrix_is_rejected_with_the_tolerance_named():
+    R = tf.rotz(0.3)
+    R[0, 0] += 1e-3
+    with pytest.raises(ValueError, match=r"orthonormal .*<= 1e-06"):
+        tf.to_angle_axis(R)
+    assert not tf.is_rotation(R)
+    assert tf.is_rotation(R, tol=1e-2)
+
+
+def test_reflection_is_rejected():
+    with pytest.raises(ValueError, match="reflection"):
+        tf.to_fixed_xyz(np.diag([1.0, 1.0, -1.0]))
+
+
+@pytest.mark.parametrize(
+    "call, error, message",
+    [
+        (lambda: tf.to_euler_zyz(np.eye(4)), ValueError, r"shape \(3, 3\)"),
+        (lambda: tf.transform(np.eye(3), [1, 2]), ValueError, r"p must have shape \(3,\)"),
+        (lambda: tf.rotx(float("nan")), ValueError, "finite"),
+        (lambda: tf.rotz(np.inf), ValueError, "finite"),
+        (lambda: tf.rotz("30"), TypeError, "theta must be a real number"),
+        (lambda: tf.rotz([1, 2]), TypeError, "theta must be a real number"),
+        (lambda: tf.skew([1, 2, np.nan]), ValueError, "finite"),
+        (lambda: tf.inverse(np.ones((4, 4))), ValueError, "last row"),
+        (lambda: tf.inverse(np.eye(3)), ValueError, r"shape \(4, 4\)"),
+        (lambda: tf.transform_point(np.eye(4), None), TypeError, "P must be numeric"),
+        (lambda: tf.unskew(np.eye(3)), ValueError, "skew-symmetric"),
+    ],
+)
+def test_bad_input_raises_a_clear_error(call, error, message):
+    with pytest.raises(error, match=message):
+        call()

@@ -50,5 +50,7 @@ sphinx:
     nb_render_image_options: {}
     myst_heading_anchors: 3
     bibtex_reference_style: author_year
+    html_static_path: [book/assets]
+    html_css_files: [book.css]
     html_context:
       default_mode: auto

@@ -18,4 +18,5 @@ parts:
   - caption: Reference
     chapters:
       - file: book/errata
+      - file: book/glossary
       - file: book/references

@@ -16,7 +16,7 @@ import shutil
 from pathlib import Path
 
 MATHJAX_PATH = "mathjax/tex-chtml.js"
-FAVICON = Path(__file__).resolve().parent.parent / "assets" / "favicon.png"
+FAVICON = Path(__file__).resolve().parent.parent / "assets" / "favicon.png"  # also in _static via html_static_path
 
 
 def mathjax_source():

@@ -1,0 +1,56 @@
+"""Every internal link and anchor in the built book points at something that exists."""
+
+import re
+from html.parser import HTMLParser
+from pathlib import Path
+from urllib.parse import unquote, urlsplit
+
+import pytest
+
+HTML = Path(__file__).resolve().parents[2] / "_build" / "html"
+pytestmark = pytest.mark.skipif(not HTML.joinpath("index.html").exists(), reason="the book is not built: run `make book`")
+
+
+class LinkParser(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.links, self.ids = [], set()
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if "id" in attrs:
+            self.ids.add(attrs["id"])
+        if tag == "a" and attrs.get("name"):
+            self.ids.add(attrs["name"])
+        for key in ("href", "src"):
+            if attrs.get(key) and not (tag == "link" and attrs.get("rel") in ("canonical",)):
+                self.links.append(attrs[key])
+
+
+def parse(path, cache={}):
+    if path not in cache:
+        p = LinkParser()
+        p.feed(path.read_text(encoding="utf-8", errors="replace"))
+        cache[path] = p
+    return cache[path]
+
+
+PAGES = sorted(p for p in HTML.rglob("*.html") if "_static" not in p.parts and "_sources" not in p.parts)
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.relative_to(HTML).as_posix())
+def test_internal_links_resolve(page):
+    broken = []
+    for link in parse(page).links:
+        parts = urlsplit(link)
+        if parts.scheme or link.startswith(("//", "mailto:", "javascript:")) or re.match(r"^\{", link):
+            continue
+        target = page if not parts.path else (page.parent / unquote(parts.path)).resolve()
+        if target.is_dir():
+            target = target / "index.html"
+        if not target.exists():
+            broken.append(link)
+            continue
+        if parts.fragment and target.suffix == ".html" and unquote(parts.fragment) not in parse(target).ids:
+            broken.append(link)
+    assert broken == [], f"{page.relative_to(HTML)} has broken internal links: {broken}"

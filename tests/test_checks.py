@@ -1,0 +1,48 @@
+"""Tests of the comparison tables and the students' self-check helper."""
+
+import numpy as np
+import pytest
+
+from robolib.checks import check, compare, fmt
+
+
+def test_fmt_is_stable_and_has_no_negative_zero():
+    assert fmt(-1e-9) == "0.0000"
+    assert fmt([1, -0.00001, 2.5]) == "[1.0000, 0.0000, 2.5000]"
+    assert fmt(np.eye(2), 1) == "[[1.0, 0.0],\n [0.0, 1.0]]"
+
+
+def test_comparison_agrees_within_tolerance_and_flags_beyond_it():
+    table = compare("x", [1.0, 2.0], [1.0004, 2.0], tol=5e-4)
+    assert table.all_agree and table.disagreements() == []
+    table.add("y", 0.5, 0.6, tol=1e-3, note="see errata")
+    assert not table.all_agree and table.disagreements() == ["y"]
+    text, page = repr(table), table._repr_html_()
+    assert "differs (beyond 0.001): see errata" in text
+    assert "<table" in page and "&#10008;" in page and "&#10004;" in page
+
+
+def test_comparison_rejects_mismatched_shapes():
+    with pytest.raises(ValueError, match="shape"):
+        compare("T", np.eye(3), np.eye(4), tol=1e-3)
+
+
+def test_check_accepts_a_right_answer(capsys):
+    assert check(0.5001, 0.5, tol=1e-3)
+    assert capsys.readouterr().out.startswith("Correct")
+
+
+@pytest.mark.parametrize(
+    "answer, expected, says",
+    [
+        (30.0, np.radians(30), "degrees against radians"),
+        (-0.5, 0.5, "sign"),
+        ([1, 2], [1, 2, 3], "shape"),
+        ("abc", 1.0, "Not a number"),
+        (float("nan"), 1.0, "NaN"),
+        (0.7, 0.5, "Hint: look at eq. 2.3"),
+    ],
+)
+def test_check_explains_a_wrong_answer(capsys, answer, expected, says):
+    assert not check(answer, expected, tol=1e-3, hint="look at eq. 2.3")
+    assert says in capsys.readouterr().out

@@ -1,0 +1,41 @@
+"""Tests of the kernel-free scrubber."""
+
+import json
+import re
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pytest  # noqa: E402
+
+from robolib.widgets import scrubber  # noqa: E402
+
+
+def _line_scrubber(values):
+    fig, ax = plt.subplots()
+    (line,) = ax.plot([0, 1], [0, 0])
+    ax.set_ylim(-2, 2)
+    return scrubber(fig, lambda v: line.set_ydata([0, v]), values, "slope", alt="a line of varying slope")
+
+
+def test_one_distinct_frame_per_value_and_a_range_input():
+    s = _line_scrubber([-1.0, 0.0, 1.0])
+    data = json.loads(re.search(r'class="robolib-scrubber-data">(.*?)</script>', s.html).group(1))
+    assert len(data["frames"]) == 3 and len(set(data["frames"])) == 3
+    assert data["labels"] == ["-1", "0", "1"]
+    assert 'type="range" min="0" max="2"' in s.html
+    assert 'alt="a line of varying slope"' in s.html
+    assert "http" not in s.html  # nothing loaded from outside
+
+
+def test_same_input_gives_the_same_html():
+    assert _line_scrubber([0.0, 1.0]).html == _line_scrubber([0.0, 1.0]).html
+
+
+def test_scrubber_needs_values_and_alt_text():
+    fig, _ = plt.subplots()
+    with pytest.raises(ValueError, match="at least 2"):
+        scrubber(fig, lambda v: None, [1.0], "x", alt="x")
+    with pytest.raises(ValueError, match="alt"):
+        scrubber(fig, lambda v: None, [1.0, 2.0], "x")

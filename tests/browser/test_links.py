@@ -54,3 +54,31 @@ def test_internal_links_resolve(page):
         if parts.fragment and target.suffix == ".html" and unquote(parts.fragment) not in parse(target).ids:
             broken.append(link)
     assert broken == [], f"{page.relative_to(HTML)} has broken internal links: {broken}"
+
+
+def _repository():
+    import yaml
+
+    config = yaml.safe_load((HTML.parents[1] / "_config.yml").read_text())
+    url = config["repository"]["url"].rstrip("/")
+    return url, url.split("github.com/")[1], config["repository"]["branch"]
+
+
+CHAPTER_PAGES = sorted((HTML / "notebooks").glob("*.html"))
+
+
+@pytest.mark.parametrize("page", CHAPTER_PAGES, ids=lambda p: p.stem)
+def test_download_and_launch_buttons_are_well_formed(page):
+    url, slug, branch = _repository()
+    nb = f"notebooks/{page.stem}.ipynb"
+    links = parse(page).links
+    expected = [
+        f"../_sources/{nb}",
+        f"https://mybinder.org/v2/gh/{slug}/{branch}?urlpath=lab/tree/{nb}",
+        f"https://colab.research.google.com/github/{slug}/blob/{branch}/{nb}",
+    ]
+    for link in expected:
+        assert link in links, f"{page.name}: no button links to {link}"
+    hub = [link for link in links if "git-pull?repo=" in link]
+    assert hub and all(nb in link and f"branch={branch}" in link for link in hub), hub
+    assert (HTML / "_sources" / nb).exists()

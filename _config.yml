@@ -46,7 +46,7 @@ sphinx:
     offline_assets: book/_ext
   config:
     html_show_copyright: false
-    html_last_updated_fmt: ""
+    html_last_updated_fmt: null
     nb_render_image_options: {}
     myst_heading_anchors: 3
     bibtex_reference_style: author_year

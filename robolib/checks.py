@@ -10,7 +10,7 @@ import html
 
 import numpy as np
 
-__all__ = ["Comparison", "compare", "check", "fmt"]
+__all__ = ["Comparison", "compare", "check", "fmt", "fmt_diff"]
 
 
 def fmt(value, digits=4):
@@ -22,6 +22,16 @@ def fmt(value, digits=4):
     if arr.ndim == 1:
         return "[" + ", ".join(f"{v:.{digits}f}" for v in arr) + "]"
     return "[" + ",\n ".join(fmt(row, digits) for row in arr) + "]"
+
+
+#: Differences below this are rounding noise, whose last bits vary between machines;
+#: they are shown as "< 1e-12" so that stored notebook outputs stay the same everywhere.
+NOISE = 1e-12
+
+
+def fmt_diff(diff):
+    """A difference with two significant digits, or ``< 1e-12`` for rounding noise."""
+    return f"< {NOISE:g}" if diff < NOISE else f"{diff:.2e}"
 
 
 class Comparison:
@@ -59,7 +69,7 @@ class Comparison:
     def __repr__(self):
         lines = [self.title] if self.title else []
         for quantity, printed, ours, diff, _, verdict in self.rows:
-            lines.append(f"{quantity}: max |diff| = {diff:.2e}, {verdict}")
+            lines.append(f"{quantity}: max |diff| = {fmt_diff(diff)}, {verdict}")
             lines.append("  notes:   " + fmt(printed).replace("\n", "\n           "))
             lines.append("  robolib: " + fmt(ours).replace("\n", "\n           "))
         return "\n".join(lines)
@@ -71,7 +81,7 @@ class Comparison:
         head = "<tr><th>quantity</th><th>the notes</th><th>robolib</th><th>max |diff|</th><th>verdict</th></tr>"
         body = "".join(
             f"<tr><td>{html.escape(q)}</td><td>{cell(p)}</td><td>{cell(o)}</td>"
-            f"<td>{d:.2e}</td><td>{'&#10004; ' if ok else '&#10008; '}{html.escape(v)}</td></tr>"
+            f"<td>{html.escape(fmt_diff(d))}</td><td>{'&#10004; ' if ok else '&#10008; '}{html.escape(v)}</td></tr>"
             for q, p, o, d, ok, v in self.rows
         )
         caption = f"<caption>{html.escape(self.title)}</caption>" if self.title else ""
@@ -103,7 +113,7 @@ def check(answer, expected, tol=1e-3, hint=""):
         return False
     err = float(np.max(np.abs(a - e)))
     if err <= tol:
-        print(f"Correct (largest error {err:.1e}, tolerance {tol:g}).")
+        print(f"Correct (largest error {fmt_diff(err)}, tolerance {tol:g}).")
         return True
     message = f"Not yet: the largest error is {err:.3g}, above the tolerance {tol:g}."
     if e.ndim == 0 and e != 0:

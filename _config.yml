@@ -42,8 +42,10 @@ sphinx:
     - sphinx_exercise
     - sphinx_proof
     - offline_assets
+    - tagged_math
   local_extensions:
     offline_assets: book/_ext
+    tagged_math: book/_ext
   config:
     html_show_copyright: false
     html_last_updated_fmt: null

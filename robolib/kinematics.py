@@ -2,8 +2,18 @@
 
 A table row is ``(alpha_{i-1}, a_{i-1}, d_i, theta_i)`` in that order, as in
 the notes' Fig. 3.8 and Fig. 3.21.  Angles in radians, lengths in metres.
+
+The link transform (Craig eq. 3.6) is the product of two screw motions,
+
+    ^{i-1}_i T = Screw_X(a_{i-1}, alpha_{i-1}) Screw_Z(d_i, theta_i),
+
+and forward kinematics is their product along the chain (eq. 3.13).  The
+constant first factor depends only on the link, so :class:`SerialArm` keeps
+it; a batch of configurations is then propagated column by column, with one
+numpy operation per axis and link, and no Python loop over the batch.
 """
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -11,16 +21,31 @@ import numpy as np
 from ._validate import as_joint_array, as_matrix, as_scalar, as_transform, as_vector
 from .transforms import inverse
 
-__all__ = ["link_transform", "Link", "SerialArm", "fk", "link_frames", "tool_in_station"]
+__all__ = [
+    "link_transform",
+    "Link",
+    "SerialArm",
+    "fk",
+    "link_frames",
+    "tool_in_station",
+    "wrist_for_goal",
+    "within_limits",
+    "wrap_to_limits",
+    "random_configurations",
+    "common_normal",
+]
 
 JOINT_TYPES = ("revolute", "prismatic")
 
 
 def _link_transforms(alpha, a, d, theta):
-    """Vectorised eq. 3.6: ``d`` and ``theta`` are arrays of shape (m,); returns (m, 4, 4)."""
+    """Vectorised eq. 3.6: ``d`` and ``theta`` are arrays of shape (m,); returns (m, 4, 4).
+
+    ``alpha`` and ``a`` may be scalars or arrays of the same shape.
+    """
     ct, st = np.cos(theta), np.sin(theta)
     ca, sa = np.cos(alpha), np.sin(alpha)
-    T = np.zeros(theta.shape + (4, 4))
+    T = np.zeros(np.shape(theta) + (4, 4))
     T[..., 0, 0] = ct
     T[..., 0, 1] = -st
     T[..., 0, 3] = a
@@ -33,6 +58,7 @@ def _link_transforms(alpha, a, d, theta):
     T[..., 2, 2] = ca
     T[..., 2, 3] = ca * d
     T[..., 3, 3] = 1.0
+    T += 0.0  # no negative zeros (-sin(0) * d) in printed matrices
     return T
 
 
@@ -91,6 +117,8 @@ class Link:
         inertia.setflags(write=False)
         set_("inertia", inertia)
         if self.qlim is not None:
+            if np.ndim(self.qlim) != 1 or len(self.qlim) != 2:
+                raise ValueError(f"qlim must be (lower, upper), got {self.qlim!r}")
             lo, hi = (as_scalar(v, "qlim") for v in self.qlim)
             if not lo < hi:
                 raise ValueError(f"qlim must be (lower, upper) with lower < upper, got {self.qlim!r}")
@@ -118,6 +146,23 @@ class SerialArm:
         self.links = tuple(links)
         self.tool = None if tool is None else as_transform(tool, "tool")
         self.name = str(name)
+        # Constant parts of every row, cached for fk: cos and sin of the twist,
+        # the link length, the offsets, and which joints are revolute.
+        table = self.dh_table()
+        self._alpha, self._a, self._d, self._theta = table.T.copy()
+        self._ca, self._sa = np.cos(self._alpha), np.sin(self._alpha)
+        # Twists that are exact multiples of 90 degrees get exact cosines and
+        # sines (np.cos(pi/2) is 6e-17, not 0), so that zeros stay zeros.
+        for k, alpha in enumerate(self._alpha):
+            quarter = alpha / (np.pi / 2)
+            if abs(quarter - round(quarter)) < 1e-12:
+                self._ca[k], self._sa[k] = [(1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0)][int(round(quarter)) % 4]
+        self._revolute = np.array([link.is_revolute for link in self.links])
+        # Plain-float copies for the single-configuration path.
+        self._ca, self._sa = self._ca.tolist(), self._sa.tolist()
+        self._a, self._d, self._theta = self._a.tolist(), self._d.tolist(), self._theta.tolist()
+        self._revolute_list = self._revolute.tolist()
+        self._cache = {}  # derived facts that other modules compute once per arm
 
     @property
     def n(self):
@@ -129,13 +174,25 @@ class SerialArm:
         """Joint limits as an (n, 2) array; +-inf where a link has none."""
         return np.array([link.qlim if link.qlim is not None else (-np.inf, np.inf) for link in self.links])
 
+    @property
+    def joint_types(self):
+        """A string with one letter per joint: R (revolute) or P (prismatic)."""
+        return "".join("R" if link.is_revolute else "P" for link in self.links)
+
     def __repr__(self):
-        kinds = "".join("R" if link.is_revolute else "P" for link in self.links)
-        return f"SerialArm(name={self.name!r}, joints={kinds!r})"
+        return f"SerialArm(name={self.name!r}, joints={self.joint_types!r})"
 
     def dh_table(self):
         """The DH table as an (n, 4) array with columns alpha_{i-1}, a_{i-1}, d_i, theta_i (offsets)."""
         return np.array([[link.alpha, link.a, link.d, link.theta] for link in self.links])
+
+    def joint_values(self, q):
+        """The (theta_i, d_i) of every row for joint values ``q`` (n,): two arrays of shape (n,)."""
+        q = as_vector(q, self.n, "q")
+        theta0, d0 = np.array(self._theta), np.array(self._d)
+        theta = np.where(self._revolute, theta0 + q, theta0)
+        d = np.where(self._revolute, d0, d0 + q)
+        return theta, d
 
 
 def _check_arm(arm):
@@ -143,35 +200,114 @@ def _check_arm(arm):
         raise TypeError(f"arm must be a SerialArm, got {type(arm).__name__}")
 
 
-def _frames(arm, q):
-    """All ^{i-1}_i T for a batch q of shape (m, n): a list of n arrays (m, 4, 4)."""
+def _propagate(arm, q, keep_all):
+    """Propagate the frames along the chain for a batch ``q`` (m, n).
+
+    Each frame is kept as its three unit axes X, Y, Z and origin P, every one
+    an array of shape (3, m).  One link applies eq. 3.6 as two screws:
+
+    * Screw_X(a, alpha): the origin moves by a along X; Y and Z turn by alpha about X.
+    * Screw_Z(d, theta): X and Y turn by theta about Z; the origin moves by d along Z.
+
+    Returns the final (X, Y, Z, P), or the list of them for every frame when
+    ``keep_all`` is true.
+    """
+    m = q.shape[0]
+    X = np.zeros((3, m))
+    Y = np.zeros((3, m))
+    Z = np.zeros((3, m))
+    X[0], Y[1], Z[2] = 1.0, 1.0, 1.0
+    P = np.zeros((3, m))
     out = []
-    for i, link in enumerate(arm.links):
-        if link.is_revolute:
-            theta, d = link.theta + q[:, i], np.full(q.shape[0], link.d)
+    for i in range(arm.n):
+        ca, sa, a = arm._ca[i], arm._sa[i], arm._a[i]
+        if a != 0.0:
+            P = P + a * X
+        if sa != 0.0 or ca != 1.0:
+            Y, Z = ca * Y + sa * Z, ca * Z - sa * Y
+        if arm._revolute_list[i]:
+            theta = q[:, i] + arm._theta[i] if arm._theta[i] != 0.0 else q[:, i]
+            d = arm._d[i]
         else:
-            theta, d = np.full(q.shape[0], link.theta), link.d + q[:, i]
-        out.append(_link_transforms(link.alpha, link.a, d, theta))
-    return out
+            theta = arm._theta[i]
+            d = q[:, i] + arm._d[i]
+        ct, st = np.cos(theta), np.sin(theta)
+        X, Y = ct * X + st * Y, ct * Y - st * X
+        if np.ndim(d) or d != 0.0:
+            P = P + d * Z
+        if keep_all:
+            out.append((X, Y, Z, P))
+    return out if keep_all else (X, Y, Z, P)
+
+
+def _assemble(X, Y, Z, P):
+    """(3, m) axes and origin to an (m, 4, 4) stack of transforms."""
+    m = X.shape[1]
+    T = np.empty((m, 4, 4))
+    T[:, :3, 0] = X.T
+    T[:, :3, 1] = Y.T
+    T[:, :3, 2] = Z.T
+    T[:, :3, 3] = P.T
+    T[:, 3, :3] = 0.0
+    T[:, 3, 3] = 1.0
+    return T
+
+
+def _single_frames(arm, q, keep_all):
+    """:func:`_propagate` for one configuration ``q`` (n,), in plain Python floats.
+
+    For a single configuration, numpy's per-call overhead dominates, so the
+    same two screws per link are applied to floats.  Returns the final
+    (4, 4) transform, or the (n, 4, 4) stack of every ^0_i T when ``keep_all``.
+    """
+    xx, xy, xz, yx, yy, yz, zx, zy, zz = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
+    px = py = pz = 0.0
+    frames = []
+    cos, sin = math.cos, math.sin
+    for i, qi in enumerate(q.tolist()):
+        ca, sa, a = arm._ca[i], arm._sa[i], arm._a[i]
+        if a != 0.0:
+            px, py, pz = px + a * xx, py + a * xy, pz + a * xz
+        if sa != 0.0 or ca != 1.0:
+            yx, yy, yz, zx, zy, zz = (
+                ca * yx + sa * zx, ca * yy + sa * zy, ca * yz + sa * zz,
+                ca * zx - sa * yx, ca * zy - sa * yy, ca * zz - sa * yz,
+            )
+        if arm._revolute_list[i]:
+            theta, d = qi + arm._theta[i], arm._d[i]
+        else:
+            theta, d = arm._theta[i], qi + arm._d[i]
+        ct, st = cos(theta), sin(theta)
+        xx, xy, xz, yx, yy, yz = (
+            ct * xx + st * yx, ct * xy + st * yy, ct * xz + st * yz,
+            ct * yx - st * xx, ct * yy - st * xy, ct * yz - st * xz,
+        )
+        if d != 0.0:
+            px, py, pz = px + d * zx, py + d * zy, pz + d * zz
+        if keep_all:
+            frames.append([[xx, yx, zx, px], [xy, yy, zy, py], [xz, yz, zz, pz], [0.0, 0.0, 0.0, 1.0]])
+    if keep_all:
+        return np.array(frames)
+    return np.array([[xx, yx, zx, px], [xy, yy, zy, py], [xz, yz, zz, pz], [0.0, 0.0, 0.0, 1.0]])
 
 
 def link_frames(arm, q):
-    """Every ^0_i T, i = 1..n (and ^0_T T last when the arm has a tool).
+    """Every ^0_i T, i = 1..n (and ^0_T T last when the arm has a tool) (Craig eq. 3.13).
 
     Returns an array of shape (n, 4, 4) for one configuration, (m, n, 4, 4)
-    for a batch ``q`` of shape (m, n).
+    for a batch ``q`` of shape (m, n); with a tool, n + 1 frames.
     """
     _check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
-    T = np.broadcast_to(np.eye(4), (q2.shape[0], 4, 4))
-    frames = []
-    for Ti in _frames(arm, q2):
-        T = T @ Ti
-        frames.append(T)
+    if not batched:
+        frames = _single_frames(arm, q2[0], keep_all=True)
+        if arm.tool is not None:
+            frames = np.concatenate([frames, (frames[-1] @ arm.tool)[None]])
+        return frames
+    frames = [_assemble(*axes) for axes in _propagate(arm, q2, keep_all=True)]
     if arm.tool is not None:
-        frames.append(T @ arm.tool)
-    out = np.stack(frames, axis=1)
-    return out if batched else out[0]
+        frames.append(frames[-1] @ arm.tool)
+    return np.stack(frames, axis=1)
 
 
 def fk(arm, q):
@@ -179,17 +315,129 @@ def fk(arm, q):
 
     ``q`` has shape (n,) for one configuration, giving (4, 4), or (m, n) for a
     batch, giving (m, 4, 4), computed without a Python loop over the batch.
+
+    >>> from robolib.models import planar_3link
+    >>> arm = planar_3link(0.1, 0.1, 0.05)
+    >>> fk(arm, np.radians([30, 40, 30]))[:2, 3].round(4)
+    array([0.1121, 0.1932])
     """
     _check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
-    T = None
-    for Ti in _frames(arm, q2):
-        T = Ti if T is None else T @ Ti
+    if not batched:
+        T = _single_frames(arm, q2[0], keep_all=False)
+        return T @ arm.tool if arm.tool is not None else T
+    X, Y, Z, P = _propagate(arm, q2, keep_all=False)
     if arm.tool is not None:
-        T = T @ arm.tool
-    return T if batched else T[0]
+        R_tool, p_tool = arm.tool[:3, :3], arm.tool[:3, 3]
+        P = P + p_tool[0] * X + p_tool[1] * Y + p_tool[2] * Z
+        X, Y, Z = [R_tool[0, k] * X + R_tool[1, k] * Y + R_tool[2, k] * Z for k in range(3)]
+    return _assemble(X, Y, Z, P)
 
 
 def tool_in_station(T_B_S, T_B_W, T_W_T):
-    """Where is the tool? ^S_T T = (^B_S T)^-1 ^B_W T ^W_T T (Craig eq. 3.18)."""
+    """Where is the tool? ^S_T T = (^B_S T)^-1 ^B_W T ^W_T T (Craig eq. 3.18).
+
+    ``T_B_S`` is the station in the base frame, ``T_B_W`` the wrist in the
+    base frame (forward kinematics, ^0_N T) and ``T_W_T`` the tool in the
+    wrist frame.
+    """
     return inverse(T_B_S) @ as_transform(T_B_W, "T_B_W") @ as_transform(T_W_T, "T_W_T")
+
+
+def wrist_for_goal(T_B_S, T_S_G, T_W_T):
+    """Where must the wrist go?  ^B_W T = ^B_S T ^S_G T (^W_T T)^-1 (eq. 3.18 solved for ^B_W T).
+
+    Setting the tool frame {T} equal to the goal {G} in eq. 3.18 and solving
+    for the wrist gives the pose that inverse kinematics must reach.
+    """
+    return as_transform(T_B_S, "T_B_S") @ as_transform(T_S_G, "T_S_G") @ inverse(T_W_T)
+
+
+def wrap_to_limits(arm, q):
+    """Shift each revolute angle by a multiple of 2 pi into its joint limits where possible.
+
+    Returns ``(q_wrapped, ok)``: ``q_wrapped`` has the shape of ``q`` (n,) or
+    (m, n); ``ok`` (a bool, or an (m,) array) says whether every joint is then
+    within its limits.  A revolute angle already within its limits is kept; one
+    outside is replaced by the representative theta + 2 pi k nearest the
+    middle of the range.  Prismatic joints are never shifted.
+    """
+    _check_arm(arm)
+    q2, batched = as_joint_array(q, arm.n)
+    lim = arm.qlim
+    lo, hi = lim[:, 0], lim[:, 1]
+    inside = (q2 >= lo) & (q2 <= hi)
+    mid = np.where(np.isfinite(lo) & np.isfinite(hi), 0.5 * (lo + hi), 0.0)
+    shifted = q2 - 2 * np.pi * np.round((q2 - mid) / (2 * np.pi))
+    shifted_inside = (shifted >= lo) & (shifted <= hi)
+    use = arm._revolute & ~inside & shifted_inside
+    out = np.where(use, shifted, q2)
+    ok = np.all(inside | use, axis=1)
+    return (out, ok) if batched else (out[0], bool(ok[0]))
+
+
+def within_limits(arm, q):
+    """True where every joint of ``q`` lies within its limits (no wrapping)."""
+    _check_arm(arm)
+    q2, batched = as_joint_array(q, arm.n)
+    lim = arm.qlim
+    ok = np.all((q2 >= lim[:, 0]) & (q2 <= lim[:, 1]), axis=1)
+    return ok if batched else bool(ok[0])
+
+
+def random_configurations(arm, m, seed=0):
+    """``m`` configurations drawn uniformly within the joint limits, as an (m, n) array.
+
+    Revolute joints without limits are drawn from [-pi, pi); a prismatic
+    joint without limits is an error.  ``seed`` makes the draw reproducible.
+    """
+    _check_arm(arm)
+    m = int(as_scalar(m, "m"))
+    if m < 1:
+        raise ValueError(f"m must be >= 1, got {m}")
+    lim = arm.qlim.copy()
+    free = ~np.isfinite(lim).all(axis=1)
+    if np.any(free & ~arm._revolute):
+        raise ValueError("a prismatic joint without limits cannot be sampled uniformly; give it qlim")
+    lim[free] = (-math.pi, math.pi)
+    rng = np.random.default_rng(seed)
+    return lim[:, 0] + (lim[:, 1] - lim[:, 0]) * rng.random((m, arm.n))
+
+
+def common_normal(p1, z1, p2, z2, tol=1e-12):
+    """Link length and twist between two joint axes (Craig Section 3.3).
+
+    Axis 1 passes through ``p1`` with direction ``z1``, axis 2 through ``p2``
+    with direction ``z2``.  Returns ``(a, alpha, foot1, foot2, x)``: the
+    distance ``a`` >= 0 between the axes along their common normal, the
+    twist ``alpha`` from ``z1`` to ``z2`` measured about the normal's
+    direction ``x`` (from axis 1 towards axis 2), and the points where the
+    normal meets each axis.  For parallel axes the normal through ``p1`` is
+    used; for intersecting axes (a = 0) ``x`` is z1 x z2 normalised.
+    """
+    p1, p2 = as_vector(p1, 3, "p1"), as_vector(p2, 3, "p2")
+    z1, z2 = as_vector(z1, 3, "z1"), as_vector(z2, 3, "z2")
+    for name, z in (("z1", z1), ("z2", z2)):
+        if np.linalg.norm(z) < tol:
+            raise ValueError(f"{name} must be a non-zero direction, got {z.tolist()}")
+    z1, z2 = z1 / np.linalg.norm(z1), z2 / np.linalg.norm(z2)
+    cross = np.cross(z1, z2)
+    w = p2 - p1
+    if np.linalg.norm(cross) < tol:  # parallel: any normal; take the one through p1
+        t2 = float(np.dot(w, z2)) * -1.0
+        foot1, foot2 = p1, p2 + t2 * z2
+    else:
+        # Solve foot1 = p1 + s z1, foot2 = p2 + t z2 with (foot2 - foot1) orthogonal to both axes.
+        A = np.array([[z1 @ z1, -(z1 @ z2)], [z1 @ z2, -(z2 @ z2)]])
+        s, t = np.linalg.solve(A, [w @ z1, w @ z2])
+        foot1, foot2 = p1 + s * z1, p2 + t * z2
+    normal = foot2 - foot1
+    a = float(np.linalg.norm(normal))
+    if a > tol:
+        x = normal / a
+    elif np.linalg.norm(cross) >= tol:
+        x = cross / np.linalg.norm(cross)
+    else:
+        raise ValueError("the axes coincide: their common normal is not defined")
+    alpha = float(np.arctan2(np.dot(np.cross(z1, z2), x), np.dot(z1, z2)))
+    return a, alpha, foot1, foot2, x

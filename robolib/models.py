@@ -3,10 +3,10 @@
 import numpy as np
 
 from ._validate import as_scalar
-from .kinematics import Link, SerialArm
+from .kinematics import Link, SerialArm, fk  # noqa: F401  (fk: used in the doctest)
 from .transforms import transform
 
-__all__ = ["planar_2link", "planar_3link"]
+__all__ = ["planar_2link", "planar_3link", "puma560", "akb_to_craig", "PUMA560_LIMITS_DEG"]
 
 
 def _positive(value, name):
@@ -49,3 +49,126 @@ def planar_3link(L1, L2, L3, m=(0.0, 0.0, 0.0), com=None, inertia=None):
     a = (0.0, L1, L2)
     links = [Link(0.0, a[i], 0.0, mass=m[i], com=com[i], inertia=inertia[i]) for i in range(3)]
     return SerialArm(links, tool=transform(np.eye(3), (L3, 0.0, 0.0)), name="planar 3-link")
+
+
+# --- PUMA 560 -------------------------------------------------------------------------------
+#
+# Rigid-body data of Armstrong, Khatib and Burdick (1986), "The explicit
+# dynamic model and inertial parameters of the PUMA 560 arm", Proc. IEEE ICRA,
+# pp. 510-518, as tabulated in Corke's Robotics Toolbox (mdl_puma560akb).
+# Their link frames are modified DH frames too, but not Craig's:
+#
+#   i   alpha_{i-1}  a_{i-1}    d_i       (AKB)      alpha_{i-1}  a_{i-1}  d_i  (Craig, Fig. 3.21)
+#   1      0         0          0                       0          0        0
+#   2    -90         0          0.2435                -90          0        0
+#   3      0         0.4318    -0.0934                  0          a2       d3
+#   4     90        -0.0203     0.4331                -90          a3       d4
+#   5    -90         0          0                      90          0        0
+#   6     90         0          0                     -90          0        0
+#
+# Masses (kg), centres of mass (m) and inertias about the centre of mass
+# (kg m^2, principal, diagonal), each in AKB's frame {i}.  AKB found no mass
+# for link 1, only its inertia about the joint axis.
+_AKB_MASS = (0.0, 17.4, 4.8, 0.82, 0.34, 0.09)
+_AKB_COM = (
+    (0.0, 0.0, 0.0),
+    (0.068, 0.006, -0.016),
+    (0.0, -0.070, 0.014),
+    (0.0, 0.0, -0.019),
+    (0.0, 0.0, 0.0),
+    (0.0, 0.0, 0.032),
+)
+_AKB_INERTIA_DIAG = (
+    (0.0, 0.0, 0.35),
+    (0.13, 0.524, 0.539),
+    (0.066, 0.0125, 0.066),
+    (1.8e-3, 1.8e-3, 1.3e-3),
+    (0.3e-3, 0.3e-3, 0.4e-3),
+    (0.15e-3, 0.15e-3, 0.04e-3),
+)
+
+# ^C_A T for every link: AKB's frame {i} described in Craig's frame {i}.
+#   {1}: the same frame.
+#   {2}: AKB's origin is 0.2435 m further along z2 (their d2); same axes.
+#   {3}: AKB's x3 points from axis 3 away from axis 4 (their a3 < 0) and the
+#        forearm runs along their -y3, so their frame is Craig's turned by
+#        pi about z3: theta3(Craig) = theta3(AKB) + pi.  The origins agree to
+#        the 0.05 mm between AKB's d2 + d3 = 0.1501 m and Craig's d3 = 0.15005 m.
+#   {4}: the same frame, with theta4(Craig) = theta4(AKB) + pi.
+#   {5}: AKB's twist alpha4 = -90 deg against Craig's +90 deg turns the frame
+#        by pi about x5: theta5(Craig) = -theta5(AKB).
+#   {6}: the same frame, theta6(Craig) = theta6(AKB).
+_RX_PI = np.diag([1.0, -1.0, -1.0])
+_RZ_PI = np.diag([-1.0, -1.0, 1.0])
+_CRAIG_FROM_AKB = (
+    (np.eye(3), np.zeros(3)),
+    (np.eye(3), np.array([0.0, 0.0, 0.2435])),
+    (_RZ_PI, np.zeros(3)),
+    (np.eye(3), np.zeros(3)),
+    (_RX_PI, np.zeros(3)),
+    (np.eye(3), np.zeros(3)),
+)
+
+#: Joint limits in Craig's joint angles, degrees: the Unimation ranges as
+#: tabulated by Corke (after Wang and Chen 1991) for Corke's standard-DH
+#: model, mapped into Craig's angles.  Corke's and Craig's angles are related
+#: by theta_i(Craig) = theta_i(Corke) for every joint except
+#: theta2(Craig) = theta2(Corke) + 180 deg, with Craig's {0} turned by 180
+#: deg about z0 so that theta1 = 0 is the middle of joint 1's travel.
+PUMA560_LIMITS_DEG = ((-160.0, 160.0), (-225.0, 45.0), (-225.0, 45.0), (-110.0, 170.0), (-100.0, 100.0), (-266.0, 266.0))
+
+
+def akb_to_craig(com_akb, inertia_akb, R_C_A, p_C_A):
+    """Re-express a link's centre of mass and central inertia from one link frame in another.
+
+    With ^C_A R and ^C P_AORG the pose of frame {A} in frame {C} (both fixed
+    in the same link): ^C P_c = ^C_A R ^A P_c + ^C P_AORG, and the inertia
+    about the centre of mass turns as ^C I = ^C_A R ^A I ^C_A R^T (Craig eq. 6.28);
+    a translation does not change an inertia taken about the centre of mass.
+    """
+    R = np.asarray(R_C_A, dtype=float)
+    com = R @ np.asarray(com_akb, dtype=float) + np.asarray(p_C_A, dtype=float)
+    inertia = R @ np.asarray(inertia_akb, dtype=float) @ R.T
+    return com, inertia
+
+
+def puma560(a2=0.4318, a3=0.0203, d3=0.15005, d4=0.4318, limits=True):
+    """The PUMA 560 in Craig's link frames (the notes' Fig. 3.21), with mass properties and joint limits.
+
+    DH rows (alpha_{i-1}, a_{i-1}, d_i, theta_i), lengths in metres:
+    (0, 0, 0, th1), (-90 deg, 0, 0, th2), (0, a2, d3, th3), (-90 deg, a3, d4, th4),
+    (90 deg, 0, 0, th5), (-90 deg, 0, 0, th6).  The defaults are Craig's
+    numbers (17 in, 0.8 in, 5.9 in, 17 in).  Frames {4}, {5}, {6} share their
+    origin, the wrist centre, where axes 4, 5 and 6 meet (Pieper's condition).
+
+    **Mass properties** (``Link.mass``, ``Link.com``, ``Link.inertia``) come
+    from Armstrong, Khatib and Burdick (1986), "The explicit dynamic model and
+    inertial parameters of the PUMA 560 arm", Proc. IEEE ICRA, pp. 510-518, as
+    tabulated in P. Corke's Robotics Toolbox (``mdl_puma560akb``).  AKB use
+    modified DH frames that differ from Craig's in links 2, 3 and 5, so each
+    centre of mass and central inertia is converted with
+    :func:`akb_to_craig`: link 2's frame is shifted by AKB's d2 = 0.2435 m
+    along z2, link 3's is turned by pi about z3, link 5's by pi about x5; the
+    others coincide.  The result, for example: link 2, 17.4 kg, centre of mass
+    (0.068, 0.006, 0.2275) m in {2}; link 3, 4.8 kg, (0, 0.070, 0.014) m in {3}.
+    Motor (armature) inertias and friction are not included.
+
+    **Joint limits** (``Link.qlim``, radians; ``limits=False`` leaves them
+    out) are the Unimation ranges of :data:`PUMA560_LIMITS_DEG`:
+    theta1 in [-160, 160], theta2 and theta3 in [-225, 45], theta4 in
+    [-110, 170], theta5 in [-100, 100], theta6 in [-266, 266] degrees.
+
+    >>> arm = puma560()
+    >>> fk(arm, np.zeros(6))[:3, 3].round(4)
+    array([ 0.4521,  0.15  , -0.4318])
+    """
+    a2, d4 = _positive(a2, "a2"), _positive(d4, "d4")
+    a3, d3 = as_scalar(a3, "a3"), as_scalar(d3, "d3")
+    half = np.pi / 2
+    rows = ((0.0, 0.0, 0.0), (-half, 0.0, 0.0), (0.0, a2, d3), (-half, a3, d4), (half, 0.0, 0.0), (-half, 0.0, 0.0))
+    links = []
+    for i, (alpha, a, d) in enumerate(rows):
+        com, inertia = akb_to_craig(_AKB_COM[i], np.diag(_AKB_INERTIA_DIAG[i]), *_CRAIG_FROM_AKB[i])
+        qlim = tuple(np.radians(PUMA560_LIMITS_DEG[i])) if limits else None
+        links.append(Link(alpha, a, d, mass=_AKB_MASS[i], com=com, inertia=inertia, qlim=qlim))
+    return SerialArm(links, name="PUMA 560")

@@ -1,10 +1,25 @@
-"""Drawing frames and arms with matplotlib, in 2D and 3D."""
+"""Drawing frames and arms with matplotlib, in 2D and 3D.
+
+:func:`draw_frame` and :func:`draw_arm` draw once.  :class:`ArmDrawing`
+creates its artists once and moves them on :meth:`ArmDrawing.update`, which
+is what sliders need: moving lines is much faster than drawing new ones.
+"""
 
 import numpy as np
 
 from ._validate import as_transform
 
-__all__ = ["use_book_style", "draw_frame", "draw_arm", "AXIS_COLORS"]
+__all__ = [
+    "use_book_style",
+    "draw_frame",
+    "draw_arm",
+    "arm_skeleton",
+    "ArmDrawing",
+    "set_axes_equal",
+    "draw_lower_pairs",
+    "draw_link_parameters",
+    "AXIS_COLORS",
+]
 
 #: x, y, z axes are drawn red, green, blue, as in most robotics software.
 AXIS_COLORS = ("tab:red", "tab:green", "tab:blue")
@@ -60,16 +75,59 @@ def draw_frame(ax, T, label="", length=1.0, linewidth=2.0, alpha=1.0):
     return ax
 
 
+def arm_skeleton(arm, q, frames=None):
+    """The polyline that draws ``arm`` at ``q``: an (k, 3) array of points in the base frame.
+
+    For each link it runs from the origin of {i-1} along x_{i-1} by a_{i-1}
+    (the common normal, to the point where it meets axis i) and then along
+    z_i by d_i to the origin of {i}; the tool origin comes last.  For planar
+    arms this is the familiar chain of link lengths; for the PUMA it shows
+    the shoulder offset d3 and the forearm offset a3 as they are.
+    ``frames`` may pass a precomputed :func:`~robolib.kinematics.link_frames` stack.
+    """
+    from .kinematics import link_frames
+
+    Ts = link_frames(arm, q) if frames is None else frames
+    pts = [np.zeros(3)]
+    prev = np.eye(4)
+    for i, link in enumerate(arm.links):
+        if link.a != 0.0:
+            pts.append(prev[:3, 3] + link.a * prev[:3, 0])
+        pts.append(Ts[i][:3, 3])
+        prev = Ts[i]
+    if arm.tool is not None:
+        pts.append(Ts[arm.n][:3, 3])
+    return np.array(pts)
+
+
+def set_axes_equal(ax, center, radius):
+    """Equal scale on every axis of a 3D (or 2D) axes: a cube (square) of half-width ``radius`` around ``center``."""
+    c = np.asarray(center, dtype=float)
+    ax.set_xlim(c[0] - radius, c[0] + radius)
+    ax.set_ylim(c[1] - radius, c[1] + radius)
+    if _is_3d(ax):
+        from matplotlib.ticker import MaxNLocator
+
+        ax.set_zlim(c[2] - radius, c[2] + radius)
+        ax.set_box_aspect((1, 1, 1))
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+            axis.set_major_locator(MaxNLocator(5))
+    else:
+        ax.set_aspect("equal")
+
+
 def draw_arm(ax, arm, q, frames=False, frame_length=None, color="0.25", label=None):
-    """Draw ``arm`` at configuration ``q``: links as a polyline through the frame origins.
+    """Draw ``arm`` at configuration ``q``: links as the polyline of :func:`arm_skeleton`.
 
     Works on 2D axes (the x-y plane) and 3D axes.  With ``frames=True`` every
-    link frame is drawn too.  Returns the ^0_i T stack that was drawn.
+    link frame is drawn too; frames that share an origin (such as {0} and
+    {1}, or a spherical wrist's {4}, {5}, {6}) get one joint label, "{4,5,6}".
+    Returns the ^0_i T stack that was drawn.
     """
     from .kinematics import link_frames
 
     Ts = link_frames(arm, q)
-    pts = np.vstack([np.zeros(3), Ts[:, :3, 3]])
+    pts = arm_skeleton(arm, q, frames=Ts)
     reach = max(np.max(np.linalg.norm(pts, axis=1)), 1e-9)
     length = frame_length if frame_length is not None else 0.15 * reach
     if _is_3d(ax):
@@ -78,7 +136,199 @@ def draw_arm(ax, arm, q, frames=False, frame_length=None, color="0.25", label=No
         ax.plot(pts[:, 0], pts[:, 1], "-o", color=color, linewidth=4, markersize=7, label=label)
         ax.set_aspect("equal")
     if frames:
-        draw_frame(ax, np.eye(4), "0", length)
-        for i, T in enumerate(Ts):
-            draw_frame(ax, T, str(i + 1) if i < arm.n else "T", length)
+        all_T = [np.eye(4)] + list(Ts)
+        names = ["0"] + [str(i + 1) if i < arm.n else "T" for i in range(len(Ts))]
+        groups = []
+        for T, name in zip(all_T, names):
+            draw_frame(ax, T, "", length)
+            for group in groups:
+                if np.allclose(group[0][:3, 3], T[:3, 3], atol=1e-9 * reach):
+                    group[1].append(name)
+                    break
+            else:
+                groups.append((T, [name]))
+        for T, group_names in groups:
+            text = "{" + ",".join(group_names) + "}"
+            o = T[:3, 3]
+            if _is_3d(ax):
+                ax.text(*(o + 0.25 * length * np.array([1.0, -1.0, -1.0])), text, fontsize=10)
+            else:
+                ax.text(o[0] + 0.3 * length, o[1] - 0.35 * length, text, fontsize=10, ha="left", va="center")
     return Ts
+
+
+class ArmDrawing:
+    """An arm on an axes whose artists are made once and moved by :meth:`update`.
+
+    ``frames`` is None (no triads), ``"tool"`` (a triad at the last frame)
+    or ``"all"`` (a triad at every frame).  ``trace`` keeps a line through
+    the last ``trace`` tool positions.  In 2D the x-y plane is drawn.
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from matplotlib.figure import Figure
+    >>> from robolib.models import planar_3link
+    >>> ax = Figure().add_subplot()
+    >>> drawing = ArmDrawing(ax, planar_3link(0.1, 0.1, 0.05), [0, 0, 0])
+    >>> drawing.update([0.1, 0.2, 0.3]).shape
+    (4, 3)
+    """
+
+    def __init__(self, ax, arm, q, frames="tool", frame_length=None, color="0.25", linewidth=4, label=None, trace=0, alpha=1.0):
+        from .kinematics import link_frames
+
+        self.ax, self.arm = ax, arm
+        self.is_3d = _is_3d(ax)
+        self.mode = frames
+        Ts = link_frames(arm, q)
+        pts = arm_skeleton(arm, q, frames=Ts)
+        if frame_length is None:
+            dims = np.abs(arm.dh_table()[:, 1:3]).sum()
+            if arm.tool is not None:
+                dims += np.linalg.norm(arm.tool[:3, 3])
+            frame_length = 0.12 * max(dims, 1e-9)
+        self.frame_length = frame_length
+        dim = slice(0, 3) if self.is_3d else slice(0, 2)
+        (self.line,) = ax.plot(*pts[:, dim].T, "-", color=color, linewidth=linewidth, solid_capstyle="round", label=label, alpha=alpha)
+        (self.joints,) = ax.plot(*pts[:, dim].T, "o", color="white", markeredgecolor=color, markersize=6, markeredgewidth=1.5, alpha=alpha)
+        self.triads = []
+        n_triads = {None: 0, "tool": 1, "all": len(Ts)}[frames]
+        for _ in range(n_triads):
+            self.triads.append([ax.plot(*np.zeros((2, 3 if self.is_3d else 2)).T, color=c, linewidth=2, alpha=alpha)[0] for c in AXIS_COLORS[: 3 if self.is_3d else 2]])
+        self.trace_len = int(trace)
+        self.trace_pts = []
+        self.trace_line = ax.plot(*np.zeros((0, 3 if self.is_3d else 2)).T, ":", color="tab:purple", linewidth=1.5)[0] if trace else None
+        self.update(q, frames=Ts, points=pts)
+
+    def _set(self, line, xyz):
+        if self.is_3d:
+            line.set_data_3d(xyz[:, 0], xyz[:, 1], xyz[:, 2])
+        else:
+            line.set_data(xyz[:, 0], xyz[:, 1])
+
+    def update(self, q, frames=None, points=None):
+        """Move the drawing to configuration ``q``; returns the skeleton points."""
+        from .kinematics import link_frames
+
+        Ts = link_frames(self.arm, q) if frames is None else frames
+        pts = arm_skeleton(self.arm, q, frames=Ts) if points is None else points
+        self._set(self.line, pts)
+        self._set(self.joints, pts[:-1] if self.arm.tool is not None else pts)
+        chosen = Ts[-1:] if self.mode == "tool" else Ts
+        for triad, T in zip(self.triads, chosen):
+            o = T[:3, 3]
+            for k, line in enumerate(triad):
+                self._set(line, np.array([o, o + self.frame_length * T[:3, k]]))
+        if self.trace_line is not None:
+            self.trace_pts = (self.trace_pts + [pts[-1]])[-self.trace_len :]
+            self._set(self.trace_line, np.array(self.trace_pts))
+        return pts
+
+    def set_visible(self, visible):
+        for artist in [self.line, self.joints] + [line for triad in self.triads for line in triad]:
+            artist.set_visible(visible)
+
+
+# --- schematic figures for Chapter 3 --------------------------------------------------------
+
+
+def _curved_arrow(ax, start, end, rad=0.5, color="tab:red", lw=2.0):
+    from matplotlib.patches import FancyArrowPatch
+
+    ax.add_patch(FancyArrowPatch(start, end, connectionstyle=f"arc3,rad={rad}", arrowstyle="-|>", mutation_scale=14, color=color, lw=lw))
+
+
+def _straight_arrow(ax, start, end, color="tab:blue", lw=2.0, both=True):
+    from matplotlib.patches import FancyArrowPatch
+
+    ax.add_patch(FancyArrowPatch(start, end, arrowstyle="<|-|>" if both else "-|>", mutation_scale=14, color=color, lw=lw))
+
+
+def draw_lower_pairs(fig):
+    """The six lower pairs as 2D schematics on ``fig`` (2 x 3 panels): body A grey, body B blue.
+
+    Red arrows are rotations, blue arrows translations; each title gives
+    the number of degrees of freedom the joint leaves between the bodies.
+    """
+    from matplotlib.patches import Circle, Polygon, Rectangle, Wedge
+
+    axes = fig.subplots(2, 3)
+    grey, blue = "0.6", "#7aa6d6"
+    panels = [
+        ("revolute: 1 DOF", "rotation about the pin"),
+        ("prismatic: 1 DOF", "sliding along the rail"),
+        ("cylindrical: 2 DOF", "slide and turn, independently"),
+        ("screw: 1 DOF", "turning makes it advance"),
+        ("spherical: 3 DOF", "any rotation about the centre"),
+        ("planar: 3 DOF", "two slides and a turn in the plane"),
+    ]
+    for ax, (title, caption) in zip(axes.flat, panels):
+        ax.set_xlim(0, 10)
+        ax.set_ylim(0, 7)
+        ax.set_aspect("equal")
+        ax.axis("off")
+        ax.set_title(title, fontsize=11)
+        ax.text(5, 0.3, caption, ha="center", fontsize=9, color="0.3")
+    a = axes.flat
+    # revolute: two bars and a pin
+    a[0].add_patch(Rectangle((1, 3.2), 4, 1, color=grey))
+    a[0].add_patch(Polygon([[5, 3.7], [8.2, 5.6], [8.7, 4.8], [5.4, 3.0]], color=blue))
+    a[0].add_patch(Circle((5, 3.7), 0.45, color="0.2"))
+    _curved_arrow(a[0], (6.3, 2.2), (7.4, 4.0), rad=0.5)
+    # prismatic: a block on a rail
+    a[1].add_patch(Rectangle((0.8, 3.0), 8.4, 0.6, color=grey))
+    a[1].add_patch(Rectangle((3.5, 3.6), 3, 1.6, color=blue))
+    _straight_arrow(a[1], (2.5, 5.9), (7.5, 5.9))
+    # cylindrical: a rod through a sleeve
+    a[2].add_patch(Rectangle((0.8, 3.3), 8.4, 0.7, color=grey))
+    a[2].add_patch(Rectangle((3.6, 2.6), 2.8, 2.1, color=blue, alpha=0.85))
+    _straight_arrow(a[2], (2.5, 5.6), (7.5, 5.6))
+    _curved_arrow(a[2], (7.6, 2.3), (7.6, 5.0), rad=0.8)
+    # screw: a threaded rod and a nut
+    a[3].add_patch(Rectangle((0.8, 3.3), 8.4, 0.7, color=grey))
+    xs = np.linspace(1.0, 9.0, 33)
+    a[3].plot(xs, 3.3 + 0.7 * (np.arange(33) % 2), color="0.35", lw=1)
+    a[3].add_patch(Rectangle((4.0, 2.5), 2.0, 2.3, color=blue, alpha=0.9))
+    _curved_arrow(a[3], (3.4, 2.0), (3.4, 5.2), rad=-0.8)
+    _straight_arrow(a[3], (6.6, 5.6), (8.6, 5.6), both=False)
+    # spherical: a ball in a socket
+    a[4].add_patch(Wedge((5, 3.2), 2.0, 200, 340, width=0.6, color=grey))
+    a[4].add_patch(Circle((5, 3.2), 1.3, color=blue))
+    a[4].add_patch(Rectangle((4.7, 4.3), 0.6, 2.0, color=blue))
+    _curved_arrow(a[4], (2.4, 4.2), (3.6, 5.8), rad=-0.4)
+    _curved_arrow(a[4], (7.6, 4.2), (6.4, 5.8), rad=0.4)
+    _curved_arrow(a[4], (3.2, 1.4), (6.8, 1.4), rad=0.3)
+    # planar: a block on a plane
+    a[5].add_patch(Polygon([[0.6, 1.4], [7.6, 1.4], [9.4, 3.8], [2.4, 3.8]], color=grey, alpha=0.6))
+    a[5].add_patch(Rectangle((4.0, 2.3), 2.2, 1.4, color=blue))
+    _straight_arrow(a[5], (2.8, 4.8), (7.4, 4.8))
+    _straight_arrow(a[5], (8.1, 1.9), (8.9, 3.4))
+    _curved_arrow(a[5], (4.2, 5.6), (6.0, 5.6), rad=-0.6)
+    return axes
+
+
+def draw_link_parameters(ax, a=0.6, alpha=np.radians(50), half=0.9):
+    """Two skew joint axes, their common normal (length a) and the twist alpha, on a 3D axes.
+
+    Axis i-1 is the z axis of frame {i-1}; axis i passes through (a, 0, 0)
+    with direction Rx(alpha) z, as Craig's convention makes it.
+    """
+    z_prev = np.array([0.0, 0.0, 1.0])
+    z_next = np.array([0.0, -np.sin(alpha), np.cos(alpha)])
+    foot = np.array([a, 0.0, 0.0])
+    for p, d, name, color in ((np.zeros(3), z_prev, r"axis $i-1$ ($\hat Z_{i-1}$)", "0.3"), (foot, z_next, r"axis $i$ ($\hat Z_i$)", "tab:blue")):
+        pts = np.array([p - half * d, p + half * d])
+        ax.plot(*pts.T, color=color, lw=3, label=name)
+    ax.plot([0, a], [0, 0], [0, 0], color="tab:red", lw=3, label=r"common normal ($\hat X_{i-1}$)")
+    ax.text(a / 2, 0.0, -0.16, r"$a_{i-1}$", color="tab:red", fontsize=14, ha="center")
+    # the twist: the angle from a copy of z_{i-1} at the foot to z_i, about x_{i-1}
+    ax.plot(*np.array([foot, foot + 0.6 * z_prev]).T, ":", color="0.3", lw=2)
+    t = np.linspace(0, alpha, 30)
+    arc = foot + 0.45 * np.stack([np.zeros_like(t), -np.sin(t), np.cos(t)], axis=1)
+    ax.plot(*arc.T, color="tab:purple", lw=2)
+    mid = foot + 0.55 * np.array([0.0, -np.sin(alpha / 2), np.cos(alpha / 2)])
+    ax.text(*mid, r"$\alpha_{i-1}$", color="tab:purple", fontsize=14)
+    ax.scatter(*foot, color="k", s=20)
+    ax.scatter(0, 0, 0, color="k", s=20)
+    set_axes_equal(ax, (a / 2, 0, 0), 0.75)
+    ax.set_axis_off()
+    return ax

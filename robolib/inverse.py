@@ -1,0 +1,488 @@
+"""Inverse kinematics (Craig, Chapter 4): closed form for the planar arm and the PUMA 560, and a numeric solver.
+
+* :func:`ik_planar3`: the three-link planar arm, by the algebraic route
+  (Craig eq. 4.14-4.28) or the geometric one (law of cosines); every solution.
+* :func:`ik_puma560`: all (up to eight) solutions of the PUMA 560 in the
+  order of Craig eq. 4.64-4.83, wrist flip included; :func:`ik_puma560_batch`
+  is the same computation vectorised over many poses.
+* :func:`ik_numeric`: damped least squares on any :class:`~robolib.kinematics.SerialArm`.
+
+An unreachable target gives an empty list (or a result with
+``converged=False``), never an exception.  A target that is not a
+homogeneous transform with an orthonormal rotation block raises ``ValueError``.
+"""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validate import ROTATION_TOL, as_float_array, as_scalar, as_transform, as_vector, check_finite
+from .kinematics import SerialArm, fk, link_frames, wrap_to_limits
+from .transforms import inverse, to_angle_axis
+
+__all__ = [
+    "ik_planar3",
+    "ik_puma560",
+    "ik_puma560_batch",
+    "ik_numeric",
+    "NumericIK",
+    "is_puma560_like",
+    "pose_error",
+    "geometric_jacobian",
+    "nearest_solution",
+]
+
+#: Relative tolerance under which the argument of a square root in the
+#: closed forms counts as zero (a target on the boundary of the workspace).
+REACH_TOL = 1e-12
+
+#: Below this |sin(theta5)| the PUMA wrist is singular: axes 4 and 6 line up.
+WRIST_SINGULAR_TOL = 1e-12
+
+
+def _wrap(angle):
+    """Angles into (-pi, pi]."""
+    return np.pi - np.mod(np.pi - angle, 2 * np.pi)
+
+
+# --- the three-link planar arm -------------------------------------------------------------
+
+
+def ik_planar3(x, y, phi, L1, L2, method="algebraic"):
+    """Every (theta1, theta2, theta3) that puts the planar arm's frame {3} at (x, y, phi).
+
+    The goal is ^B_W T of Craig eq. 4.7: frame {3} (the wrist, before the
+    tool) at position (x, y) with orientation ``phi`` about z.  Returns a
+    list of arrays (radians, each angle in (-pi, pi]): two solutions (elbow
+    with sin(theta2) > 0 first, then < 0), one on the boundary of the
+    workspace (theta2 = 0 or pi), none when (x, y) is out of reach.
+
+    ``method="algebraic"`` follows Craig eq. 4.14-4.28:
+    c2 = (x^2 + y^2 - L1^2 - L2^2) / (2 L1 L2), s2 = +-sqrt(1 - c2^2),
+    theta2 = Atan2(s2, c2); k1 = L1 + L2 c2, k2 = L2 s2,
+    theta1 = Atan2(y, x) - Atan2(k2, k1); theta3 = phi - theta1 - theta2.
+
+    ``method="geometric"`` reads the same triangle (sides L1, L2 and
+    r = sqrt(x^2 + y^2)) with the law of cosines: theta2 = +-(pi - angle at
+    the elbow), theta1 = beta -+ psi with beta = Atan2(y, x) and psi the
+    angle at the shoulder, cos psi = (r^2 + L1^2 - L2^2) / (2 L1 r).
+
+    At x = y = 0 with L1 = L2 the shoulder angle is not determined (every
+    theta1 works); the solution returned has theta1 = 0.
+
+    >>> [np.degrees(q).round(6) + 0 for q in ik_planar3(0.1, 0.1, np.radians(90), 0.1, 0.1)]
+    [array([ 0., 90.,  0.]), array([ 90., -90.,  90.])]
+    """
+    x, y, phi = as_scalar(x, "x"), as_scalar(y, "y"), as_scalar(phi, "phi")
+    L1, L2 = as_scalar(L1, "L1"), as_scalar(L2, "L2")
+    if L1 <= 0 or L2 <= 0:
+        raise ValueError(f"L1 and L2 must be > 0, got L1 = {L1}, L2 = {L2}")
+    if method not in ("algebraic", "geometric"):
+        raise ValueError(f"method must be 'algebraic' or 'geometric', got {method!r}")
+    r2 = x * x + y * y
+    c2 = (r2 - L1 * L1 - L2 * L2) / (2 * L1 * L2)  # eq. 4.14
+    if abs(c2) > 1 + REACH_TOL * 4:
+        return []
+    c2 = min(1.0, max(-1.0, c2))
+    boundary = abs(abs(c2) - 1.0) <= REACH_TOL * 4
+    signs = (1.0,) if boundary else (1.0, -1.0)
+    solutions = []
+    for sign in signs:
+        if method == "algebraic":
+            s2 = sign * math.sqrt(max(0.0, 1.0 - c2 * c2))  # eq. 4.15
+            th2 = math.atan2(s2, c2)  # eq. 4.16
+            k1, k2 = L1 + L2 * c2, L2 * s2  # eq. 4.19
+            if abs(k1) < 1e-15 and abs(k2) < 1e-15:
+                th1 = 0.0  # x = y = 0 with L1 = L2: theta1 is free
+            else:
+                th1 = math.atan2(y, x) - math.atan2(k2, k1)  # eq. 4.27
+        else:
+            r = math.sqrt(r2)
+            cos_elbow = (L1 * L1 + L2 * L2 - r2) / (2 * L1 * L2)  # law of cosines
+            th2 = sign * (math.pi - math.acos(min(1.0, max(-1.0, cos_elbow))))
+            if r < 1e-15:
+                th1 = 0.0
+            else:
+                beta = math.atan2(y, x)
+                cos_psi = (r2 + L1 * L1 - L2 * L2) / (2 * L1 * r)
+                psi = math.acos(min(1.0, max(-1.0, cos_psi)))
+                th1 = beta - sign * psi
+        th3 = phi - th1 - th2  # eq. 4.28
+        solutions.append(_wrap(np.array([th1, th2, th3])))
+    return solutions
+
+
+# --- the PUMA 560 --------------------------------------------------------------------------
+
+_PUMA_ALPHA = np.array([0.0, -np.pi / 2, 0.0, -np.pi / 2, np.pi / 2, -np.pi / 2])
+
+
+def is_puma560_like(arm):
+    """True when ``arm`` has the structure of Craig's Fig. 3.21, for which :func:`ik_puma560` holds.
+
+    Six revolute joints with zero offsets, twists (0, -90, 0, -90, 90, -90)
+    degrees, a0 = a1 = a4 = a5 = 0 and d1 = d2 = d5 = d6 = 0; a2 > 0, a3, d3
+    and d4 free.
+    """
+    if not isinstance(arm, SerialArm) or arm.n != 6 or arm.joint_types != "RRRRRR":
+        return False
+    table = arm.dh_table()
+    alpha, a, d, theta = table.T
+    return bool(
+        np.allclose(alpha, _PUMA_ALPHA, atol=1e-12)
+        and np.allclose(a[[0, 1, 4, 5]], 0.0, atol=1e-12)
+        and np.allclose(d[[0, 1, 4, 5]], 0.0, atol=1e-12)
+        and np.allclose(theta, 0.0, atol=1e-12)
+        and a[2] > 0
+    )
+
+
+def _puma_params(arm):
+    if not isinstance(arm, SerialArm):
+        raise TypeError(f"arm must be a SerialArm, got {type(arm).__name__}")
+    cached = arm._cache.get("puma_params")
+    if cached is not None:
+        return cached
+    if not is_puma560_like(arm):
+        raise ValueError(
+            f"arm must have the PUMA 560 structure of Fig. 3.21 (twists 0, -90, 0, -90, 90, -90 deg; "
+            f"only a2, a3, d3, d4 non-zero), got {arm!r} with DH table {np.round(arm.dh_table(), 6).tolist()}"
+        )
+    table = arm.dh_table()
+    params = (float(table[2, 1]), float(table[3, 1]), float(table[2, 2]), float(table[3, 2]))  # a2, a3, d3, d4
+    arm._cache["puma_params"] = params
+    return params
+
+
+def _puma_closed_form(R, p, a2, a3, d3, d4, theta4_singular=0.0):
+    """Craig eq. 4.64-4.83 vectorised over m poses: R (m, 3, 3), p (m, 3).
+
+    Returns ``q`` of shape (m, 8, 6), angles in (-pi, pi], and ``reach`` (m, 8),
+    False where the square root of eq. 4.64 or 4.68 has a negative argument.
+    Solution k uses the shoulder sign of bit 2, the elbow sign of bit 1 and
+    the wrist flip (eq. 4.83) of bit 0: k = 4 * shoulder + 2 * elbow + flip.
+    """
+    m = p.shape[0]
+    px, py, pz = p[:, 0], p[:, 1], p[:, 2]
+    scale = (abs(a2) + abs(a3) + abs(d3) + abs(d4)) ** 2
+    # eq. 4.64: theta1, two values
+    rho2 = px * px + py * py - d3 * d3
+    reach1 = rho2 >= -REACH_TOL * scale
+    rho = np.sqrt(np.maximum(rho2, 0.0))
+    base = np.arctan2(py, px)
+    th1 = np.stack([base - np.arctan2(d3, rho), base - np.arctan2(d3, -rho)], axis=1)  # (m, 2)
+    # eq. 4.67-4.68: theta3, two values
+    K = (px * px + py * py + pz * pz - a2 * a2 - a3 * a3 - d3 * d3 - d4 * d4) / (2 * a2)
+    sigma = a3 * a3 + d4 * d4 - K * K
+    reach3 = sigma >= -REACH_TOL * scale
+    root = np.sqrt(np.maximum(sigma, 0.0))
+    th3_pair = np.arctan2(a3, d4) - np.stack([np.arctan2(K, root), np.arctan2(K, -root)], axis=1)  # (m, 2)
+    # The four arm solutions: (shoulder, elbow) = (0,0), (0,1), (1,0), (1,1).
+    th1 = np.repeat(th1, 2, axis=1)  # (m, 4)
+    th3 = np.tile(th3_pair, (1, 2))
+    reach = np.repeat((reach1 & reach3)[:, None], 4, axis=1)
+    c1, s1 = np.cos(th1), np.sin(th1)
+    c3, s3 = np.cos(th3), np.sin(th3)
+    u = c1 * px[:, None] + s1 * py[:, None]
+    pzc = pz[:, None]
+    # eq. 4.73 (with the + sign in the cosine argument; see the errata) and 4.74
+    th23 = np.arctan2((-a3 - a2 * c3) * pzc - u * (d4 - a2 * s3), (a2 * s3 - d4) * pzc + (a3 + a2 * c3) * u)
+    th2 = th23 - th3
+    c23, s23 = np.cos(th23), np.sin(th23)
+    r = {f"r{i + 1}{j + 1}": R[:, i, j][:, None] for i in range(3) for j in range(3)}
+    r11, r21, r31 = r["r11"], r["r21"], r["r31"]
+    r13, r23, r33 = r["r13"], r["r23"], r["r33"]
+    # eq. 4.76: theta4 from s4 s5 and c4 s5; free when s5 = 0
+    num4 = -r13 * s1 + r23 * c1
+    den4 = -r13 * c1 * c23 - r23 * s1 * c23 + r33 * s23
+    singular = np.hypot(num4, den4) < WRIST_SINGULAR_TOL
+    th4 = np.where(singular, theta4_singular, np.arctan2(num4, den4))
+    c4, s4 = np.cos(th4), np.sin(th4)
+    # eq. 4.79-4.80
+    s5 = -(r13 * (c1 * c23 * c4 + s1 * s4) + r23 * (s1 * c23 * c4 - c1 * s4) - r33 * (s23 * c4))
+    c5 = r13 * (-c1 * s23) + r23 * (-s1 * s23) + r33 * (-c23)
+    th5 = np.arctan2(s5, c5)
+    # eq. 4.82
+    s6 = -r11 * (c1 * c23 * s4 - s1 * c4) - r21 * (s1 * c23 * s4 + c1 * c4) + r31 * (s23 * s4)
+    c6 = (
+        r11 * ((c1 * c23 * c4 + s1 * s4) * c5 - c1 * s23 * s5)
+        + r21 * ((s1 * c23 * c4 - c1 * s4) * c5 - s1 * s23 * s5)
+        - r31 * (s23 * c4 * c5 + c23 * s5)
+    )
+    th6 = np.arctan2(s6, c6)
+    arm4 = np.stack([th1, th2, th3, th4, th5, th6], axis=2)  # (m, 4, 6)
+    # eq. 4.83: the flipped wrist
+    flipped = arm4 + np.array([0.0, 0.0, 0.0, np.pi, 0.0, np.pi])
+    flipped[..., 4] = -arm4[..., 4]
+    q = np.empty((m, 4, 2, 6))
+    q[:, :, 0], q[:, :, 1] = arm4, flipped
+    q = _wrap(q.reshape(m, 8, 6))
+    return q, np.repeat(reach, 2, axis=1)
+
+
+def _check_target(T, tol):
+    """A validated copy of ``T`` whose rotation block is made exactly orthonormal.
+
+    A ``T`` accepted within a loose ``tol`` (say, typed with four decimals)
+    is not quite a rotation, and no joint vector reproduces it; its rotation
+    block is replaced by the nearest rotation matrix (in the Frobenius norm,
+    from the singular value decomposition R = U S V^T, as U V^T).
+    """
+    tol = as_scalar(tol, "tol")
+    T = as_transform(T, "T", tol=tol).copy()
+    R = T[:3, :3]
+    if np.max(np.abs(R @ R.T - np.eye(3))) > 1e-14:
+        U, _, Vt = np.linalg.svd(R)
+        T[:3, :3] = U @ Vt
+    T[3] = (0.0, 0.0, 0.0, 1.0)
+    return T
+
+
+def _as_transform_batch(T, tol):
+    T = check_finite(as_float_array(T, "T"), "T")
+    if T.ndim == 2:
+        T = T[None]
+    if T.ndim != 3 or T.shape[1:] != (4, 4):
+        raise ValueError(f"T must have shape (4, 4) or (m, 4, 4), got shape {T.shape}")
+    bottom = np.max(np.abs(T[:, 3] - [0.0, 0.0, 0.0, 1.0]), axis=1)
+    if np.any(bottom > tol):
+        k = int(np.argmax(bottom))
+        raise ValueError(f"T[{k}] must be homogeneous with last row [0, 0, 0, 1], got {T[k, 3].tolist()}")
+    R = T[:, :3, :3]
+    err = np.max(np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)), axis=(1, 2))
+    if np.any(err > tol):
+        k = int(np.argmax(err))
+        raise ValueError(f"the rotation block of T[{k}] must be orthonormal (max |R R^T - I| <= {tol:g}), got {err[k]:.3g}")
+    if np.any(np.linalg.det(R) < 0):
+        k = int(np.argmin(np.linalg.det(R)))
+        raise ValueError(f"the rotation block of T[{k}] must be a proper rotation with det = +1, got a reflection")
+    return T
+
+
+def _dedupe(q, tol=1e-9):
+    """The rows of ``q`` (k, n) that differ (modulo 2 pi) from every earlier row by more than ``tol``."""
+    diff = np.max(np.abs(_wrap(q[:, None, :] - q[None, :, :])), axis=2)
+    same_as_earlier = np.any(np.tril(diff < tol, k=-1), axis=1)
+    return q[~same_as_earlier]
+
+
+def ik_puma560(arm, T, within_limits=True, tol=ROTATION_TOL, theta4_at_singularity=0.0):
+    """Every joint solution of the PUMA 560 for the pose ``T`` (Craig eq. 4.64-4.83), up to eight.
+
+    ``T`` is ^0_6 T, or ^0_T T when ``arm`` has a tool (the tool is taken off
+    first).  The order of computation is the notes': theta1 (4.64, two
+    values), theta3 (4.67-4.68, two values), theta2 from theta23 (4.73-4.74),
+    theta4 (4.76), theta5 (4.79-4.80), theta6 (4.82), and for each of the
+    four arm solutions the flipped wrist (4.83): theta4 + 180 deg, -theta5,
+    theta6 + 180 deg.
+
+    Returns a list of arrays of shape (6,), radians.  Every one reproduces
+    ``T`` (to about 1e-12 m and rad away from the workspace boundary; near
+    it a few Gauss-Newton steps restore 1e-12).  With ``within_limits=True``
+    each angle is shifted by 2 pi where that brings it within the joint
+    limits, and solutions that cannot be brought within them are dropped;
+    with ``within_limits=False`` angles are in (-pi, pi].  An unreachable
+    pose gives ``[]``; duplicate solutions (on the workspace boundary) are
+    returned once.
+
+    At the wrist singularity sin(theta5) = 0, axes 4 and 6 line up, and only
+    theta4 + theta6 (theta5 = 0) or theta4 - theta6 (theta5 = 180 deg) is
+    determined: theta4 is then set to ``theta4_at_singularity`` (Craig:
+    usually the current theta4) and theta6 takes up the rest.  theta1,
+    theta2, theta3 and theta5 are determined as usual.
+
+    ``tol`` is the orthonormality tolerance on ``T``'s rotation block; a
+    non-homogeneous or non-orthonormal ``T`` raises ``ValueError``.  A ``T``
+    within a loose ``tol`` is solved for the nearest exact rotation.
+    """
+    a2, a3, d3, d4 = _puma_params(arm)
+    T = _check_target(T, tol)
+    theta4_at_singularity = as_scalar(theta4_at_singularity, "theta4_at_singularity")
+    T06 = T @ inverse(arm.tool) if arm.tool is not None else T
+    q, reach = _puma_closed_form(T06[None, :3, :3], T06[None, :3, 3], a2, a3, d3, d4, theta4_at_singularity)
+    q, reach = q[0], reach[0]
+    if not reach.any():
+        return []
+    q = q[reach]
+    err = _pose_errors(fk(arm, q), T)
+    for k in np.flatnonzero(err > 1e-12):
+        q[k] = _polish(arm, q[k], T)
+    q = _dedupe(q)
+    if within_limits:
+        q, ok = wrap_to_limits(arm, q)
+        q = q[ok]
+    return list(q)
+
+
+def ik_puma560_batch(arm, T, within_limits=False, tol=ROTATION_TOL, theta4_at_singularity=0.0):
+    """:func:`ik_puma560` vectorised over many poses ``T`` of shape (m, 4, 4).
+
+    Returns ``(q, ok)``: ``q`` of shape (m, 8, 6) holds the eight candidate
+    solutions of each pose in the order shoulder sign, elbow sign, wrist flip
+    (k = 4 * shoulder + 2 * elbow + flip); ``ok`` (m, 8) is False where the
+    pose is out of reach, or, with ``within_limits=True``, where the solution
+    cannot be brought within the joint limits (those in ``q`` are then
+    shifted into the limits).  Duplicates are not removed and no polishing
+    step is taken; otherwise the numbers equal :func:`ik_puma560`'s.
+    """
+    a2, a3, d3, d4 = _puma_params(arm)
+    T = _as_transform_batch(T, as_scalar(tol, "tol"))
+    if arm.tool is not None:
+        T = T @ inverse(arm.tool)
+    q, ok = _puma_closed_form(T[:, :3, :3], T[:, :3, 3], a2, a3, d3, d4, as_scalar(theta4_at_singularity, "theta4_at_singularity"))
+    if within_limits:
+        m = q.shape[0]
+        wrapped, inside = wrap_to_limits(arm, q.reshape(m * 8, 6))
+        q = wrapped.reshape(m, 8, 6)
+        ok = ok & inside.reshape(m, 8)
+    return q, ok
+
+
+# --- numeric inverse kinematics ------------------------------------------------------------
+
+
+def geometric_jacobian(arm, q):
+    """The 6 x n Jacobian of the last frame (tool if any) in the base frame, linear rows first.
+
+    Column i is (z_i x (p - o_i), z_i) for a revolute joint and (z_i, 0) for a
+    prismatic one, with z_i and o_i the axis and origin of frame {i} (in
+    Craig's frames, joint i acts about z_i) and p the origin of the last frame.
+    """
+    frames = link_frames(arm, q)
+    p = frames[-1][:3, 3]
+    J = np.zeros((6, arm.n))
+    for i, link in enumerate(arm.links):
+        z, o = frames[i][:3, 2], frames[i][:3, 3]
+        if link.is_revolute:
+            J[:3, i] = np.cross(z, p - o)
+            J[3:, i] = z
+        else:
+            J[:3, i] = z
+    return J, frames[-1]
+
+
+def pose_error(T_target, T):
+    """The 6-vector (position error, orientation error) taking ``T`` to ``T_target``, in the base frame.
+
+    The orientation error is k * theta of the rotation R_target R^T (Craig
+    eq. 2.81-2.82 computed robustly), so its norm is the angle between the
+    two orientations.
+    """
+    T_target = as_transform(T_target, "T_target", tol=1e-6)
+    T = as_transform(T, "T", tol=1e-6)
+    k, theta = to_angle_axis(T_target[:3, :3] @ T[:3, :3].T, tol=1e-6)
+    return np.concatenate([T_target[:3, 3] - T[:3, 3], k * theta])
+
+
+def _pose_errors(Ts, T_target):
+    """max(|position error|, |orientation error|) for a stack of transforms (k, 4, 4)."""
+    dp = np.linalg.norm(Ts[:, :3, 3] - T_target[:3, 3], axis=1)
+    dR = np.linalg.norm(Ts[:, :3, :3] - T_target[:3, :3], axis=(1, 2))
+    return np.maximum(dp, dR)
+
+
+def _task_error(task, T_target, T):
+    if task == "full":
+        return pose_error(T_target, T)
+    if task == "position":
+        return T_target[:3, 3] - T[:3, 3]
+    # planar: x, y and the angle about z
+    dphi = math.atan2(T_target[1, 0], T_target[0, 0]) - math.atan2(T[1, 0], T[0, 0])
+    return np.array([T_target[0, 3] - T[0, 3], T_target[1, 3] - T[1, 3], float(_wrap(dphi))])
+
+
+_TASK_ROWS = {"full": slice(0, 6), "position": slice(0, 3), "planar": [0, 1, 5]}
+
+
+@dataclass
+class NumericIK:
+    """The outcome of :func:`ik_numeric`."""
+
+    q: np.ndarray
+    converged: bool
+    residual: float
+    iterations: int
+
+    def __repr__(self):
+        return (
+            f"NumericIK(q={np.array2string(self.q, precision=6, suppress_small=True)}, "
+            f"converged={self.converged}, residual={self.residual:.1e}, iterations={self.iterations})"
+        )
+
+
+def ik_numeric(arm, T, q0, task="full", tol=1e-10, max_iter=200, damping=1e-2, orth_tol=ROTATION_TOL):
+    """Damped least squares (Levenberg-Marquardt) inverse kinematics from the start ``q0``.
+
+    Each step solves (J^T J + lambda^2 I) dq = J^T e for the task-space
+    error e (:func:`pose_error`) and the geometric Jacobian J; lambda shrinks
+    after a step that lowers |e| and grows after one that does not, so that
+    the method behaves like Gauss-Newton near a solution and like gradient
+    descent far from one or near a singularity.
+
+    ``task`` is ``"full"`` (position and orientation, 6 rows), ``"position"``
+    (3 rows) or ``"planar"`` (x, y and the angle about z, for planar arms).
+    Returns a :class:`NumericIK`: the joint values, whether |e| fell below
+    ``tol``, the residual |e| (metres and radians combined) and the number of
+    iterations.  An unreachable ``T`` ends with ``converged=False`` and the
+    configuration that came closest.
+    """
+    if not isinstance(arm, SerialArm):
+        raise TypeError(f"arm must be a SerialArm, got {type(arm).__name__}")
+    if task not in _TASK_ROWS:
+        raise ValueError(f"task must be one of {tuple(_TASK_ROWS)}, got {task!r}")
+    T = as_transform(T, "T", tol=as_scalar(orth_tol, "orth_tol"))
+    q = as_vector(q0, arm.n, "q0").copy()
+    tol, lam = as_scalar(tol, "tol"), as_scalar(damping, "damping")
+    max_iter = int(as_scalar(max_iter, "max_iter"))
+    rows = _TASK_ROWS[task]
+    J, T_now = geometric_jacobian(arm, q)
+    e = _task_error(task, T, T_now)
+    err = float(np.linalg.norm(e))
+    it = 0
+    while err > tol and it < max_iter:
+        it += 1
+        Jt = J[rows]
+        A = Jt.T @ Jt + lam * lam * np.eye(arm.n)
+        dq = np.linalg.solve(A, Jt.T @ e)
+        q_new = q + dq
+        J_new, T_new = geometric_jacobian(arm, q_new)
+        e_new = _task_error(task, T, T_new)
+        err_new = float(np.linalg.norm(e_new))
+        if err_new < err:
+            q, J, e, err = q_new, J_new, e_new, err_new
+            lam = max(lam * 0.3, 1e-9)
+        else:
+            lam = min(lam * 4.0, 1e6)
+            if lam >= 1e6:
+                break
+    revolute = np.array([link.is_revolute for link in arm.links])
+    q = np.where(revolute, _wrap(q), q)
+    return NumericIK(q=q, converged=bool(err <= tol), residual=err, iterations=it)
+
+
+def _polish(arm, q, T):
+    """A few undamped Gauss-Newton steps on a closed-form solution near the workspace boundary."""
+    result = ik_numeric(arm, T, q, tol=1e-13, max_iter=8, damping=1e-9)
+    return result.q if result.residual < float(np.linalg.norm(pose_error(T, fk(arm, q)))) else q
+
+
+def nearest_solution(solutions, q_current, weights=None):
+    """The solution closest to ``q_current``, and its index (Craig Section 4.2, "multiple solutions").
+
+    Distance is sum_i w_i |wrap(q_i - q_current_i)| with angles compared
+    modulo 2 pi; ``weights`` default to 1.  Craig suggests weighting the big
+    proximal joints more than the wrist, since moving them costs more.
+    Returns ``(q, index)``, or ``(None, None)`` when ``solutions`` is empty.
+    """
+    if len(solutions) == 0:
+        return None, None
+    Q = np.atleast_2d(as_float_array(solutions, "solutions"))
+    check_finite(Q, "solutions")
+    q_current = as_vector(q_current, Q.shape[1], "q_current")
+    w = np.ones(Q.shape[1]) if weights is None else as_vector(weights, Q.shape[1], "weights")
+    if np.any(w < 0):
+        raise ValueError(f"weights must be >= 0, got {w.tolist()}")
+    cost = np.abs(_wrap(Q - q_current)) @ w
+    k = int(np.argmin(cost))
+    return Q[k], k

@@ -1,0 +1,378 @@
+"""Tests of robolib.kinematics (Craig Chapter 3): the link transform, forward kinematics, standard frames."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+
+from robolib import transforms as tf
+from robolib.kinematics import (
+    Link,
+    SerialArm,
+    fk,
+    link_frames,
+    link_transform,
+    random_configurations,
+    tool_in_station,
+    within_limits,
+    wrap_to_limits,
+    wrist_for_goal,
+)
+from robolib.models import planar_3link, puma560
+
+angles = st.floats(-np.pi, np.pi, allow_nan=False)
+lengths = st.floats(-2.0, 2.0, allow_nan=False)
+
+
+def screw_product(alpha, a, d, theta):
+    """Eq. 3.6 built from its four factors with robolib.transforms, independently of link_transform."""
+    Rx = tf.transform(tf.rotx(alpha), [0, 0, 0])
+    Dx = tf.transform(np.eye(3), [a, 0, 0])
+    Rz = tf.transform(tf.rotz(theta), [0, 0, 0])
+    Dz = tf.transform(np.eye(3), [0, 0, d])
+    return Rx @ Dx @ Rz @ Dz
+
+
+# --- the link transform -------------------------------------------------------------------
+
+
+@given(alpha=angles, a=lengths, d=lengths, theta=angles)
+def test_link_transform_is_the_product_of_four_screw_matrices(alpha, a, d, theta):
+    np.testing.assert_allclose(link_transform(alpha, a, d, theta), screw_product(alpha, a, d, theta), atol=1e-12)
+
+
+@given(alpha=angles, a=lengths, d=lengths, theta=angles)
+def test_screws_commute_within_each_pair(alpha, a, d, theta):
+    # Rx Dx = Dx Rx and Rz Dz = Dz Rz: each pair is one screw motion.
+    Rx, Dx = tf.transform(tf.rotx(alpha), [0, 0, 0]), tf.transform(np.eye(3), [a, 0, 0])
+    Rz, Dz = tf.transform(tf.rotz(theta), [0, 0, 0]), tf.transform(np.eye(3), [0, 0, d])
+    np.testing.assert_allclose(Rx @ Dx, Dx @ Rx, atol=1e-12)
+    np.testing.assert_allclose(Rz @ Dz, Dz @ Rz, atol=1e-12)
+
+
+def test_link_transform_entries_eq_3_6():
+    alpha, a, d, theta = 0.3, 0.2, 0.5, -1.1
+    ca, sa, ct, st_ = np.cos(alpha), np.sin(alpha), np.cos(theta), np.sin(theta)
+    expected = [
+        [ct, -st_, 0, a],
+        [st_ * ca, ct * ca, -sa, -sa * d],
+        [st_ * sa, ct * sa, ca, ca * d],
+        [0, 0, 0, 1],
+    ]
+    np.testing.assert_allclose(link_transform(alpha, a, d, theta), expected, atol=1e-15)
+
+
+@pytest.mark.parametrize(
+    "args, exc",
+    [((None, 0, 0, 0), TypeError), (("x", 0, 0, 0), TypeError), ((0, np.nan, 0, 0), ValueError), (([1, 2], 0, 0, 0), TypeError)],
+)
+def test_link_transform_rejects_bad_input(args, exc):
+    with pytest.raises(exc):
+        link_transform(*args)
+
+
+# --- the planar arm of Fig. 3.7 and 3.8 --------------------------------------------------
+
+
+def test_planar_example_against_polar_sum():
+    # The notes' example: theta = (30, 40, 30) deg, L1 = L2 = 10 cm, L3 = 5 cm.
+    arm = planar_3link(0.10, 0.10, 0.05)
+    q = np.radians([30, 40, 30])
+    T03 = link_frames(arm, q)[2]
+    angles_ = np.radians([30, 70, 100])
+    # Frame {3} at L1 e(30) + L2 e(70), turned by 100 deg: computed from the geometry, not from fk.
+    np.testing.assert_allclose(T03[:2, 3], 0.1 * np.array([np.cos(angles_[:2]).sum(), np.sin(angles_[:2]).sum()]), atol=1e-15)
+    np.testing.assert_allclose(T03[:3, :3], tf.rotz(np.radians(100)), atol=1e-15)
+    tip = fk(arm, q)[:3, 3]
+    lens = np.array([0.10, 0.10, 0.05])
+    np.testing.assert_allclose(tip[:2], [lens @ np.cos(angles_), lens @ np.sin(angles_)], atol=1e-15)
+    # The notes' rounded values: 0.112 i + 0.193 j m, 22.339 cm at 59.873 deg.
+    assert abs(tip[0] - 0.112) < 5e-4 and abs(tip[1] - 0.193) < 5e-4
+    assert abs(np.hypot(*tip[:2]) * 100 - 22.339) < 5e-3
+    assert abs(np.degrees(np.arctan2(tip[1], tip[0])) - 59.873) < 5e-3
+
+
+def test_planar_printed_matrix_has_a_misprint():
+    # The notes print r12 = -0.0984; the rotation block must be orthonormal, so r12 = -r21 = -0.9848.
+    T03 = link_frames(planar_3link(0.1, 0.1, 0.05), np.radians([30, 40, 30]))[2]
+    assert abs(T03[0, 1] - (-0.9848)) < 5e-5
+    assert abs(T03[0, 1] - (-0.0984)) > 0.8
+
+
+# --- forward kinematics: batches, tools, prismatic joints ---------------------------------
+
+
+def naive_fk(arm, q):
+    """fk by multiplying the link transforms one after another, for one configuration."""
+    T = np.eye(4)
+    for link, qi in zip(arm.links, q):
+        if link.is_revolute:
+            T = T @ screw_product(link.alpha, link.a, link.d, link.theta + qi)
+        else:
+            T = T @ screw_product(link.alpha, link.a, link.d + qi, link.theta)
+    return T @ arm.tool if arm.tool is not None else T
+
+
+def mixed_arm():
+    tool = tf.transform(tf.rot_axis([1, 2, 3], 0.7), [0.01, -0.02, 0.1])
+    links = [
+        Link(0.0, 0.0, 0.3, theta=0.2),
+        Link(-np.pi / 2, 0.1, 0.0, joint="prismatic", qlim=(0.0, 0.5)),
+        Link(0.4, 0.25, -0.05, theta=-0.3),
+        Link(np.pi / 2, 0.0, 0.2),
+    ]
+    return SerialArm(links, tool=tool, name="mixed")
+
+
+ARMS = {"puma": puma560(), "planar": planar_3link(0.1, 0.1, 0.05), "mixed": mixed_arm()}
+
+
+@pytest.mark.parametrize("name", sorted(ARMS))
+@settings(max_examples=40, deadline=None)
+@given(data=st.data())
+def test_batch_fk_equals_per_call_and_naive_product(name, data):
+    arm = ARMS[name]
+    Q = data.draw(arrays(float, (5, arm.n), elements=st.floats(-3.2, 3.2, allow_nan=False)))
+    batch = fk(arm, Q)
+    assert batch.shape == (5, 4, 4)
+    for k in range(5):
+        np.testing.assert_allclose(batch[k], fk(arm, Q[k]), atol=1e-12)
+        np.testing.assert_allclose(batch[k], naive_fk(arm, Q[k]), atol=1e-12)
+
+
+@pytest.mark.parametrize("name", sorted(ARMS))
+def test_link_frames_batch_and_chain(name):
+    arm = ARMS[name]
+    Q = np.random.default_rng(3).uniform(-3, 3, (4, arm.n))
+    frames = link_frames(arm, Q)
+    n_frames = arm.n + (arm.tool is not None)
+    assert frames.shape == (4, n_frames, 4, 4)
+    for k in range(4):
+        single = link_frames(arm, Q[k])
+        np.testing.assert_allclose(frames[k], single, atol=1e-12)
+        np.testing.assert_allclose(single[-1], fk(arm, Q[k]), atol=1e-12)
+        # Consecutive frames differ by exactly the link transform of eq. 3.6.
+        for i in range(1, arm.n):
+            link, qi = arm.links[i], Q[k, i]
+            d, th = (link.d, link.theta + qi) if link.is_revolute else (link.d + qi, link.theta)
+            np.testing.assert_allclose(tf.inverse(single[i - 1]) @ single[i], link_transform(link.alpha, link.a, d, th), atol=1e-12)
+
+
+@settings(max_examples=30, deadline=None)
+@given(q=arrays(float, (6,), elements=angles))
+def test_fk_rotation_is_orthonormal(q):
+    T = fk(ARMS["puma"], q)
+    np.testing.assert_allclose(T[:3, :3] @ T[:3, :3].T, np.eye(3), atol=1e-12)
+    np.testing.assert_allclose(T[3], [0, 0, 0, 1])
+
+
+def test_prismatic_joint_slides_along_its_axis():
+    arm = SerialArm([Link(0.0, 0.0, 0.0), Link(np.pi / 2, 0.2, 0.1, joint="prismatic")])
+    T0, T1 = fk(arm, [0.4, 0.0]), fk(arm, [0.4, 0.3])
+    np.testing.assert_allclose(T1[:3, 3] - T0[:3, 3], 0.3 * T0[:3, 2], atol=1e-15)
+    np.testing.assert_allclose(T1[:3, :3], T0[:3, :3], atol=1e-15)
+
+
+def test_puma_fk_matches_eq_3_14_numerically():
+    # Eq. 3.14 typed from the notes, evaluated with numpy, against fk.
+    arm = puma560()
+    a2, a3, d3, d4 = 0.4318, 0.0203, 0.15005, 0.4318
+    for q in np.random.default_rng(0).uniform(-np.pi, np.pi, (20, 6)):
+        c = np.cos(q)
+        s = np.sin(q)
+        c1, c2, c4, c5, c6 = c[0], c[1], c[3], c[4], c[5]
+        s1, s2, s4, s5, s6 = s[0], s[1], s[3], s[4], s[5]
+        c23, s23 = np.cos(q[1] + q[2]), np.sin(q[1] + q[2])
+        r11 = c1 * (c23 * (c4 * c5 * c6 - s4 * s6) - s23 * s5 * c6) + s1 * (s4 * c5 * c6 + c4 * s6)
+        r21 = s1 * (c23 * (c4 * c5 * c6 - s4 * s6) - s23 * s5 * c6) - c1 * (s4 * c5 * c6 + c4 * s6)
+        r31 = -s23 * (c4 * c5 * c6 - s4 * s6) - c23 * s5 * c6
+        r12 = c1 * (c23 * (-c4 * c5 * s6 - s4 * c6) + s23 * s5 * s6) + s1 * (c4 * c6 - s4 * c5 * s6)
+        r22 = s1 * (c23 * (-c4 * c5 * s6 - s4 * c6) + s23 * s5 * s6) - c1 * (c4 * c6 - s4 * c5 * s6)
+        r32 = -s23 * (-c4 * c5 * s6 - s4 * c6) + c23 * s5 * s6
+        r13 = -c1 * (c23 * c4 * s5 + s23 * c5) - s1 * s4 * s5
+        r23 = -s1 * (c23 * c4 * s5 + s23 * c5) + c1 * s4 * s5
+        r33 = s23 * c4 * s5 - c23 * c5
+        px = c1 * (a2 * c2 + a3 * c23 - d4 * s23) - d3 * s1
+        py = s1 * (a2 * c2 + a3 * c23 - d4 * s23) + d3 * c1
+        pz = -a3 * s23 - a2 * s2 - d4 * c23
+        expected = np.array([[r11, r12, r13, px], [r21, r22, r23, py], [r31, r32, r33, pz], [0, 0, 0, 1]])
+        np.testing.assert_allclose(fk(arm, q), expected, atol=1e-12)
+
+
+def test_fk_rejects_bad_input():
+    arm = ARMS["planar"]
+    with pytest.raises(ValueError, match="shape"):
+        fk(arm, [0.0, 0.0])
+    with pytest.raises(ValueError, match="shape"):
+        fk(arm, np.zeros((2, 2, 3)))
+    with pytest.raises(ValueError, match="finite"):
+        fk(arm, [0.0, np.inf, 0.0])
+    with pytest.raises(TypeError, match="numeric"):
+        fk(arm, "abc")
+    with pytest.raises(TypeError, match="SerialArm"):
+        fk("arm", [0.0, 0.0, 0.0])
+
+
+def test_link_and_arm_validation():
+    with pytest.raises(ValueError, match="joint"):
+        Link(0, 0, 0, joint="spherical")
+    with pytest.raises(ValueError, match="mass"):
+        Link(0, 0, 0, mass=-1)
+    with pytest.raises(ValueError, match="symmetric"):
+        Link(0, 0, 0, inertia=[[1, 2, 0], [0, 1, 0], [0, 0, 1]])
+    with pytest.raises(ValueError, match="lower < upper"):
+        Link(0, 0, 0, qlim=(1.0, -1.0))
+    with pytest.raises(ValueError, match="at least one"):
+        SerialArm([])
+    with pytest.raises(TypeError, match="Link"):
+        SerialArm([(0, 0, 0, 0)])
+    with pytest.raises(ValueError, match="orthonormal"):
+        SerialArm([Link(0, 0, 0)], tool=np.diag([2.0, 1.0, 1.0, 1.0]))
+
+
+# --- standard frames: where is the tool? ---------------------------------------------------
+
+
+def test_tool_in_station_closes_the_loop():
+    rng = np.random.default_rng(7)
+
+    def random_T():
+        return tf.transform(tf.rot_axis(rng.normal(size=3), rng.uniform(0, np.pi)), rng.normal(size=3))
+
+    T_B_S, T_B_W, T_W_T = random_T(), random_T(), random_T()
+    T_S_T = tool_in_station(T_B_S, T_B_W, T_W_T)
+    # Going round the loop B -> S -> T must equal B -> W -> T (Fig. 3.27).
+    np.testing.assert_allclose(T_B_S @ T_S_T, T_B_W @ T_W_T, atol=1e-12)
+    # The goal-to-wrist form inverts it: setting {G} = {T} gives back the wrist.
+    np.testing.assert_allclose(wrist_for_goal(T_B_S, T_S_T, T_W_T), T_B_W, atol=1e-12)
+
+
+def test_tool_in_station_worked_numbers():
+    # Station 1 m along x_B and turned 90 deg about z; wrist at (1, 1, 0.5) aligned with {B};
+    # tool 0.2 m along z_W.  The tool tip is then at (1, 0, 0.7) - (1, 0, 0) rotated back by -90 deg.
+    T_B_S = tf.transform(tf.rotz(np.pi / 2), [1.0, 0.0, 0.0])
+    T_B_W = tf.transform(np.eye(3), [1.0, 1.0, 0.5])
+    T_W_T = tf.transform(np.eye(3), [0.0, 0.0, 0.2])
+    T_S_T = tool_in_station(T_B_S, T_B_W, T_W_T)
+    np.testing.assert_allclose(T_S_T[:3, 3], [1.0, 0.0, 0.7], atol=1e-15)
+    np.testing.assert_allclose(T_S_T[:3, :3], tf.rotz(-np.pi / 2), atol=1e-15)
+
+
+def test_tool_in_station_rejects_non_transforms():
+    with pytest.raises(ValueError):
+        tool_in_station(np.eye(4), np.eye(3), np.eye(4))
+    with pytest.raises(ValueError, match="orthonormal"):
+        tool_in_station(np.eye(4), np.diag([1.0, 2.0, 1.0, 1.0]), np.eye(4))
+
+
+# --- joint limits ------------------------------------------------------------------------
+
+
+def test_wrap_to_limits_and_within_limits():
+    arm = puma560()
+    lim = arm.qlim
+    q = np.array([0.0, np.radians(-200.0) + 2 * np.pi, 0.0, 0.0, 0.0, 0.0])  # theta2 = 160 deg, outside [-225, 45]
+    assert not within_limits(arm, q)
+    wrapped, ok = wrap_to_limits(arm, q)
+    assert ok and within_limits(arm, wrapped)
+    np.testing.assert_allclose(wrapped[1], np.radians(-200.0))
+    np.testing.assert_allclose(fk(arm, wrapped), fk(arm, q), atol=1e-12)
+    # theta5 = 120 deg cannot be brought within [-100, 100] deg.
+    _, ok = wrap_to_limits(arm, [0, 0, 0, 0, np.radians(120), 0])
+    assert not ok
+    Q = random_configurations(arm, 1000, seed=1)
+    assert Q.shape == (1000, 6) and within_limits(arm, Q).all()
+    assert np.all(Q.min(axis=0) >= lim[:, 0]) and np.all(Q.max(axis=0) <= lim[:, 1])
+
+
+def test_common_normal():
+    from robolib.kinematics import common_normal
+
+    # Skew axes built from known a and alpha (Craig's link frame) give them back.
+    for a_true, alpha_true in [(0.6, 0.9), (0.2, -1.2), (1.0, np.pi / 2)]:
+        z2 = tf.rotx(alpha_true) @ [0, 0, 1]
+        a, alpha, f1, f2, x = common_normal([0, 0, 0.3], [0, 0, 2], np.array([a_true, 0, 0]) - 0.7 * z2, z2)
+        assert a == pytest.approx(a_true) and alpha == pytest.approx(alpha_true)
+        np.testing.assert_allclose(f1, [0, 0, 0], atol=1e-12)
+        np.testing.assert_allclose(f2, [a_true, 0, 0], atol=1e-12)
+        np.testing.assert_allclose(x, [1, 0, 0], atol=1e-12)
+    # Parallel axes: distance between the lines, zero twist.
+    a, alpha, *_ = common_normal([0, 0, 0], [0, 0, 1], [0.3, 0.4, 5.0], [0, 0, -1])
+    assert a == pytest.approx(0.5) and abs(abs(alpha) - np.pi) < 1e-12
+    # Intersecting axes: a = 0.
+    a, alpha, *_ = common_normal([0, 0, 0], [0, 0, 1], [0, 0, 0], [1, 0, 0])
+    assert a == 0 and alpha == pytest.approx(np.pi / 2)
+    with pytest.raises(ValueError, match="coincide"):
+        common_normal([0, 0, 0], [0, 0, 1], [0, 0, 1], [0, 0, 1])
+    with pytest.raises(ValueError, match="non-zero"):
+        common_normal([0, 0, 0], [0, 0, 0], [0, 0, 1], [0, 0, 1])
+
+
+def test_draw_arm_and_drawing_smoke():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib.figure import Figure
+
+    from robolib.plotting import ArmDrawing, arm_skeleton, draw_arm
+
+    arm = puma560()
+    q = np.radians([10, -20, -30, 40, 50, 60])
+    pts = arm_skeleton(arm, q)
+    # base, the elbow's common-normal foot, {3}, the forearm's foot, and the coinciding {4}, {5}, {6}
+    np.testing.assert_allclose(pts[-1], fk(arm, q)[:3, 3], atol=1e-15)
+    ax = Figure().add_subplot(projection="3d")
+    Ts = draw_arm(ax, arm, q, frames=True)
+    assert Ts.shape == (6, 4, 4)
+    drawing = ArmDrawing(ax, arm, q, frames="all", trace=5)
+    for k in range(7):
+        drawing.update(q + 0.1 * k)
+    assert len(drawing.trace_pts) == 5
+
+
+def test_explorers_and_scrubbers_smoke():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from robolib.widgets.kinematics import (
+        ArmView,
+        PlanarIKView,
+        PumaIKView,
+        fk_explorer,
+        fk_scrubber,
+        ik_explorer,
+        ik_scrubber,
+        is_planar,
+        puma_ik_explorer,
+        puma_ik_scrubber,
+    )
+
+    planar, puma = planar_3link(0.1, 0.1, 0.05), puma560()
+    assert is_planar(planar) and not is_planar(puma)
+    for widget in (fk_explorer(planar), fk_explorer(puma), ik_explorer(planar), puma_ik_explorer(puma)):
+        assert widget.children  # an HBox with the picture and the sliders
+    # Moving a live slider redraws the picture.
+    box = fk_explorer(planar)
+    image, sliders = box.children[0], box.children[1].children[:3]
+    before = image.value
+    sliders[1].value = 10.0
+    assert image.value != before
+    view = ArmView(planar, np.radians([30, 40, 30])).enable_blit()
+    assert view.png()[:4] == b"\x89PNG"
+    T = view.update(np.radians([0, 0, 0]))
+    np.testing.assert_allclose(T[:3, 3], [0.25, 0, 0], atol=1e-15)
+    ik = PlanarIKView(planar)
+    assert len(ik.update(0.1, 0.1, 0.0)) == 2 and ik.update(0.3, 0.0, 0.0) == [] and "out of reach" in ik.status.get_text()
+    pv = PumaIKView(puma)
+    assert pv.update(tf.transform(np.eye(3), [2.0, 0, 0])) == [] and "out of reach" in pv.status.get_text()
+    for s in (
+        fk_scrubber(planar, np.zeros(3), 1, [0, 30, 60], alt="planar sweep"),
+        ik_scrubber(planar, 0.05, 0.5, [0.0, 0.1, 0.3], alt="ik sweep"),
+        puma_ik_scrubber(puma, [0.4, 1.0], alt="puma ik sweep"),
+    ):
+        assert 'type="range"' in s.html and s.html.count("data:image/png;base64,") >= 3
+    with pytest.raises(ValueError, match="three-link planar"):
+        PlanarIKView(puma)
+    with pytest.raises(ValueError, match="PUMA"):
+        PumaIKView(planar)

@@ -1,0 +1,718 @@
+"""Robot vision: images, histograms, thresholds, frequency content and filters.
+
+The notes' vision chapter follows Niku's Chapter 8 (Niku 2010): an image
+is an array of pixels; a gray image becomes a binary one through its
+histogram and a threshold; every signal, and every row of an image, is a sum
+of sines and cosines (Sec. 8.8, the square wave of Fig. 8.7); noise and edges
+are its high frequencies (Sec. 8.9, Fig. 8.8-8.9); a low-pass filter removes
+noise and softens edges, a high-pass filter keeps edges and noise and drops
+the slowly varying areas.
+
+Conventions.  A gray image is a 2-D array, ``uint8`` (0-255) or float on the
+same 0-255 scale; a colour image is (h, w, 3) in RGB order (matplotlib's, not
+OpenCV's BGR); a binary image is a ``uint8`` array of 0s and 1s.  Filters
+return float64 so that nothing is rounded or clipped on the way.
+
+Built on OpenCV (``cv2``) and numpy.  What the chapter teaches is written out
+with numpy (Otsu's criterion, the spatial filters, the frequency-domain
+masks); the tests check each against OpenCV or scipy.  The spatial filters
+take ``backend="opencv"`` for OpenCV's fast versions.  Nothing is
+downloaded: :func:`make_scene` draws seeded synthetic scenes.
+"""
+
+import math
+import numbers
+
+import cv2
+import numpy as np
+
+from ._validate import as_float_array, as_scalar
+
+__all__ = [
+    "as_image",
+    "make_scene",
+    "to_gray",
+    "add_gaussian_noise",
+    "add_salt_pepper",
+    "halftone",
+    "histogram",
+    "threshold",
+    "between_class_variance",
+    "otsu_threshold",
+    "find_parts",
+    "spectrum",
+    "frequency_mask",
+    "frequency_filter",
+    "lowpass",
+    "highpass",
+    "correlate",
+    "mean_filter",
+    "median_filter",
+    "gaussian_kernel",
+    "gaussian_filter",
+    "sobel",
+    "edge_magnitude",
+    "laplacian",
+    "square_wave_series",
+    "square_wave_terms",
+    "pixel_row",
+    "fourier_coefficients",
+    "fourier_reconstruct",
+]
+
+BACKENDS = ("numpy", "opencv")
+FILTER_SHAPES = ("ideal", "gaussian", "butterworth")
+
+
+# --------------------------------------------------------------------------
+# input checks
+# --------------------------------------------------------------------------
+
+
+def as_image(image, name="image", gray=True, uint8=False, allow_color=False):
+    """Check an image and return it as an ndarray (not copied).
+
+    Accepts ``uint8`` or floating arrays (float images must be finite).  With
+    ``uint8=True`` only ``uint8`` is accepted (histograms and Otsu count 256
+    gray levels).  ``gray=True`` wants a 2-D array; ``allow_color`` also lets
+    (h, w, 3) through.  Raises ``TypeError`` for a wrong type or dtype and
+    ``ValueError`` for a wrong shape, an empty image or a NaN.
+    """
+    if isinstance(image, (str, bytes)) or image is None or not hasattr(image, "__len__") and not isinstance(image, np.ndarray):
+        raise TypeError(f"{name} must be an array of pixels, got {type(image).__name__}")
+    arr = np.asarray(image)
+    kind = arr.dtype.kind
+    if kind == "b":
+        raise TypeError(f"{name} must be uint8 or float, got bool: use .astype(np.uint8) for a binary image")
+    if kind == "O" or kind in "USc":
+        raise TypeError(f"{name} must be uint8 or float, got dtype {arr.dtype}")
+    if uint8 and arr.dtype != np.uint8:
+        raise TypeError(f"{name} must be uint8 (gray levels 0-255), got dtype {arr.dtype}: convert with np.clip(x, 0, 255).astype(np.uint8)")
+    if kind in "iu" and arr.dtype != np.uint8:
+        raise TypeError(f"{name} must be uint8 (0-255) or float, got dtype {arr.dtype}")
+    if arr.size == 0:
+        raise ValueError(f"{name} is empty: shape {arr.shape}")
+    ok_color = allow_color and arr.ndim == 3 and arr.shape[2] == 3
+    if gray and arr.ndim != 2 and not ok_color:
+        want = "(h, w) or (h, w, 3)" if allow_color else "(h, w), a gray image"
+        raise ValueError(f"{name} must have shape {want}, got shape {arr.shape}")
+    if not gray and not (arr.ndim == 2 or ok_color):
+        raise ValueError(f"{name} must have shape (h, w) or (h, w, 3), got shape {arr.shape}")
+    if kind == "f" and not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got {int(np.count_nonzero(~np.isfinite(arr)))} NaN or infinite pixels")
+    return arr
+
+
+def _int(value, name, lo=None, hi=None):
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an integer, got {type(value).__name__} {value!r}")
+    value = int(value)
+    if lo is not None and value < lo or hi is not None and value > hi:
+        rng = f">= {lo}" if hi is None else f"in [{lo}, {hi}]"
+        raise ValueError(f"{name} must be {rng}, got {value}")
+    return value
+
+
+def _odd_size(size, name="size"):
+    size = _int(size, name, lo=1)
+    if size % 2 == 0:
+        raise ValueError(f"{name} must be odd, so that the window has a centre pixel, got {size}")
+    return size
+
+
+def _backend(backend):
+    if backend not in BACKENDS:
+        raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
+    return backend
+
+
+# --------------------------------------------------------------------------
+# synthetic scenes and basic conversions
+# --------------------------------------------------------------------------
+
+_PALETTE = np.array(
+    [(230, 180, 60), (90, 200, 120), (220, 110, 90), (120, 170, 230), (210, 210, 210), (240, 140, 200), (170, 230, 90)],
+    dtype=float,
+)
+
+
+def _part_mask(kind, h, w, cx, cy, s, angle):
+    m = np.zeros((h, w), np.uint8)
+    if kind == "disc":
+        cv2.circle(m, (cx, cy), int(s), 1, -1)
+    elif kind == "washer":
+        cv2.circle(m, (cx, cy), int(s), 1, -1)
+        cv2.circle(m, (cx, cy), int(0.45 * s), 0, -1)
+    elif kind == "bar":
+        box = cv2.boxPoints(((cx, cy), (2.4 * s, 0.8 * s), angle))
+        cv2.fillPoly(m, [np.round(box).astype(np.int32)], 1)
+    elif kind == "plate":
+        box = cv2.boxPoints(((cx, cy), (1.6 * s, 1.3 * s), angle))
+        cv2.fillPoly(m, [np.round(box).astype(np.int32)], 1)
+    else:  # bracket: an L of two bars
+        a = np.radians(angle)
+        R = np.array([[math.cos(a), -math.sin(a)], [math.sin(a), math.cos(a)]])
+        pts = np.array([[-1, -1], [1, -1], [1, -0.45], [-0.45, -0.45], [-0.45, 1], [-1, 1]]) * s
+        pts = pts @ R.T + (cx, cy)
+        cv2.fillPoly(m, [np.round(pts).astype(np.int32)], 1)
+    return m.astype(bool)
+
+
+def make_scene(
+    shape=(480, 640),
+    n_parts=6,
+    seed=0,
+    noise=8.0,
+    background=60.0,
+    foreground=190.0,
+    lighting=0.0,
+    color=False,
+    blur=0.8,
+    return_mask=False,
+):
+    """A synthetic, seeded picture of machine parts on a plain background.
+
+    Discs, washers, bars, plates and L-brackets, none touching another, at
+    gray level ``foreground`` (give or take 15) on ``background``, seen
+    through a slightly soft lens (Gaussian blur ``blur`` pixels), with a
+    brightness ramp of ``lighting`` gray levels from left to right and
+    Gaussian noise of standard deviation ``noise``.  ``color=True`` paints
+    each part a colour and returns (h, w, 3) RGB.  Same ``seed``, same image.
+    With ``return_mask`` also returns the true part mask and the number of
+    parts placed (fewer than ``n_parts`` if they do not fit).
+
+    >>> img = make_scene((120, 160), n_parts=3, seed=1)
+    >>> img.shape, img.dtype.name
+    ((120, 160), 'uint8')
+    """
+    if len(shape) != 2:
+        raise ValueError(f"shape must be (h, w), got {shape!r}")
+    h, w = (_int(v, "shape", lo=16) for v in shape)
+    n_parts = _int(n_parts, "n_parts", lo=0)
+    noise, lighting, blur = (as_scalar(v, name) for v, name in ((noise, "noise"), (lighting, "lighting"), (blur, "blur")))
+    background, foreground = as_scalar(background, "background"), as_scalar(foreground, "foreground")
+    if noise < 0 or blur < 0:
+        raise ValueError(f"noise and blur must be >= 0, got noise = {noise}, blur = {blur}")
+    rng = np.random.default_rng(seed)
+    kinds = ("disc", "washer", "bar", "plate", "bracket")
+    taken = np.zeros((h, w), bool)
+    parts = []
+    base = min(h, w)
+    for i in range(n_parts):
+        for _attempt in range(200):
+            kind = kinds[(i + int(rng.integers(0, len(kinds)))) % len(kinds)]
+            s = rng.uniform(0.07, 0.12) * base
+            cx = int(rng.uniform(0.15 * w, 0.85 * w))
+            cy = int(rng.uniform(0.15 * h, 0.85 * h))
+            m = _part_mask(kind, h, w, cx, cy, s, rng.uniform(0, 180))
+            grown = cv2.dilate(m.astype(np.uint8), np.ones((9, 9), np.uint8)).astype(bool)
+            if m.any() and not (grown & taken).any() and not (m[0].any() or m[-1].any() or m[:, 0].any() or m[:, -1].any()):
+                taken |= m
+                parts.append((m, i))
+                break
+    ramp = lighting * (np.arange(w) / max(w - 1, 1) - 0.5)
+    if color:
+        img = np.empty((h, w, 3))
+        img[:] = np.array([0.85, 0.95, 1.15]) * background
+        img += ramp[None, :, None]
+        for m, i in parts:
+            c = _PALETTE[i % len(_PALETTE)] * (foreground / 190.0) + rng.uniform(-15, 15)
+            img[m] = c + ramp[np.nonzero(m)[1]][:, None]
+    else:
+        img = np.full((h, w), background) + ramp[None, :]
+        for m, _ in parts:
+            img[m] = foreground + rng.uniform(-15, 15) + ramp[np.nonzero(m)[1]]
+    if blur > 0:
+        img = cv2.GaussianBlur(img, (0, 0), blur)
+    if noise > 0:
+        img = img + rng.normal(0.0, noise, img.shape)
+    img = np.clip(np.rint(img), 0, 255).astype(np.uint8)
+    if return_mask:
+        return img, taken, len(parts)
+    return img
+
+
+def to_gray(image):
+    """A colour (h, w, 3) RGB image as gray: 0.299 R + 0.587 G + 0.114 B (ITU-R BT.601, as OpenCV).
+
+    A gray image is returned unchanged.  ``uint8`` stays ``uint8``.
+    """
+    img = as_image(image, allow_color=True)
+    if img.ndim == 2:
+        return img
+    if img.dtype == np.uint8:
+        return cv2.cvtColor(img, cv2.COLOR_RGB2GRAY)
+    return img.astype(float) @ np.array([0.299, 0.587, 0.114])
+
+
+def add_gaussian_noise(image, sigma, seed=0):
+    """``image`` plus Gaussian noise of standard deviation ``sigma`` gray levels, rounded and clipped to uint8."""
+    img = as_image(image, allow_color=True)
+    sigma = as_scalar(sigma, "sigma")
+    if sigma < 0:
+        raise ValueError(f"sigma must be >= 0, got {sigma}")
+    noisy = img.astype(float) + np.random.default_rng(seed).normal(0.0, sigma, img.shape)
+    return np.clip(np.rint(noisy), 0, 255).astype(np.uint8)
+
+
+def add_salt_pepper(image, amount, seed=0):
+    """``image`` with a fraction ``amount`` of its pixels set to 0 or 255 at random (impulse noise)."""
+    img = np.array(as_image(image, uint8=True), copy=True)
+    amount = as_scalar(amount, "amount")
+    if not 0 <= amount <= 1:
+        raise ValueError(f"amount must be a fraction in [0, 1], got {amount}")
+    rng = np.random.default_rng(seed)
+    hit = rng.random(img.shape) < amount
+    img[hit] = np.where(rng.random(int(hit.sum())) < 0.5, 0, 255)
+    return img
+
+
+def halftone(image, cell=8):
+    """Print-style halftone of a gray image: one dot per ``cell`` x ``cell`` block (Niku Fig. 8.1).
+
+    The ink covers the block's darkness (1 - mean / 255) times its area, so
+    gray is made by the ratio of black to white, as in print: a black dot on
+    white up to half dark, a white dot on black beyond.
+    Returns a binary image (1 = white paper, 0 = ink) of the same shape,
+    cropped to whole cells.
+    """
+    img = as_image(image).astype(float)
+    cell = _int(cell, "cell", lo=2)
+    h, w = (img.shape[0] // cell) * cell, (img.shape[1] // cell) * cell
+    if h == 0 or w == 0:
+        raise ValueError(f"image must be at least cell = {cell} pixels on each side, got shape {img.shape}")
+    blocks = img[:h, :w].reshape(h // cell, cell, w // cell, cell).mean(axis=(1, 3))
+    dark = np.clip(1.0 - blocks / 255.0, 0.0, 1.0)
+    # up to half dark, a black dot of area `dark` on white; beyond, a white dot of area 1 - dark on black
+    spot = np.minimum(dark, 1.0 - dark)
+    radius = cell * np.sqrt(spot / math.pi)
+    yy, xx = np.mgrid[0:cell, 0:cell] + 0.5 - cell / 2
+    dist = np.hypot(yy, xx)
+    inside = dist[None, :, None, :] < radius[:, None, :, None]
+    ink = np.where((dark > 0.5)[:, None, :, None], ~inside, inside)
+    return (~ink).reshape(h, w).astype(np.uint8)
+
+
+# --------------------------------------------------------------------------
+# histograms and thresholds (Niku Sec. 8.6)
+# --------------------------------------------------------------------------
+
+
+def histogram(image):
+    """The number of pixels at each gray level 0..255 of a ``uint8`` gray image: an int array (256,).
+
+    >>> histogram(np.array([[0, 0], [3, 255]], np.uint8))[[0, 3, 255]].tolist()
+    [2, 1, 1]
+    """
+    img = as_image(image, uint8=True)
+    return np.bincount(img.ravel(), minlength=256)
+
+
+def threshold(image, t, invert=False):
+    """A binary image: 1 where the gray level is above ``t``, 0 elsewhere (Niku Sec. 8.6).
+
+    Pixels equal to ``t`` go to 0, as with OpenCV's ``THRESH_BINARY``.
+    ``invert=True`` marks the dark pixels instead (dark parts on a light
+    background).  Returns ``uint8`` 0/1.
+    """
+    img = as_image(image)
+    t = as_scalar(t, "t")
+    on = img <= t if invert else img > t
+    return on.astype(np.uint8)
+
+
+def between_class_variance(hist):
+    """Otsu's criterion sigma_B^2(t) for every threshold t = 0..len(hist)-1 (Otsu 1979).
+
+    Class 0 holds the levels <= t and class 1 the rest.  With the level
+    probabilities p_i, omega(t) = sum_{i<=t} p_i, mu(t) = sum_{i<=t} i p_i and
+    mu_T = mu(L-1):
+
+        sigma_B^2(t) = (mu_T omega(t) - mu(t))^2 / (omega(t) (1 - omega(t))),
+
+    which is omega0 omega1 (mu0 - mu1)^2.  Where a class is (nearly) empty,
+    as OpenCV judges it, the value is 0.  For a histogram of whole counts the
+    difference mu_T omega - mu is formed exactly in integers, as
+    (M_T W - N M) / N^2 with W and M the running counts and moments, so that
+    thresholds that tie exactly also tie to rounding.
+    """
+    h = np.asarray(hist)
+    if h.ndim != 1 or h.size < 2 or h.dtype.kind not in "uif" or not np.all(np.isfinite(h)) or np.any(h < 0) or h.sum() <= 0:
+        raise ValueError("hist must be a 1-D array of at least 2 non-negative counts with a positive sum")
+    levels = np.arange(len(h))
+    eps = np.finfo(np.float32).eps
+    whole = bool(np.all(h == np.round(h)))
+    N = float(h.sum())
+    if whole and (len(h) - 1) * N * N < 2.0**62:
+        n = np.round(h).astype(np.int64)
+        W, M = np.cumsum(n), np.cumsum(levels * n)
+        d = (M[-1] * W - n.sum() * M).astype(float)  # exact in int64, then one rounding
+        rest = (n.sum() - W).astype(float)
+        W = W.astype(float)
+    else:
+        p = h.astype(float)
+        W, M = np.cumsum(p), np.cumsum(levels * p)
+        d = M[-1] * W - N * M
+        rest = N - W
+    out = np.zeros(len(h))
+    ok = (W / N >= eps) & (rest / N >= eps)
+    out[ok] = d[ok] ** 2 / (N * N * W[ok] * rest[ok])
+    return out
+
+
+def otsu_threshold(image):
+    """Otsu's threshold of a ``uint8`` gray image: the t that maximises :func:`between_class_variance`.
+
+    The first t of the largest value (to rounding, 1e-12 relative), as
+    OpenCV's ``THRESH_OTSU`` takes the first, so that
+    ``threshold(img, otsu_threshold(img))`` is OpenCV's binary image.  (Where
+    two thresholds tie exactly, OpenCV's own rounding may pick the later one.)
+    A constant image gives 0.
+
+    >>> otsu_threshold(np.array([[10, 10, 200, 200]], np.uint8))
+    10
+    """
+    s = between_class_variance(histogram(image))
+    top = s.max()
+    if top <= 0:
+        return 0
+    return int(np.argmax(s >= top * (1.0 - 1e-12)))
+
+
+def find_parts(binary, min_area=20):
+    """Image analysis: the connected regions (8-connected) of a binary image, largest first.
+
+    Each is a dict with ``area`` (pixels), ``centroid`` (x, y) and ``bbox``
+    (x, y, w, h).  Regions smaller than ``min_area`` pixels (specks of
+    noise) are dropped.  Built on ``cv2.connectedComponentsWithStats``.
+    """
+    img = as_image(binary, uint8=True)
+    min_area = _int(min_area, "min_area", lo=0)
+    n, _, stats, cents = cv2.connectedComponentsWithStats((img > 0).astype(np.uint8), connectivity=8)
+    parts = [
+        {"area": int(stats[i, cv2.CC_STAT_AREA]), "centroid": (float(cents[i, 0]), float(cents[i, 1])), "bbox": tuple(int(v) for v in stats[i, :4])}
+        for i in range(1, n)
+        if stats[i, cv2.CC_STAT_AREA] >= min_area
+    ]
+    return sorted(parts, key=lambda p: -p["area"])
+
+
+# --------------------------------------------------------------------------
+# the frequency domain (Niku Sec. 8.7-8.9)
+# --------------------------------------------------------------------------
+
+
+def spectrum(image):
+    """The centred log-magnitude spectrum log(1 + |F(u, v)|) of a gray image.
+
+    F is the 2-D discrete Fourier transform; ``np.fft.fftshift`` moves the
+    zero frequency (the mean brightness) to the centre, so low frequencies are
+    near the middle and high ones at the rim.
+    """
+    img = as_image(image).astype(float)
+    return np.log1p(np.abs(np.fft.fftshift(np.fft.fft2(img))))
+
+
+def _check_cutoff(cutoff):
+    c = as_scalar(cutoff, "cutoff")
+    if not 0 < c <= 1:
+        raise ValueError(f"cutoff must be in (0, 1], a fraction of the Nyquist frequency (0.5 cycles per pixel), got {c:g}")
+    return c
+
+
+def _radius(h, w, rfft):
+    fy = np.fft.fftfreq(h)[:, None]
+    fx = (np.fft.rfftfreq(w) if rfft else np.fft.fftfreq(w))[None, :]
+    return np.hypot(fy, fx) / 0.5  # 1.0 at the Nyquist frequency
+
+
+def _mask(r, cutoff, kind, shape, order):
+    if shape not in FILTER_SHAPES:
+        raise ValueError(f"shape must be one of {FILTER_SHAPES}, got {shape!r}")
+    if kind not in ("lowpass", "highpass"):
+        raise ValueError(f"kind must be 'lowpass' or 'highpass', got {kind!r}")
+    if shape == "ideal":
+        lp = (r <= cutoff).astype(float)
+    elif shape == "gaussian":
+        lp = np.exp(-0.5 * (r / cutoff) ** 2)
+    else:
+        order = _int(order, "order", lo=1)
+        lp = 1.0 / (1.0 + (r / cutoff) ** (2 * order))
+    return lp if kind == "lowpass" else 1.0 - lp
+
+
+def frequency_mask(shape_hw, cutoff, kind="lowpass", shape="gaussian", order=2):
+    """The filter H(u, v) of :func:`frequency_filter`, centred like :func:`spectrum`, for display.
+
+    ``r`` is the distance from zero frequency as a fraction of the Nyquist
+    frequency.  Low-pass: ideal H = [r <= cutoff]; Gaussian H = exp(-r^2 / 2 cutoff^2);
+    Butterworth H = 1 / (1 + (r / cutoff)^(2 order)).  High-pass: 1 - low-pass.
+    """
+    h, w = (_int(v, "shape_hw", lo=1) for v in shape_hw)
+    return np.fft.fftshift(_mask(_radius(h, w, False), _check_cutoff(cutoff), kind, shape, order))
+
+
+def frequency_filter(image, cutoff, kind="lowpass", shape="gaussian", order=2):
+    """Filter a gray (or colour) image in the frequency domain: inverse FFT of H(u, v) F(u, v).
+
+    ``cutoff`` is in (0, 1], a fraction of the Nyquist frequency; ``kind`` is
+    "lowpass" (keeps the slowly varying areas, removes noise, softens edges)
+    or "highpass" (keeps edges and noise, removes the slowly varying areas,
+    Niku Sec. 8.9); ``shape`` is "ideal", "gaussian" or "butterworth" (see
+    :func:`frequency_mask`).  The image is treated as periodic.  Returns
+    float64; a high-pass result has mean 0 and negative values.
+    """
+    img = as_image(image, allow_color=True).astype(float)
+    cutoff = _check_cutoff(cutoff)
+    h, w = img.shape[:2]
+    H = _mask(_radius(h, w, True), cutoff, kind, shape, order)
+    if img.ndim == 3:
+        H = H[..., None]
+    F = np.fft.rfft2(img, axes=(0, 1))
+    return np.fft.irfft2(F * H, s=(h, w), axes=(0, 1))
+
+
+def lowpass(image, cutoff, shape="gaussian", order=2):
+    """Low-pass :func:`frequency_filter`."""
+    return frequency_filter(image, cutoff, "lowpass", shape, order)
+
+
+def highpass(image, cutoff, shape="gaussian", order=2):
+    """High-pass :func:`frequency_filter`."""
+    return frequency_filter(image, cutoff, "highpass", shape, order)
+
+
+# --------------------------------------------------------------------------
+# spatial filters
+# --------------------------------------------------------------------------
+
+
+def correlate(image, kernel, border="reflect101"):
+    """Neighbourhood operation: out(y, x) = sum_{i, j} kernel(i, j) image(y + i - cy, x + j - cx).
+
+    Written as a sum of shifted copies of the image, one per kernel entry.
+    The kernel has odd sides; outside the image pixels are mirrored without
+    repeating the edge (OpenCV's default border, ``BORDER_REFLECT_101``) or,
+    with ``border="replicate"``, repeated.  This is correlation, as
+    ``cv2.filter2D``; for symmetric kernels it is also convolution.
+    Returns float64.
+    """
+    img = as_image(image).astype(float)
+    k = np.asarray(kernel, dtype=float)
+    if k.ndim != 2 or k.shape[0] % 2 == 0 or k.shape[1] % 2 == 0 or not np.all(np.isfinite(k)):
+        raise ValueError(f"kernel must be a finite 2-D array with odd sides, got shape {k.shape}")
+    modes = {"reflect101": "reflect", "replicate": "edge"}
+    if border not in modes:
+        raise ValueError(f"border must be one of {tuple(modes)}, got {border!r}")
+    ry, rx = k.shape[0] // 2, k.shape[1] // 2
+    if (ry >= img.shape[0] or rx >= img.shape[1]) and border == "reflect101":
+        raise ValueError(f"kernel of shape {k.shape} is too large for an image of shape {img.shape}")
+    p = np.pad(img, ((ry, ry), (rx, rx)), mode=modes[border])
+    h, w = img.shape
+    out = np.zeros((h, w))
+    for i in range(k.shape[0]):
+        for j in range(k.shape[1]):
+            if k[i, j] != 0:
+                out += k[i, j] * p[i : i + h, j : j + w]
+    return out
+
+
+def mean_filter(image, size=3, backend="numpy"):
+    """Neighbourhood averaging over a ``size`` x ``size`` window (a low-pass filter in the spatial domain).
+
+    Each pixel becomes the mean of its window, so isolated noise is spread
+    out and reduced, and edges are softened.  The numpy version uses a
+    summed-area table (two cumulative sums), constant time per pixel whatever
+    the size.  ``backend="opencv"`` calls ``cv2.blur``.  Borders are mirrored
+    (``BORDER_REFLECT_101``).  Returns float64.
+    """
+    img = as_image(image).astype(float)
+    size = _odd_size(size)
+    if _backend(backend) == "opencv":
+        return cv2.blur(img, (size, size), borderType=cv2.BORDER_REFLECT_101)
+    r = size // 2
+    if r >= min(img.shape):
+        raise ValueError(f"size = {size} is too large for an image of shape {img.shape}")
+    p = np.pad(img, r, mode="reflect")
+    s = np.zeros((p.shape[0] + 1, p.shape[1] + 1))
+    s[1:, 1:] = p.cumsum(0).cumsum(1)  # s[y, x] = sum of p[:y, :x]
+    h, w = img.shape
+    total = s[size : size + h, size : size + w] - s[:h, size : size + w] - s[size : size + h, :w] + s[:h, :w]
+    return total / (size * size)
+
+
+def median_filter(image, size=3, backend="numpy"):
+    """Median of each ``size`` x ``size`` window: removes impulse (salt-and-pepper) noise and keeps edges sharp.
+
+    Unlike averaging, one wildly wrong pixel in a window does not move the
+    median.  Borders repeat the edge pixel, as ``cv2.medianBlur`` does;
+    ``backend="opencv"`` calls it (``uint8`` input for sizes above 5).
+    Returns float64.
+    """
+    img = as_image(image)
+    size = _odd_size(size)
+    if _backend(backend) == "opencv":
+        src = img if img.dtype == np.uint8 else img.astype(np.float32)
+        if src.dtype != np.uint8 and size > 5:
+            raise TypeError(f"OpenCV's median filter needs a uint8 image for size > 5, got dtype {img.dtype}")
+        return cv2.medianBlur(src, size).astype(float)
+    r = size // 2
+    p = np.pad(img.astype(float), r, mode="edge")
+    windows = np.lib.stride_tricks.sliding_window_view(p, (size, size))
+    return np.median(windows.reshape(img.shape + (size * size,)), axis=-1)
+
+
+def gaussian_kernel(size, sigma):
+    """The normalised 1-D Gaussian kernel g_i = exp(-(i - (size - 1) / 2)^2 / (2 sigma^2)), as ``cv2.getGaussianKernel``."""
+    size = _odd_size(size)
+    sigma = as_scalar(sigma, "sigma")
+    if sigma <= 0:
+        raise ValueError(f"sigma must be > 0, got {sigma}")
+    x = np.arange(size) - (size - 1) / 2
+    g = np.exp(-(x**2) / (2 * sigma * sigma))
+    return g / g.sum()
+
+
+def gaussian_filter(image, sigma, size=None, backend="numpy"):
+    """Gaussian smoothing: a weighted average that weights near neighbours most.
+
+    Separable: one pass along rows and one along columns with
+    :func:`gaussian_kernel`.  ``size`` defaults to 2 ceil(3 sigma) + 1.
+    ``backend="opencv"`` calls ``cv2.GaussianBlur``.  Mirrored borders.
+    Returns float64.
+    """
+    img = as_image(image).astype(float)
+    sigma = as_scalar(sigma, "sigma")
+    if sigma <= 0:
+        raise ValueError(f"sigma must be > 0, got {sigma}")
+    size = 2 * math.ceil(3 * sigma) + 1 if size is None else _odd_size(size)
+    if _backend(backend) == "opencv":
+        return cv2.GaussianBlur(img, (size, size), sigma, sigmaY=sigma, borderType=cv2.BORDER_REFLECT_101)
+    g = gaussian_kernel(size, sigma)
+    return correlate(correlate(img, g[None, :]), g[:, None])
+
+
+_SOBEL_X = np.array([[-1.0, 0.0, 1.0], [-2.0, 0.0, 2.0], [-1.0, 0.0, 1.0]])
+_LAPLACE = np.array([[0.0, 1.0, 0.0], [1.0, -4.0, 1.0], [0.0, 1.0, 0.0]])
+
+
+def sobel(image, backend="numpy"):
+    """The Sobel gradient (gx, gy): smoothed differences across columns (x) and rows (y).
+
+    gx is positive where the image gets brighter to the right, gy where it
+    gets brighter downwards.  ``backend="opencv"`` calls ``cv2.Sobel``.
+    """
+    img = as_image(image).astype(float)
+    if _backend(backend) == "opencv":
+        return (
+            cv2.Sobel(img, cv2.CV_64F, 1, 0, ksize=3, borderType=cv2.BORDER_REFLECT_101),
+            cv2.Sobel(img, cv2.CV_64F, 0, 1, ksize=3, borderType=cv2.BORDER_REFLECT_101),
+        )
+    return correlate(img, _SOBEL_X), correlate(img, _SOBEL_X.T)
+
+
+def edge_magnitude(image, backend="numpy"):
+    """The length of the Sobel gradient, sqrt(gx^2 + gy^2): large on edges (and on noise)."""
+    gx, gy = sobel(image, backend)
+    return np.hypot(gx, gy)
+
+
+def laplacian(image, backend="numpy"):
+    """The discrete Laplacian (4-neighbour kernel): a high-pass filter in the spatial domain.
+
+    Zero on flat and linearly varying areas, large where the brightness
+    bends: at edges and at noise.  ``backend="opencv"`` calls ``cv2.Laplacian``.
+    """
+    img = as_image(image).astype(float)
+    if _backend(backend) == "opencv":
+        return cv2.Laplacian(img, cv2.CV_64F, ksize=1, borderType=cv2.BORDER_REFLECT_101)
+    return correlate(img, _LAPLACE)
+
+
+# --------------------------------------------------------------------------
+# Fourier series of signals (Niku Sec. 8.8-8.9)
+# --------------------------------------------------------------------------
+
+
+def square_wave_terms(n_max=15):
+    """The frequencies n = 1, 3, 5, ... <= n_max and amplitudes 1/n of the notes' series (Fig. 8.7)."""
+    n_max = _int(n_max, "n_max", lo=1)
+    n = np.arange(1, n_max + 1, 2)
+    return n, 1.0 / n
+
+
+def square_wave_series(t, n_max=15):
+    """f(t) = sum over odd n <= n_max of (1/n) sin(n t), the notes' Fig. 8.7.
+
+    As n_max grows it tends to a square wave of height pi/4 (the Fourier
+    series of sign(sin t) is (4/pi) times this sum), with a ripple at each
+    jump that narrows but does not shrink (the Gibbs phenomenon).
+    """
+    t = as_float_array(t, "t")
+    if not np.all(np.isfinite(t)):
+        raise ValueError("t must be finite, got NaN or infinity")
+    n, amp = square_wave_terms(n_max)
+    return np.sin(np.multiply.outer(t, n)) @ amp
+
+
+def pixel_row(seed=9):
+    """A row of 16 gray values, pixels 129-144, with noise and two edges, like the notes' Fig. 8.8.
+
+    Background near 50 up to pixel 133; an object near 170 from 135 to 140;
+    pixels 134 and 141 half-cover the object's boundary (edges); pixel 136
+    is a noise spike.  Small seeded variations make it look measured.
+    Returns ``(pixels, values)``: int indices and float gray levels.
+    """
+    rng = np.random.default_rng(seed)
+    pixels = np.arange(129, 145)
+    values = np.full(16, 50.0)
+    values[(pixels >= 135) & (pixels <= 140)] = 170.0
+    values[pixels == 134] = 112.0
+    values[pixels == 141] = 106.0
+    values += rng.integers(-4, 5, 16)
+    values[pixels == 136] = 250.0
+    return pixels, values
+
+
+def _signal(signal):
+    s = np.asarray(signal)
+    if s.dtype.kind not in "uif":
+        raise TypeError(f"signal must be numeric, got dtype {s.dtype}")
+    s = s.astype(float)
+    if s.ndim != 1 or s.size < 2:
+        raise ValueError(f"signal must be 1-D with at least 2 samples, got shape {s.shape}")
+    if not np.all(np.isfinite(s)):
+        raise ValueError("signal must be finite, got NaN or infinity")
+    return s
+
+
+def fourier_coefficients(signal, n_harmonics):
+    """The discrete Fourier series of N samples: a0/2 + sum_k a_k cos(2 pi k i / N) + b_k sin(2 pi k i / N).
+
+    Returns ``(a, b)`` for k = 0..n_harmonics (b_0 = 0), from the DFT:
+    a_k = 2/N sum s_i cos(2 pi k i / N), b_k = 2/N sum s_i sin(2 pi k i / N)
+    (halved at the Nyquist term when N is even and n_harmonics = N / 2).
+    """
+    s = _signal(signal)
+    N = len(s)
+    n_harmonics = _int(n_harmonics, "n_harmonics", lo=0, hi=N // 2)
+    F = np.fft.rfft(s)[: n_harmonics + 1]
+    a, b = 2.0 * F.real / N, -2.0 * F.imag / N
+    if N % 2 == 0 and n_harmonics == N // 2:
+        a[-1] /= 2.0
+        b[-1] = 0.0
+    return a, b
+
+
+def fourier_reconstruct(signal, n_harmonics=4):
+    """The signal rebuilt from its mean and its first ``n_harmonics`` harmonics (Niku Fig. 8.9).
+
+    Keeps k = 0..n_harmonics of the discrete Fourier transform and drops the
+    rest: a low-pass filter on a row of pixels.  With n_harmonics = N // 2 the
+    signal comes back exactly.
+    """
+    s = _signal(signal)
+    n_harmonics = _int(n_harmonics, "n_harmonics", lo=0, hi=len(s) // 2)
+    F = np.fft.rfft(s)
+    F[n_harmonics + 1 :] = 0.0
+    return np.fft.irfft(F, n=len(s))

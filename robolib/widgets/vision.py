@@ -1,0 +1,270 @@
+"""Vision explorers: a threshold slider and a filter-cutoff slider, live and kernel-free.
+
+The live versions compose their pictures with numpy and encode them with
+OpenCV instead of redrawing a matplotlib figure, so one slider move on a
+640 x 480 image costs a few milliseconds: a lookup table turns the gray image
+into the binary one, and the histogram is two pre-drawn bitmaps (the bars
+below and above the cut) joined at the cut.  The kernel-free versions draw
+the same content with matplotlib, once per value, for :func:`scrubber`.
+"""
+
+import cv2
+import numpy as np
+
+from .. import vision as vis
+from . import scrubber
+
+__all__ = ["ThresholdExplorer", "threshold_explorer", "threshold_scrubber", "FilterExplorer", "filter_explorer", "filter_scrubber"]
+
+_BELOW = (150, 90, 40)  # BGR: a dark blue for the levels that become 0
+_ABOVE = (40, 160, 240)  # BGR: orange for the levels that become 1
+_CUT = (40, 40, 220)  # BGR: red
+
+
+def _no_tight_bbox():
+    """The figures are laid out once with tight_layout; a tight bbox on every frame would only double the work."""
+    import matplotlib
+
+    return matplotlib.rc_context({"savefig.bbox": None})
+
+
+def _png(img):
+    ok, buf = cv2.imencode(".png", img, [cv2.IMWRITE_PNG_COMPRESSION, 1])
+    if not ok:  # pragma: no cover - OpenCV always encodes a uint8 array
+        raise RuntimeError("PNG encoding failed")
+    return buf.tobytes()
+
+
+class ThresholdExplorer:
+    """Binary image and histogram for any threshold t, as PNG bytes (see :func:`threshold_explorer`)."""
+
+    def __init__(self, image, hist_height=180, bar_width=2):
+        self.gray = vis.as_image(image, uint8=True)
+        self.hist = vis.histogram(self.gray)
+        self.otsu = vis.otsu_threshold(self.gray)
+        self.bar = int(bar_width)
+        H, W, pad = int(hist_height), 256 * self.bar, 24
+        self._plot_h, self._pad = H, pad
+        counts = self.hist.astype(float)
+        top = max(np.percentile(counts[counts > 0], 99) if np.any(counts > 0) else 1.0, 1.0)
+        heights = np.minimum(np.rint(counts / top * (H - 8)), H - 8).astype(int)
+        rows = np.arange(H)[:, None]
+        bars = np.repeat(rows >= (H - heights)[None, :], self.bar, axis=1)
+        canvas = np.full((H + pad, W, 3), 255, np.uint8)
+        self._below, self._above = canvas.copy(), canvas.copy()
+        self._below[:H][bars] = _BELOW
+        self._above[:H][bars] = _ABOVE
+        for img in (self._below, self._above):
+            img[H, :] = 0
+            for level in (0, 64, 128, 192, 255):
+                x = level * self.bar
+                img[H : H + 4, min(x, W - 1)] = 0
+                size = cv2.getTextSize(str(level), cv2.FONT_HERSHEY_SIMPLEX, 0.4, 1)[0][0]
+                cv2.putText(img, str(level), (int(np.clip(x - size // 2, 0, W - size)), H + 17), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (0, 0, 0), 1, cv2.LINE_AA)
+        self._columns = np.arange(W) // self.bar
+
+    def binary(self, t):
+        """The binary image for threshold t (1 above t), via a 256-entry lookup table."""
+        lut = (np.arange(256) > t).astype(np.uint8)
+        return lut[self.gray]
+
+    def render(self, t):
+        """``(binary_png, histogram_png, fraction_on)`` for threshold t."""
+        t = int(np.clip(t, 0, 255))
+        lut = np.where(np.arange(256) > t, 255, 0).astype(np.uint8)
+        binary = cv2.LUT(self.gray, lut)
+        hist = np.where((self._columns <= t)[None, :, None], self._below, self._above)
+        x = min((t + 1) * self.bar, hist.shape[1] - 1)
+        hist[: self._plot_h, max(x - 1, 0) : x + 1] = _CUT
+        on = float(self.hist[t + 1 :].sum()) / self.gray.size
+        return _png(binary), _png(hist), on
+
+
+def threshold_explorer(image, t=None):
+    """A live threshold slider: the binary image and the histogram with the cut marked (needs a kernel).
+
+    Starts at Otsu's threshold.  Returns an ``ipywidgets.VBox``.
+    """
+    import ipywidgets as w
+
+    ex = ThresholdExplorer(image)
+    t = ex.otsu if t is None else int(t)
+    slider = w.IntSlider(value=t, min=0, max=255, step=1, description="threshold", continuous_update=True)
+    h, wd = ex.gray.shape
+    scale = min(1.0, 480 / wd)
+    img_w = w.Image(format="png", width=int(wd * scale), height=int(h * scale))
+    hist_w = w.Image(format="png")
+    label = w.Label()
+
+    def update(_change=None):
+        b, hist, on = ex.render(slider.value)
+        img_w.value, hist_w.value = b, hist
+        label.value = f"t = {slider.value} (Otsu: {ex.otsu}); {100 * on:.1f} % of the pixels are on"
+
+    update()
+    slider.observe(update, names="value")
+    box = w.VBox([slider, label, w.HBox([img_w, hist_w])])
+    box.explorer = ex
+    return box
+
+
+def threshold_scrubber(image, values=None, alt=None):
+    """The kernel-free counterpart of :func:`threshold_explorer`: scrubs the threshold in the HTML."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    ex = ThresholdExplorer(image)
+    if values is None:
+        values = sorted(set(range(0, 256, 16)) | {255, ex.otsu})
+    fig = Figure(figsize=(9.6, 3.4), dpi=72)
+    FigureCanvasAgg(fig)
+    ax_i, ax_h = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1.15, 1]})
+    im = ax_i.imshow(ex.binary(ex.otsu), cmap="gray", vmin=0, vmax=1, interpolation="nearest")
+    ax_i.set_axis_off()
+    edges = np.arange(257) - 0.5
+    below = ax_h.stairs(ex.hist, edges, fill=True, color="tab:blue")
+    above = ax_h.stairs(ex.hist, edges, fill=True, color="tab:orange")
+    ax_h.set_xlim(-1, 256)
+    ax_h.set_ylim(0, np.percentile(ex.hist[ex.hist > 0], 99) * 1.05)
+    ax_h.set_xlabel("gray level")
+    ax_h.set_ylabel("pixels")
+    cut = ax_h.axvline(ex.otsu + 0.5, color="tab:red", lw=2.5)
+    ax_h.axvline(ex.otsu + 0.5, color="0.3", lw=1, ls=":", label=f"Otsu's t = {ex.otsu}")
+    ax_h.legend(loc="upper right")
+    title = ax_i.set_title("")
+    fig.tight_layout()
+
+    def update(t):
+        im.set_data(ex.binary(t))
+        cut.set_xdata([t + 0.5, t + 0.5])
+        low = np.arange(256) <= t
+        below.set_data(np.where(low, ex.hist, 0))
+        above.set_data(np.where(low, 0, ex.hist))
+        on = float(ex.hist[t + 1 :].sum()) / ex.gray.size
+        title.set_text(f"t = {t}: {100 * on:.1f} % of the pixels on")
+
+    if alt is None:
+        alt = (
+            "Left: the binary image for the chosen threshold, white where the gray level is above it; "
+            "right: the image's histogram with the cut drawn as a red line, the levels below it in blue and above it in orange."
+        )
+    with _no_tight_bbox():
+        return scrubber(fig, update, list(values), "threshold t", fmt="{:d}", initial=ex.otsu, alt=alt)
+
+
+class FilterExplorer:
+    """Low-pass and high-pass results of a gray image for any cutoff, as one PNG (see :func:`filter_explorer`).
+
+    The image's FFT is computed once; each cutoff only multiplies by the
+    mask and transforms back.
+    """
+
+    def __init__(self, image, shape="gaussian"):
+        self.gray = vis.as_image(image).astype(float)
+        self.shape = shape
+        h, w = self.gray.shape
+        self._F = np.fft.rfft2(self.gray)
+        self._r = vis._radius(h, w, True)
+        self._spec = vis.spectrum(self.gray)
+        self._spec = (self._spec - self._spec.min()) / (np.ptp(self._spec) or 1.0)
+        self._r_full = np.fft.fftshift(vis._radius(h, w, False))
+
+    def filtered(self, cutoff, shape=None):
+        """``(lowpass, highpass)`` for ``cutoff`` (a fraction of the Nyquist frequency)."""
+        shape = shape or self.shape
+        H = vis._mask(self._r, vis._check_cutoff(cutoff), "lowpass", shape, 2)
+        lp = np.fft.irfft2(self._F * H, s=self.gray.shape)
+        return lp, self.gray - lp
+
+    def panels(self, cutoff, shape=None):
+        """Three uint8 pictures: the low-pass image, the high-pass image (0 shown as mid-gray), the spectrum kept."""
+        shape = shape or self.shape
+        lp, hp = self.filtered(cutoff, shape)
+        keep = vis._mask(self._r_full, vis._check_cutoff(cutoff), "lowpass", shape, 2)
+        spec = self._spec * (0.3 + 0.7 * keep)
+        to8 = lambda x: np.clip(np.rint(x), 0, 255).astype(np.uint8)  # noqa: E731
+        return to8(lp), to8(128 + 2 * hp), to8(255 * spec)
+
+    def render(self, cutoff, shape=None):
+        """The three panels side by side as PNG bytes."""
+        a, b, c = self.panels(cutoff, shape)
+        gap = np.full((a.shape[0], 8), 255, np.uint8)
+        return _png(np.hstack([a, gap, b, gap, c]))
+
+
+def filter_explorer(image, cutoff=0.2, shape="gaussian"):
+    """A live cutoff slider for the frequency-domain filters (needs a kernel).
+
+    Shows the low-pass result, the high-pass result and the part of the
+    spectrum the low-pass filter keeps.  Returns an ``ipywidgets.VBox``.
+    """
+    import ipywidgets as w
+
+    ex = FilterExplorer(image, shape)
+    slider = w.FloatLogSlider(value=cutoff, base=10, min=-2, max=0, step=0.02, description="cutoff", readout_format=".3f")
+    kind = w.Dropdown(options=list(vis.FILTER_SHAPES), value=shape, description="filter")
+    img = w.Image(format="png")
+    label = w.Label("low-pass | high-pass (mid-gray = 0) | spectrum kept by the low-pass filter")
+
+    def update(_change=None):
+        img.value = ex.render(slider.value, kind.value)
+
+    update()
+    slider.observe(update, names="value")
+    kind.observe(update, names="value")
+    box = w.VBox([w.HBox([slider, kind]), label, img])
+    box.explorer = ex
+    return box
+
+
+def filter_scrubber(image, cutoffs=None, shape="gaussian", alt=None):
+    """The kernel-free counterpart of :func:`filter_explorer`: scrubs the cutoff in the HTML."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    ex = FilterExplorer(image, shape)
+    if cutoffs is None:
+        cutoffs = [0.02, 0.04, 0.07, 0.1, 0.15, 0.2, 0.3, 0.5, 1.0]
+    cutoffs = [vis._check_cutoff(c) for c in cutoffs]
+    fig = Figure(figsize=(10.0, 3.0), dpi=72)
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(1, 3, gridspec_kw={"width_ratios": [1, 1, 1.1]})
+    lp, hp = ex.filtered(cutoffs[0])
+    ims = [axes[0].imshow(lp, cmap="gray", vmin=0, vmax=255), axes[1].imshow(128 + 2 * hp, cmap="gray", vmin=0, vmax=255)]
+    for ax, t in zip(axes, ("low-pass", "high-pass (gray = 0)")):
+        ax.set_title(t)
+        ax.set_axis_off()
+    # the image's spectrum, averaged over rings of equal frequency, behind the two filters
+    r_bins = np.linspace(0, np.sqrt(2), 60)
+    which = np.digitize(ex._r_full.ravel(), r_bins) - 1
+    ring = np.bincount(which, ex._spec.ravel(), len(r_bins)) / np.maximum(np.bincount(which, minlength=len(r_bins)), 1)
+    ax = axes[2]
+    ring = (ring - ring.min()) / (np.ptp(ring) or 1.0)
+    ax.fill_between(r_bins, ring, color="0.85", label="image spectrum")
+    r = np.linspace(0, np.sqrt(2), 300)
+    (line_lp,) = ax.plot(r, np.ones_like(r), color="tab:blue", lw=2.5, label="low-pass H")
+    (line_hp,) = ax.plot(r, np.zeros_like(r), color="tab:orange", lw=2.5, label="high-pass H")
+    ax.set_xlim(0, np.sqrt(2))
+    ax.set_ylim(0, 1.05)
+    ax.set_xlabel("frequency / Nyquist")
+    ax.legend(loc="upper right", fontsize=9)
+    sup = fig.suptitle(f"{shape} filters, cutoff = 1 of the Nyquist frequency")
+    fig.tight_layout()
+
+    def update(cutoff):
+        lp, hp = ex.filtered(cutoff)
+        ims[0].set_data(lp)
+        ims[1].set_data(128 + 2 * hp)
+        H = vis._mask(r, cutoff, "lowpass", shape, 2)
+        line_lp.set_ydata(H)
+        line_hp.set_ydata(1 - H)
+        sup.set_text(f"{shape} filters, cutoff = {cutoff:g} of the Nyquist frequency")
+
+    if alt is None:
+        alt = (
+            "Three panels for the chosen cutoff: the image after a low-pass filter, which blurs it more as the cutoff falls; "
+            "the image after the matching high-pass filter, which keeps only edges and noise; and the two filters' gains "
+            "against frequency, drawn over the image's spectrum, which is large at low frequencies and small at high ones."
+        )
+    with _no_tight_bbox():
+        return scrubber(fig, update, list(cutoffs), "cutoff", fmt="{:g}", initial=0.2, alt=alt)

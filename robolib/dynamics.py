@@ -1,0 +1,1010 @@
+"""Manipulator dynamics (Craig, Chapter 6).
+
+* Mass distribution: inertia tensors of a cylinder, a box and a point mass,
+  the parallel-axis shift (6.25-6.26) and a rotation of the frame.
+* :func:`newton_euler`: the iterative Newton-Euler formulation (6.45-6.53),
+  with gravity entering as an acceleration of the base (Craig's trick).
+* The structure of the equations: ``tau = M(q) qdd + V(q, qd) + G(q)`` (6.59)
+  with :func:`mass_matrix`, :func:`velocity_terms`, :func:`gravity_terms`,
+  and the configuration-space form with B and C (6.63).
+* Simulation: :func:`forward_dynamics` (6.115) and :func:`simulate` with the
+  notes' Euler scheme (6.117) or RK4.
+
+Conventions (GUIDE section 3): gravity is a vector in the base frame that
+points down, e.g. ``(0, 0, -9.81)`` or, for the notes' planar arms,
+``(0, -9.81, 0)``; the recursion starts from ^0 vdot_0 = -gravity.
+``f_tip`` and ``n_tip`` are what the hand exerts on the environment, applied
+at the tool frame's origin and expressed in the tool frame ({N} without a
+tool), Craig's f_{N+1} and n_{N+1}.  A link's ``com`` and ``inertia`` are
+about its centre of mass, in the link's own frame.
+
+Two implementations of the recursion give the same numbers: a pure-Python
+one on floats for a single state (numpy's per-call overhead dominates
+3-vector arithmetic, see ``bench/bench_dynamics.py``), and a numpy one that
+is vectorised over a batch of states ``(m, n)``.
+"""
+
+import html
+import math
+import weakref
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validate import as_float_array, as_joint_array, as_matrix, as_rotation, as_scalar, as_vector, check_finite
+from .kinematics import SerialArm, link_frames
+from .velocity import _cross, _link_rp, _propagate, _rot, _rot_t
+
+__all__ = [
+    "GRAVITY",
+    "cylinder_mass",
+    "cylinder_inertia",
+    "box_inertia",
+    "point_mass_inertia",
+    "parallel_axis",
+    "rotate_inertia",
+    "check_inertia",
+    "newton_euler",
+    "NewtonEulerTrace",
+    "outward_step",
+    "link_forces",
+    "inward_step",
+    "mass_matrix",
+    "velocity_terms",
+    "gravity_terms",
+    "ConfigurationSpace",
+    "configuration_space",
+    "velocity_products",
+    "forward_dynamics",
+    "Simulation",
+    "simulate",
+    "kinetic_energy",
+    "potential_energy",
+    "total_energy",
+]
+
+#: Standard gravity pointing down the base z axis, m/s^2.
+GRAVITY = (0.0, 0.0, -9.81)
+
+_AXES = {"x": 0, "y": 1, "z": 2}
+
+
+# ----------------------------------------------------------------------------
+# Mass distribution (Craig section 6.3)
+# ----------------------------------------------------------------------------
+
+
+def _nonneg(x, name):
+    x = as_scalar(x, name)
+    if x < 0:
+        raise ValueError(f"{name} must be >= 0, got {x}")
+    return x
+
+
+def _pos(x, name):
+    x = as_scalar(x, name)
+    if x <= 0:
+        raise ValueError(f"{name} must be > 0, got {x}")
+    return x
+
+
+def check_inertia(inertia, name="inertia"):
+    """A physically possible inertia tensor: 3 x 3, finite, symmetric, positive semi-definite,
+    and with principal moments that satisfy the triangle inequality (I1 + I2 >= I3).
+
+    Returns it as a float array; raises ``ValueError`` saying what is wrong.
+    """
+    I = as_matrix(inertia, (3, 3), name)
+    scale = max(1.0, float(np.max(np.abs(I))))
+    if np.max(np.abs(I - I.T)) > 1e-9 * scale:
+        raise ValueError(f"{name} must be symmetric, got {I.tolist()}")
+    ev = np.linalg.eigvalsh(I)
+    if ev[0] < -1e-12 * scale:
+        raise ValueError(f"{name} must be positive semi-definite, got principal moments {ev.tolist()}")
+    if ev[0] + ev[1] < ev[2] - 1e-9 * scale:
+        raise ValueError(
+            f"{name} is not the inertia of any body: its principal moments {ev.tolist()} "
+            "break the triangle inequality I1 + I2 >= I3"
+        )
+    return I
+
+
+def cylinder_mass(radius, length, density):
+    """Mass of a solid cylinder, m = pi r^2 L rho (kg).
+
+    >>> round(cylinder_mass(0.02, 0.3, 7865), 4)   # the notes' link 1, 1% Cr steel
+    2.965
+    """
+    return math.pi * _pos(radius, "radius") ** 2 * _pos(length, "length") * _pos(density, "density")
+
+
+def cylinder_inertia(mass, radius, length, axis="x"):
+    """Inertia tensor of a solid cylinder about its centre of mass, in a frame aligned with it.
+
+    About its own axis m r^2 / 2; about any perpendicular axis through the
+    centre m (3 r^2 + L^2) / 12.  ``axis`` names the frame axis along which
+    the cylinder lies ("x" for a link along x_i, as in the notes).
+
+    >>> cylinder_inertia(2.965, 0.02, 0.3).diagonal().round(6).tolist()
+    [0.000593, 0.022534, 0.022534]
+    """
+    mass, radius, length = _nonneg(mass, "mass"), _pos(radius, "radius"), _pos(length, "length")
+    if axis not in _AXES:
+        raise ValueError(f'axis must be "x", "y" or "z", got {axis!r}')
+    d = np.full(3, mass * (3 * radius**2 + length**2) / 12.0)
+    d[_AXES[axis]] = mass * radius**2 / 2.0
+    return np.diag(d)
+
+
+def box_inertia(mass, x, y, z):
+    """Inertia tensor of a solid box with sides x, y, z (along the frame's axes) about its centre.
+
+    Ixx = m (y^2 + z^2) / 12 and so on (Craig Example 6.1 gives it about a corner).
+    """
+    mass = _nonneg(mass, "mass")
+    x, y, z = _pos(x, "x"), _pos(y, "y"), _pos(z, "z")
+    return np.diag([mass * (y * y + z * z), mass * (x * x + z * z), mass * (x * x + y * y)]) / 12.0
+
+
+def point_mass_inertia():
+    """A point mass has zero inertia about its own centre (Craig Fig. 6.6)."""
+    return np.zeros((3, 3))
+
+
+def parallel_axis(inertia_c, mass, p):
+    """Move an inertia tensor from the centre of mass to a parallel frame {A} (Craig eq. 6.25-6.26).
+
+    ``p`` is the centre of mass in {A}:  ^A I = ^C I + m (p^T p I_3 - p p^T).
+
+    >>> parallel_axis(np.zeros((3, 3)), 2.0, [1.0, 0.0, 0.0]).diagonal().tolist()
+    [0.0, 2.0, 2.0]
+    """
+    I = check_inertia(inertia_c, "inertia_c")
+    mass = _nonneg(mass, "mass")
+    p = as_vector(p, 3, "p")
+    return I + mass * (np.dot(p, p) * np.eye(3) - np.outer(p, p))
+
+
+def rotate_inertia(inertia, R_A_C):
+    """The same inertia tensor described in a rotated frame {A}: ^A I = ^A_C R ^C I ^A_C R^T."""
+    I = check_inertia(inertia, "inertia")
+    R = as_rotation(R_A_C, "R_A_C")
+    return R @ I @ R.T
+
+
+# ----------------------------------------------------------------------------
+# Per-arm constants for the scalar recursion
+# ----------------------------------------------------------------------------
+
+
+class _ArmData:
+    """The numbers the scalar recursion needs, as Python floats and tuples."""
+
+    __slots__ = ("links", "tool", "n", "ca", "sa", "a", "d", "th", "rev", "m", "pc", "I", "tR", "tP")
+
+    def __init__(self, arm):
+        self.links, self.tool, self.n = arm.links, arm.tool, arm.n
+        L = arm.links
+        self.ca = tuple(math.cos(l.alpha) for l in L)
+        self.sa = tuple(math.sin(l.alpha) for l in L)
+        self.a = tuple(l.a for l in L)
+        self.d = tuple(l.d for l in L)
+        self.th = tuple(l.theta for l in L)
+        self.rev = tuple(l.is_revolute for l in L)
+        self.m = tuple(l.mass for l in L)
+        self.pc = tuple(tuple(float(c) for c in l.com) for l in L)
+        self.I = tuple(tuple(float(c) for c in l.inertia.ravel()) for l in L)
+        if arm.tool is None:
+            self.tR, self.tP = None, (0.0, 0.0, 0.0)
+        else:
+            self.tR = tuple(float(c) for c in arm.tool[:3, :3].ravel())
+            self.tP = tuple(float(c) for c in arm.tool[:3, 3])
+
+
+_CACHE = weakref.WeakKeyDictionary()
+
+
+def _data(arm):
+    d = _CACHE.get(arm)
+    if d is None or d.links is not arm.links or d.tool is not arm.tool:
+        d = _ArmData(arm)
+        _CACHE[arm] = d
+    return d
+
+
+def _kin_scalar(c, q):
+    """Each link's rotation as (ct, st, ca, sa) and ^{i-1}P_i, for one configuration on floats (eq. 3.6)."""
+    rot, pos = [], []
+    for i in range(c.n):
+        ca, sa = c.ca[i], c.sa[i]
+        if c.rev[i]:
+            th, d = c.th[i] + q[i], c.d[i]
+        else:
+            th, d = c.th[i], c.d[i] + q[i]
+        rot.append((math.cos(th), math.sin(th), ca, sa))
+        pos.append((c.a[i], -sa * d, ca * d))
+    return rot, pos
+
+
+def _rnea_scalar(c, q, qd, qdd, g, ft, nt, kin=None):
+    """Newton-Euler for one state on Python floats (Craig eq. 6.45-6.53); returns a list of torques.
+
+    ``c`` is an :class:`_ArmData`; q, qd, qdd sequences of floats; g the
+    gravity vector; ft, nt the tip force and moment in the tool frame;
+    ``kin`` the result of :func:`_kin_scalar` if already known.
+    The link rotation ^i_{i+1}R is [[ct, -st, 0], [st ca, ct ca, -sa],
+    [st sa, ct sa, ca]] and ^i P_{i+1} = (a, -sa d, ca d) (eq. 3.6).
+    """
+    rot, pos = _kin_scalar(c, q) if kin is None else kin
+    n = c.n
+    # State of link i in frame i: angular velocity, angular acceleration, linear acceleration.
+    wx = wy = wz = 0.0
+    ex = ey = ez = 0.0
+    ax, ay, az = -g[0], -g[1], -g[2]
+    Fs = [None] * n
+    Ns = [None] * n
+    for i in range(n):
+        ct, st, ca, sa = rot[i]
+        px, py, pz = pos[i]
+        # u = e x P + w x (w x P) + a, in the parent frame (6.47 before rotating)
+        cx, cy, cz = wy * pz - wz * py, wz * px - wx * pz, wx * py - wy * px
+        ux = ey * pz - ez * py + wy * cz - wz * cy + ax
+        uy = ez * px - ex * pz + wz * cx - wx * cz + ay
+        uz = ex * py - ey * px + wx * cy - wy * cx + az
+        # rotate w, e, u into the child frame: R^T v
+        s = ca * wy + sa * wz
+        wx, wy, wz = ct * wx + st * s, -st * wx + ct * s, ca * wz - sa * wy
+        s = ca * ey + sa * ez
+        ex, ey, ez = ct * ex + st * s, -st * ex + ct * s, ca * ez - sa * ey
+        s = ca * uy + sa * uz
+        ax, ay, az = ct * ux + st * s, -st * ux + ct * s, ca * uz - sa * uy
+        if c.rev[i]:
+            # (6.45) w' = R^T w + qd Z ; (6.46) e' = R^T e + (R^T w) x qd Z + qdd Z
+            ex, ey = ex + wy * qd[i], ey - wx * qd[i]
+            ez += qdd[i]
+            wz += qd[i]
+        else:
+            # (6.35): a' = R^T u + 2 w' x d' Z + d'' Z, with w' = R^T w
+            ax, ay = ax + 2.0 * wy * qd[i], ay - 2.0 * wx * qd[i]
+            az += qdd[i]
+        # (6.48) acceleration of the centre of mass, (6.49) F = m vdot_c, (6.50) N = I e + w x I w
+        qx, qy, qz = c.pc[i]
+        cx, cy, cz = wy * qz - wz * qy, wz * qx - wx * qz, wx * qy - wy * qx
+        mi = c.m[i]
+        Fs[i] = (
+            mi * (ey * qz - ez * qy + wy * cz - wz * cy + ax),
+            mi * (ez * qx - ex * qz + wz * cx - wx * cz + ay),
+            mi * (ex * qy - ey * qx + wx * cy - wy * cx + az),
+        )
+        I0, I1, I2, I3, I4, I5, I6, I7, I8 = c.I[i]
+        hx, hy, hz = I0 * wx + I1 * wy + I2 * wz, I3 * wx + I4 * wy + I5 * wz, I6 * wx + I7 * wy + I8 * wz
+        Ns[i] = (
+            I0 * ex + I1 * ey + I2 * ez + wy * hz - wz * hy,
+            I3 * ex + I4 * ey + I5 * ez + wz * hx - wx * hz,
+            I6 * ex + I7 * ey + I8 * ez + wx * hy - wy * hx,
+        )
+    # Inward: start with the tip load moved to frame {N}.
+    fx, fy, fz = ft
+    mx, my, mz = nt
+    px, py, pz = c.tP
+    if c.tR is not None:
+        r0, r1, r2, r3, r4, r5, r6, r7, r8 = c.tR
+        fx, fy, fz = r0 * fx + r1 * fy + r2 * fz, r3 * fx + r4 * fy + r5 * fz, r6 * fx + r7 * fy + r8 * fz
+        mx, my, mz = r0 * mx + r1 * my + r2 * mz, r3 * mx + r4 * my + r5 * mz, r6 * mx + r7 * my + r8 * mz
+    tau = [0.0] * n
+    for i in range(n - 1, -1, -1):
+        if i < n - 1:
+            # rotate f_{i+1}, n_{i+1} into frame i with ^i_{i+1}R, and P = ^i P_{i+1}
+            ct, st, ca, sa = rot[i + 1]
+            px, py, pz = pos[i + 1]
+            t = st * fx + ct * fy
+            fx, fy, fz = ct * fx - st * fy, ca * t - sa * fz, sa * t + ca * fz
+            t = st * mx + ct * my
+            mx, my, mz = ct * mx - st * my, ca * t - sa * mz, sa * t + ca * mz
+        # (6.52) n_i = N_i + R n_{i+1} + Pc x F_i + P_{i+1} x R f_{i+1}
+        Fx, Fy, Fz = Fs[i]
+        qx, qy, qz = c.pc[i]
+        Nx, Ny, Nz = Ns[i]
+        mx, my, mz = (
+            Nx + mx + qy * Fz - qz * Fy + py * fz - pz * fy,
+            Ny + my + qz * Fx - qx * Fz + pz * fx - px * fz,
+            Nz + mz + qx * Fy - qy * Fx + px * fy - py * fx,
+        )
+        # (6.51) f_i = R f_{i+1} + F_i
+        fx, fy, fz = fx + Fx, fy + Fy, fz + Fz
+        tau[i] = mz if c.rev[i] else fz  # (6.53)
+    return tau
+
+
+# ----------------------------------------------------------------------------
+# The vectorised recursion, with the per-link table
+# ----------------------------------------------------------------------------
+
+
+def _rnea_batch(arm, q, qd, qdd, g, ft, nt, keep=False):
+    """Newton-Euler over a batch: q, qd, qdd of shape (m, n); g, ft, nt of shape (m, 3) or (3,)."""
+    m, n = q.shape
+    Ts = _link_rp(arm, q)
+    w = np.zeros((m, 3))
+    e = np.zeros((m, 3))
+    a = np.broadcast_to(-g, (m, 3)).astype(float)
+    rec = {k: [] for k in ("omega", "omegadot", "vdot", "vdot_c", "F", "N")}
+    Fs, Ns = [], []
+    for i, link in enumerate(arm.links):
+        R, P = Ts[i]
+        u = _cross(e, P) + _cross(w, _cross(w, P)) + a
+        w_r = _rot_t(R, w)
+        e = _rot_t(R, e)
+        a = _rot_t(R, u)
+        if link.is_revolute:
+            zqd = np.zeros((m, 3))
+            zqd[:, 2] = qd[:, i]
+            w = w_r + zqd  # (6.45)
+            e = e + _cross(w_r, zqd)  # (6.46)
+            e[:, 2] += qdd[:, i]
+        else:
+            w = w_r  # (6.33)
+            a = a.copy()
+            a[:, 0] += 2.0 * w[:, 1] * qd[:, i]  # (6.35): 2 w x d' Z
+            a[:, 1] -= 2.0 * w[:, 0] * qd[:, i]
+            a[:, 2] += qdd[:, i]
+        pc = link.com
+        ac = _cross(e, pc) + _cross(w, _cross(w, pc)) + a  # (6.48)
+        F = link.mass * ac  # (6.49)
+        Iw = w @ link.inertia.T
+        N = e @ link.inertia.T + _cross(w, Iw)  # (6.50)
+        Fs.append(F)
+        Ns.append(N)
+        if keep:
+            for k, v in zip(rec, (w, e, a, ac, F, N)):
+                rec[k].append(v)
+    f = np.broadcast_to(ft, (m, 3)).astype(float)
+    nn = np.broadcast_to(nt, (m, 3)).astype(float)
+    if arm.tool is not None:
+        Rt, Pt = arm.tool[:3, :3], arm.tool[:3, 3]
+        f = f @ Rt.T
+        nn = nn @ Rt.T
+    else:
+        Pt = np.zeros(3)
+    fs, ns = [None] * n, [None] * n
+    tau = np.zeros((m, n))
+    for i in range(n - 1, -1, -1):
+        if i < n - 1:
+            R, P = Ts[i + 1]
+            f = _rot(R, f)
+            nn = _rot(R, nn)
+        else:
+            P = Pt
+        nn = Ns[i] + nn + _cross(arm.links[i].com, Fs[i]) + _cross(P, f)  # (6.52)
+        f = f + Fs[i]  # (6.51)
+        fs[i], ns[i] = f, nn
+        tau[:, i] = nn[:, 2] if arm.links[i].is_revolute else f[:, 2]  # (6.53)
+    if not keep:
+        return tau, None
+    table = {k: np.stack(v, axis=1) for k, v in rec.items()}
+    table["f"] = np.stack(fs, axis=1)
+    table["n"] = np.stack(ns, axis=1)
+    return tau, table
+
+
+_COLUMNS = (
+    ("omega", "&omega;<sub>i</sub>", "rad/s"),
+    ("omegadot", "&omega;&#775;<sub>i</sub>", "rad/s&sup2;"),
+    ("vdot", "v&#775;<sub>i</sub>", "m/s&sup2;"),
+    ("vdot_c", "v&#775;<sub>Ci</sub>", "m/s&sup2;"),
+    ("F", "F<sub>i</sub>", "N"),
+    ("N", "N<sub>i</sub>", "N m"),
+    ("f", "f<sub>i</sub>", "N"),
+    ("n", "n<sub>i</sub>", "N m"),
+)
+
+
+@dataclass
+class NewtonEulerTrace:
+    """Every intermediate vector of :func:`newton_euler`, each in its link's own frame.
+
+    Arrays have a row per link i = 1..n (index i - 1), shape (n, 3), or
+    (m, n, 3) for a batch: ``omega``, ``omegadot``, ``vdot`` (of the frame's
+    origin), ``vdot_c`` (of the centre of mass), ``F`` and ``N`` (the inertial
+    force and moment, 6.49-6.50), ``f`` and ``n`` (exerted on link i by link
+    i-1, 6.51-6.52); ``tau`` the joint torques.  ``vdot_0`` is the base's
+    fictitious acceleration, -gravity.  ``link(i)`` gives one row; the HTML
+    form is the notes' table.
+    """
+
+    omega: np.ndarray
+    omegadot: np.ndarray
+    vdot: np.ndarray
+    vdot_c: np.ndarray
+    F: np.ndarray
+    N: np.ndarray
+    f: np.ndarray
+    n: np.ndarray
+    tau: np.ndarray
+    vdot_0: np.ndarray
+
+    def link(self, i):
+        """The row of link i (1-based), as a dict of the eight vectors."""
+        if self.omega.ndim != 2:
+            raise ValueError("link(i) needs the trace of one state, not of a batch")
+        if not 1 <= i <= len(self.tau):
+            raise ValueError(f"i must be a link number 1..{len(self.tau)}, got {i}")
+        return {k: getattr(self, k)[i - 1] for k, _, _ in _COLUMNS}
+
+    def __repr__(self):
+        if self.omega.ndim != 2:
+            return f"NewtonEulerTrace(batch of {self.omega.shape[0]} states, {self.omega.shape[1]} links)"
+        from .checks import fmt
+
+        lines = [f"base: vdot_0 = {fmt(self.vdot_0)}"]
+        for i in range(len(self.tau)):
+            lines.append(f"link {i + 1}:")
+            for k, _, unit in _COLUMNS:
+                lines.append(f"  {k:<9}{fmt(getattr(self, k)[i])}  {html.unescape(unit)}")
+            lines.append(f"  tau      {self.tau[i]:.4f}")
+        return "\n".join(lines)
+
+    def _repr_html_(self):
+        if self.omega.ndim != 2:
+            return html.escape(repr(self))
+        from .checks import fmt
+
+        head = "".join(f"<th>{label}<br>({unit})</th>" for _, label, unit in _COLUMNS) + "<th>&tau;<sub>i</sub></th>"
+        cells = lambda v: "".join(f"<td><code>{html.escape(fmt(x))}</code></td>" for x in v)  # noqa: E731
+        body = "<tr><td>0</td><td><code>[0, 0, 0]</code></td><td><code>[0, 0, 0]</code></td>" + (
+            f"<td><code>{html.escape(fmt(self.vdot_0))}</code></td>" + "<td></td>" * 6 + "</tr>"
+        )
+        for i in range(len(self.tau)):
+            body += f"<tr><td>{i + 1}</td>" + cells(getattr(self, k)[i] for k, _, _ in _COLUMNS)
+            body += f"<td><code>{self.tau[i]:.4f}</code></td></tr>"
+        return f'<table class="robolib-trace"><thead><tr><th>i</th>{head}</tr></thead><tbody>{body}</tbody></table>'
+
+
+def _check_arm(arm):
+    if not isinstance(arm, SerialArm):
+        raise TypeError(f"arm must be a SerialArm, got {type(arm).__name__}")
+
+
+def _states(arm, *pairs):
+    """Validate joint arrays of one shape: all (n,) or all (m, n) with the same m."""
+    out, batched, shape = [], None, None
+    for name, x in pairs:
+        x2, b = as_joint_array(x, arm.n, name)
+        if shape is not None and (x2.shape != shape or b != batched):
+            raise ValueError(
+                f"{pairs[0][0]} and {name} must have the same shape, got {np.shape(pairs[0][1])} and {np.shape(x)}"
+            )
+        shape, batched = x2.shape, b
+        out.append(x2)
+    return out, batched
+
+
+def _floats(x, n, name):
+    """A finite vector of shape (n,) as a list of Python floats (the single-state fast path)."""
+    arr = as_float_array(x, name)
+    if arr.shape != (n,):
+        raise ValueError(f"{name} must have shape ({n},), got shape {arr.shape}")
+    out = arr.tolist()
+    if not all(map(math.isfinite, out)):
+        raise ValueError(f"{name} must be finite, got a value that is NaN or infinite: {out}")
+    return out
+
+
+def _load(x, name, m):
+    """A 3-vector, or (m, 3) for a batch."""
+    arr = as_float_array(x, name)
+    if arr.shape == (3,) or (m > 1 and arr.shape == (m, 3)):
+        return check_finite(arr, name)
+    raise ValueError(f"{name} must have shape (3,){f' or ({m}, 3)' if m > 1 else ''}, got shape {arr.shape}")
+
+
+def newton_euler(
+    arm,
+    q,
+    qd,
+    qdd,
+    gravity=GRAVITY,
+    f_tip=(0.0, 0.0, 0.0),
+    n_tip=(0.0, 0.0, 0.0),
+    trace=False,
+):
+    """Joint torques for a given motion: the iterative Newton-Euler formulation (Craig eq. 6.45-6.53).
+
+    Outward, i = 0..N-1 (revolute joint i+1; prismatic in 6.33-6.35):
+
+        w_{i+1}    = R^T w_i + qd Z                                      (6.45)
+        wd_{i+1}   = R^T wd_i + R^T w_i x qd Z + qdd Z                   (6.46)
+        vd_{i+1}   = R^T (wd_i x P_{i+1} + w_i x (w_i x P_{i+1}) + vd_i)  (6.47)
+        vd_C{i+1}  = wd x P_C + w x (w x P_C) + vd                       (6.48)
+        F = m vd_C,   N = I_C wd + w x I_C w                             (6.49-6.50)
+
+    with R = ^i_{i+1}R; inward, i = N..1:
+
+        f_i = ^i_{i+1}R f_{i+1} + F_i                                    (6.51)
+        n_i = N_i + ^i_{i+1}R n_{i+1} + P_Ci x F_i + P_{i+1} x ^i_{i+1}R f_{i+1}   (6.52)
+        tau_i = n_i . Z  (revolute),  f_i . Z  (prismatic)               (6.53)
+
+    Gravity enters as the base acceleration vd_0 = -gravity; ``f_tip`` and
+    ``n_tip`` are the load the hand exerts (f_{N+1}, n_{N+1}), in the tool frame.
+
+    ``q``, ``qd``, ``qdd`` have shape (n,), giving tau of shape (n,), or (m, n)
+    for a batch, giving (m, n), computed without a Python loop over the batch.
+    With ``trace=True`` the result is ``(tau, NewtonEulerTrace)``.
+
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    >>> newton_euler(arm, [0, 0], [0, 0], [0, 0], gravity=(0, -9.81, 0)).round(2).tolist()  # holding it level
+    [29.43, 9.81]
+    """
+    _check_arm(arm)
+    if not trace and as_float_array(q, "q").ndim == 1:
+        # One state: validate straight into Python floats and use the scalar recursion.
+        n = arm.n
+        args = [_floats(x, k, name) for x, k, name in ((q, n, "q"), (qd, n, "qd"), (qdd, n, "qdd"),
+                                                       (gravity, 3, "gravity"), (f_tip, 3, "f_tip"), (n_tip, 3, "n_tip"))]
+        return np.array(_rnea_scalar(_data(arm), *args))
+    (q2, qd2, qdd2), batched = _states(arm, ("q", q), ("qd", qd), ("qdd", qdd))
+    m = q2.shape[0]
+    g = _load(gravity, "gravity", m)
+    ft = _load(f_tip, "f_tip", m)
+    nt = _load(n_tip, "n_tip", m)
+    tau, table = _rnea_batch(arm, q2, qd2, qdd2, g, ft, nt, keep=trace)
+    if not trace:
+        return tau
+    tr = NewtonEulerTrace(tau=tau if batched else tau[0], vdot_0=-g, **{k: v if batched else v[0] for k, v in table.items()})
+    return (tau if batched else tau[0]), tr
+
+
+# ----------------------------------------------------------------------------
+# One step at a time, as a hand calculation (or the notes' program) does it
+# ----------------------------------------------------------------------------
+
+
+def _step_rotation(R):
+    # Matrices typed from a printout with four decimals are off by ~1e-4.
+    return as_rotation(R, "R", tol=1e-3)
+
+
+def outward_step(R, omega, omegadot, vdot, P, qd, qdd, joint="revolute"):
+    """One outward step of Newton-Euler, from link i to link i+1 (Craig eq. 6.45-6.47; prismatic 6.33-6.35).
+
+    ``R`` is ^i_{i+1}R (not its transpose), ``P`` is ^iP_{i+1}; ``omega``,
+    ``omegadot``, ``vdot`` are link i's, in frame {i}; ``qd``, ``qdd`` joint
+    i+1's rate and acceleration.  Returns link i+1's (omega, omegadot, vdot)
+    in frame {i+1}.  :func:`newton_euler` is this, link after link.
+    Rotation matrices typed with four decimals are accepted (tolerance 1e-3).
+    """
+    R = _step_rotation(R)
+    w, e, a = (as_vector(x, 3, name) for x, name in ((omega, "omega"), (omegadot, "omegadot"), (vdot, "vdot")))
+    P = as_vector(P, 3, "P")
+    qd, qdd = as_scalar(qd, "qd"), as_scalar(qdd, "qdd")
+    Z = np.array([0.0, 0.0, 1.0])
+    a_next = R.T @ (np.cross(e, P) + np.cross(w, np.cross(w, P)) + a)
+    if joint == "revolute":
+        w_next = R.T @ w + qd * Z
+        e_next = R.T @ e + np.cross(R.T @ w, qd * Z) + qdd * Z
+    elif joint == "prismatic":
+        w_next = R.T @ w
+        e_next = R.T @ e
+        a_next = a_next + 2.0 * np.cross(w_next, qd * Z) + qdd * Z
+    else:
+        raise ValueError(f'joint must be "revolute" or "prismatic", got {joint!r}')
+    return w_next, e_next, a_next
+
+
+def link_forces(omega, omegadot, vdot, com, mass, inertia):
+    """The centre-of-mass acceleration and the inertial force and moment of one link (Craig eq. 6.48-6.50).
+
+    All in the link's frame {i}; ``com`` is ^iP_Ci and ``inertia`` ^{Ci}I.
+    Returns (vdot_c, F, N).
+    """
+    w, e, a = (as_vector(x, 3, name) for x, name in ((omega, "omega"), (omegadot, "omegadot"), (vdot, "vdot")))
+    pc = as_vector(com, 3, "com")
+    mass = _nonneg(mass, "mass")
+    I = check_inertia(inertia)
+    ac = np.cross(e, pc) + np.cross(w, np.cross(w, pc)) + a
+    return ac, mass * ac, I @ e + np.cross(w, I @ w)
+
+
+def inward_step(R, f_next, n_next, F, N, P, com):
+    """One inward step, from link i+1 to link i (Craig eq. 6.51-6.52).
+
+    ``R`` is ^i_{i+1}R, ``P`` is ^iP_{i+1}, ``f_next``, ``n_next`` the force and
+    moment on link i+1 in frame {i+1} (for the last link, the load the hand
+    exerts), ``F``, ``N`` link i's inertial force and moment and ``com``
+    ^iP_Ci.  Returns (f_i, n_i) in frame {i}; the joint torque is n_i[2].
+    """
+    R = _step_rotation(R)
+    fn, nn = as_vector(f_next, 3, "f_next"), as_vector(n_next, 3, "n_next")
+    F, N = as_vector(F, 3, "F"), as_vector(N, 3, "N")
+    P, pc = as_vector(P, 3, "P"), as_vector(com, 3, "com")
+    Rf = R @ fn
+    return Rf + F, N + R @ nn + np.cross(pc, F) + np.cross(P, Rf)
+
+
+# ----------------------------------------------------------------------------
+# The structure of the equations (Craig section 6.8)
+# ----------------------------------------------------------------------------
+
+_ZERO3 = (0.0, 0.0, 0.0)
+
+
+def _mass_matrix_scalar(c, q, kin=None):
+    """M(q) on floats, column by column: the torques for qdd = e_j with the arm at rest and no gravity.
+
+    This is Walker and Orin's unit-vector method, with what rest implies
+    written out: every omega is zero, links before j do not move, and M is
+    symmetric, so column j needs the recursion over links j..N only.
+    """
+    rot, pos = _kin_scalar(c, q) if kin is None else kin
+    n = c.n
+    M = [[0.0] * n for _ in range(n)]
+    for j in range(n):
+        # Forward from link j: e = angular, a = linear acceleration, in each link's frame.
+        if c.rev[j]:
+            ex, ey, ez, ax, ay, az = 0.0, 0.0, 1.0, 0.0, 0.0, 0.0
+        else:
+            ex, ey, ez, ax, ay, az = 0.0, 0.0, 0.0, 0.0, 0.0, 1.0
+        Fs, Ns = [None] * n, [None] * n
+        for i in range(j, n):
+            if i > j:
+                ct, st, ca, sa = rot[i]
+                px, py, pz = pos[i]
+                ux, uy, uz = ey * pz - ez * py + ax, ez * px - ex * pz + ay, ex * py - ey * px + az
+                s = ca * ey + sa * ez
+                ex, ey, ez = ct * ex + st * s, -st * ex + ct * s, ca * ez - sa * ey
+                s = ca * uy + sa * uz
+                ax, ay, az = ct * ux + st * s, -st * ux + ct * s, ca * uz - sa * uy
+            qx, qy, qz = c.pc[i]
+            mi = c.m[i]
+            Fs[i] = (mi * (ey * qz - ez * qy + ax), mi * (ez * qx - ex * qz + ay), mi * (ex * qy - ey * qx + az))
+            I0, I1, I2, I3, I4, I5, I6, I7, I8 = c.I[i]
+            Ns[i] = (I0 * ex + I1 * ey + I2 * ez, I3 * ex + I4 * ey + I5 * ez, I6 * ex + I7 * ey + I8 * ez)
+        fx = fy = fz = mx = my = mz = 0.0
+        for i in range(n - 1, j - 1, -1):
+            if i < n - 1:
+                ct, st, ca, sa = rot[i + 1]
+                px, py, pz = pos[i + 1]
+                t = st * fx + ct * fy
+                fx, fy, fz = ct * fx - st * fy, ca * t - sa * fz, sa * t + ca * fz
+                t = st * mx + ct * my
+                mx, my, mz = ct * mx - st * my, ca * t - sa * mz, sa * t + ca * mz
+            else:
+                px = py = pz = 0.0  # no load at the tip
+            Fx, Fy, Fz = Fs[i]
+            qx, qy, qz = c.pc[i]
+            Nx, Ny, Nz = Ns[i]
+            mx, my, mz = (
+                Nx + mx + qy * Fz - qz * Fy + py * fz - pz * fy,
+                Ny + my + qz * Fx - qx * Fz + pz * fx - px * fz,
+                Nz + mz + qx * Fy - qy * Fx + px * fy - py * fx,
+            )
+            fx, fy, fz = fx + Fx, fy + Fy, fz + Fz
+            M[i][j] = M[j][i] = mz if c.rev[i] else fz
+    return M
+
+
+def mass_matrix(arm, q):
+    """The n x n mass matrix M(q) of tau = M qdd + V + G (Craig eq. 6.59).
+
+    Column j is the torque that a unit acceleration of joint j alone needs,
+    with the arm at rest and no gravity.  ``q`` of shape (m, n) gives (m, n, n).
+
+    >>> from robolib.models import planar_2link
+    >>> mass_matrix(planar_2link(1.0, 1.0, 1.0, 1.0), [0.0, 0.0]).tolist()   # eq. 6.60 at theta2 = 0
+    [[5.0, 2.0], [2.0, 1.0]]
+    """
+    _check_arm(arm)
+    q2, batched = as_joint_array(q, arm.n)
+    if not batched:
+        return np.array(_mass_matrix_scalar(_data(arm), q2[0].tolist()))
+    m, n = q2.shape
+    qs = np.repeat(q2, n, axis=0)
+    qdd = np.tile(np.eye(n), (m, 1))
+    tau, _ = _rnea_batch(arm, qs, np.zeros_like(qs), qdd, np.zeros(3), np.zeros(3), np.zeros(3))
+    return np.swapaxes(tau.reshape(m, n, n), 1, 2)
+
+
+def velocity_terms(arm, q, qd):
+    """V(q, qd), the Coriolis and centrifugal torques of eq. 6.59: tau with qdd = 0 and no gravity."""
+    _check_arm(arm)
+    (q2, qd2), batched = _states(arm, ("q", q), ("qd", qd))
+    return newton_euler(arm, q2 if batched else q2[0], qd2 if batched else qd2[0], np.zeros_like(q2) if batched else np.zeros(arm.n), gravity=np.zeros(3))
+
+
+def gravity_terms(arm, q, gravity=GRAVITY):
+    """G(q), the torques that hold the arm still against gravity (eq. 6.59): tau with qd = qdd = 0."""
+    _check_arm(arm)
+    q2, batched = as_joint_array(q, arm.n)
+    z = np.zeros_like(q2) if batched else np.zeros(arm.n)
+    return newton_euler(arm, q2 if batched else q2[0], z, z, gravity=gravity)
+
+
+def velocity_products(qd):
+    """The vectors of eq. 6.64 and 6.65: ([qd1 qd2, qd1 qd3, ..., qd_{n-1} qd_n], [qd1^2, ..., qdn^2])."""
+    qd = as_float_array(qd, "qd")
+    if qd.ndim != 1:
+        raise ValueError(f"qd must have shape (n,), got shape {qd.shape}")
+    check_finite(qd, "qd")
+    n = len(qd)
+    pairs = np.array([qd[j] * qd[k] for j in range(n) for k in range(j + 1, n)])
+    return pairs, qd**2
+
+
+@dataclass
+class ConfigurationSpace:
+    """tau = M qdd + B [qd qd] + C [qd^2] + G (Craig eq. 6.63): each a function of q only."""
+
+    M: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    G: np.ndarray
+
+    def torque(self, qd, qdd):
+        """tau from the configuration-space form, for comparison with :func:`newton_euler`."""
+        pairs, squares = velocity_products(qd)
+        return self.M @ np.asarray(qdd, float) + self.B @ pairs + self.C @ squares + self.G
+
+
+def configuration_space(arm, q, gravity=GRAVITY):
+    """M(q), the Coriolis matrix B(q) (n x n(n-1)/2), the centrifugal matrix C(q) (n x n) and G(q) (eq. 6.63).
+
+    V is quadratic in qd, so its coefficients are read off from V at unit rates:
+    C[:, j] = V(q, e_j) and B[:, (j, k)] = V(q, e_j + e_k) - V(q, e_j) - V(q, e_k),
+    with the pairs (j, k), j < k, in the order of eq. 6.64.
+    """
+    _check_arm(arm)
+    q = as_vector(q, arm.n, "q")
+    n = arm.n
+    E = np.eye(n)
+    C = np.column_stack([velocity_terms(arm, q, E[j]) for j in range(n)])
+    B = np.zeros((n, n * (n - 1) // 2))
+    col = 0
+    for j in range(n):
+        for k in range(j + 1, n):
+            B[:, col] = velocity_terms(arm, q, E[j] + E[k]) - C[:, j] - C[:, k]
+            col += 1
+    return ConfigurationSpace(mass_matrix(arm, q), B, C, gravity_terms(arm, q, gravity))
+
+
+# ----------------------------------------------------------------------------
+# Forward dynamics and simulation (Craig section 6.12)
+# ----------------------------------------------------------------------------
+
+
+def _solve_spd(M, b):
+    """Solve M x = b for a small symmetric positive-definite M (lists), by Cholesky; None if not PD."""
+    n = len(b)
+    if n == 1:
+        return [b[0] / M[0][0]] if M[0][0] > 0.0 else None
+    if n == 2:
+        a, o, d = M[0][0], M[0][1], M[1][1]
+        det = a * d - o * o
+        if a <= 0.0 or det <= 0.0:
+            return None
+        return [(d * b[0] - o * b[1]) / det, (a * b[1] - o * b[0]) / det]
+    L = [[0.0] * n for _ in range(n)]
+    for i in range(n):
+        for j in range(i + 1):
+            s = M[i][j]
+            for k in range(j):
+                s -= L[i][k] * L[j][k]
+            if i == j:
+                if s <= 0.0:
+                    return None
+                L[i][i] = math.sqrt(s)
+            else:
+                L[i][j] = s / L[j][j]
+    y = [0.0] * n
+    for i in range(n):
+        s = b[i]
+        for k in range(i):
+            s -= L[i][k] * y[k]
+        y[i] = s / L[i][i]
+    x = [0.0] * n
+    for i in range(n - 1, -1, -1):
+        s = y[i]
+        for k in range(i + 1, n):
+            s -= L[k][i] * x[k]
+        x[i] = s / L[i][i]
+    return x
+
+
+def _fd_scalar(c, q, qd, tau, g, ft=_ZERO3, nt=_ZERO3):
+    """qdd = M^-1 (tau - V - G) on floats (6.115)."""
+    kin = _kin_scalar(c, q)
+    bias = _rnea_scalar(c, q, qd, [0.0] * c.n, g, ft, nt, kin)
+    M = _mass_matrix_scalar(c, q, kin)
+    rhs = [t - b for t, b in zip(tau, bias)]
+    x = _solve_spd(M, rhs)
+    if x is None:
+        raise ValueError(f"the mass matrix is singular at q = {list(q)}: give every moving link some mass or inertia")
+    return x
+
+
+def forward_dynamics(arm, q, qd, tau, gravity=GRAVITY, f_tip=(0.0, 0.0, 0.0), n_tip=(0.0, 0.0, 0.0), friction=None):
+    """Joint accelerations caused by joint torques: qdd = M^-1 (tau - V - G - F) (Craig eq. 6.115).
+
+    V + G (and the load at the hand, if any) come from one Newton-Euler pass
+    with qdd = 0; M from :func:`mass_matrix`.  ``friction(q, qd)``, if given,
+    returns the friction torques F.  Shapes (n,) or a batch (m, n).
+
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    >>> forward_dynamics(arm, [0, 0], [0, 0], [29.43, 9.81], gravity=(0, -9.81, 0)).round(9).tolist()
+    [0.0, 0.0]
+    """
+    _check_arm(arm)
+    if friction is None and as_float_array(q, "q").ndim == 1:
+        n = arm.n
+        args = [_floats(x, k, name) for x, k, name in ((q, n, "q"), (qd, n, "qd"), (tau, n, "tau"),
+                                                       (gravity, 3, "gravity"), (f_tip, 3, "f_tip"), (n_tip, 3, "n_tip"))]
+        return np.array(_fd_scalar(_data(arm), *args))
+    (q2, qd2, tau2), batched = _states(arm, ("q", q), ("qd", qd), ("tau", tau))
+    m = q2.shape[0]
+    g = _load(gravity, "gravity", m)
+    ft, nt = _load(f_tip, "f_tip", m), _load(n_tip, "n_tip", m)
+    if friction is not None:
+        tau2 = tau2 - np.asarray(friction(q2 if batched else q2[0], qd2 if batched else qd2[0]), dtype=float).reshape(m, arm.n)
+    if not batched:
+        c = _data(arm)
+        return np.array(_fd_scalar(c, q2[0].tolist(), qd2[0].tolist(), tau2[0].tolist(), g.tolist(), ft.tolist(), nt.tolist()))
+    bias, _ = _rnea_batch(arm, q2, qd2, np.zeros_like(q2), g, ft, nt)
+    M = mass_matrix(arm, q2)
+    return np.linalg.solve(M, (tau2 - bias)[..., None])[..., 0]
+
+
+@dataclass
+class Simulation:
+    """A simulated motion: times ``t`` (k+1,), joint positions ``q``, rates ``qd``,
+    accelerations ``qdd`` and torques ``tau``, each (k+1, n)."""
+
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+    tau: np.ndarray
+    method: str
+    dt: float
+
+
+def _torque_function(torque, n):
+    if torque is None:
+        zero = [0.0] * n
+        return lambda t, q, qd: zero, True
+    if callable(torque):
+
+        def f(t, q, qd):
+            out = as_float_array(torque(t, np.array(q), np.array(qd)), "torque(t, q, qd)")
+            if out.shape != (n,):
+                raise ValueError(f"torque(t, q, qd) must return shape ({n},), got shape {out.shape}")
+            return check_finite(out, "torque(t, q, qd)").tolist()
+
+        return f, False
+    const = as_vector(torque, n, "torque").tolist()
+    return lambda t, q, qd: const, True
+
+
+#: Runs with at least this many steps may show a progress bar (if they also take over 2 s).
+_LONG_RUN = 20_000
+
+
+def simulate(arm, torque, q0, qd0, dt, duration, method="rk4", gravity=GRAVITY, friction=None, progress=None):
+    """Integrate the arm's motion under a joint torque (Craig section 6.12).
+
+    ``torque`` is None (no torque), a constant vector, or ``torque(t, q, qd)``
+    returning the n torques.  From ``q0``, ``qd0`` the motion is stepped with
+    ``dt`` for ``duration`` seconds:
+
+    * ``method="euler"``, the notes' scheme (6.117):
+      qd(t+dt) = qd + qdd dt,  q(t+dt) = q + qd dt + qdd dt^2 / 2;
+    * ``method="rk4"``, the classical fourth-order Runge-Kutta scheme on the
+      state (q, qd), whose error per unit time falls as dt^4 instead of dt.
+
+    ``progress``: None shows a tqdm bar for runs of 20 000 steps or more that
+    take longer than 2 s, True always, False never.  ``friction(q, qd)`` adds a friction torque.
+    Returns a :class:`Simulation`.
+    """
+    _check_arm(arm)
+    n = arm.n
+    q = as_vector(q0, n, "q0").tolist()
+    qd = as_vector(qd0, n, "qd0").tolist()
+    dt, duration = _pos(dt, "dt"), _nonneg(duration, "duration")
+    if method not in ("euler", "rk4"):
+        raise ValueError(f'method must be "euler" or "rk4", got {method!r}')
+    g = as_vector(gravity, 3, "gravity").tolist()
+    c = _data(arm)
+    tau_fn, _ = _torque_function(torque, n)
+    steps = int(round(duration / dt))
+    if friction is None:
+
+        def acc(t, q, qd):
+            tau = tau_fn(t, q, qd)
+            return _fd_scalar(c, q, qd, tau, g), tau
+
+    else:
+
+        def acc(t, q, qd):
+            tau = tau_fn(t, q, qd)
+            fr = as_vector(friction(np.array(q), np.array(qd)), n, "friction(q, qd)").tolist()
+            return _fd_scalar(c, q, qd, [a - b for a, b in zip(tau, fr)], g), tau
+
+    Q = np.empty((steps + 1, n))
+    QD = np.empty((steps + 1, n))
+    QDD = np.empty((steps + 1, n))
+    TAU = np.empty((steps + 1, n))
+    bar = None
+    if progress or (progress is None and steps >= _LONG_RUN):
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=steps, delay=0 if progress else 2.0, desc=f"simulate ({method})", unit="step", leave=False)
+    rng = range(n)
+    half = 0.5 * dt
+    a, tau = acc(0.0, q, qd)
+    for k in range(steps):
+        Q[k], QD[k], QDD[k], TAU[k] = q, qd, a, tau
+        t = k * dt
+        if method == "euler":
+            q = [q[i] + qd[i] * dt + 0.5 * a[i] * dt * dt for i in rng]  # (6.117)
+            qd = [qd[i] + a[i] * dt for i in rng]
+        else:
+            k1q, k1v = qd, a
+            q2 = [q[i] + half * k1q[i] for i in rng]
+            v2 = [qd[i] + half * k1v[i] for i in rng]
+            k2v, _ = acc(t + half, q2, v2)
+            q3 = [q[i] + half * v2[i] for i in rng]
+            v3 = [qd[i] + half * k2v[i] for i in rng]
+            k3v, _ = acc(t + half, q3, v3)
+            q4 = [q[i] + dt * v3[i] for i in rng]
+            v4 = [qd[i] + dt * k3v[i] for i in rng]
+            k4v, _ = acc(t + dt, q4, v4)
+            q = [q[i] + dt / 6.0 * (k1q[i] + 2.0 * v2[i] + 2.0 * v3[i] + v4[i]) for i in rng]
+            qd = [qd[i] + dt / 6.0 * (k1v[i] + 2.0 * k2v[i] + 2.0 * k3v[i] + k4v[i]) for i in rng]
+        a, tau = acc(t + dt, q, qd)
+        if bar is not None and (k + 1) % 500 == 0:
+            bar.update(500)
+    Q[steps], QD[steps], QDD[steps], TAU[steps] = q, qd, a, tau
+    if bar is not None:
+        bar.update(steps - bar.n)
+        bar.close()
+    return Simulation(np.arange(steps + 1) * dt, Q, QD, QDD, TAU, method, dt)
+
+
+# ----------------------------------------------------------------------------
+# Energy
+# ----------------------------------------------------------------------------
+
+
+def kinetic_energy(arm, q, qd):
+    """Kinetic energy, the sum over links of m v_C.v_C / 2 + w.I_C w / 2 (Craig eq. 6.69-6.70).
+
+    Computed from the propagated link velocities (not from M), so that
+    ``qd @ M @ qd / 2`` can be checked against it.  Shapes (n,) or (m, n).
+    """
+    _check_arm(arm)
+    (q2, qd2), batched = _states(arm, ("q", q), ("qd", qd))
+    W, V, _ = _propagate(arm, q2, qd2)
+    k = np.zeros(q2.shape[0])
+    for i, link in enumerate(arm.links):
+        w, v = W[:, i], V[:, i]
+        vc = v + _cross(w, np.broadcast_to(link.com, w.shape))
+        k += 0.5 * link.mass * np.sum(vc * vc, axis=1) + 0.5 * np.sum(w * (w @ link.inertia.T), axis=1)
+    return k if batched else float(k[0])
+
+
+def potential_energy(arm, q, gravity=GRAVITY):
+    """Potential energy -sum m_i g . ^0P_Ci, zero with every centre of mass at the base origin (Craig eq. 6.71)."""
+    _check_arm(arm)
+    q2, batched = as_joint_array(q, arm.n)
+    g = as_vector(gravity, 3, "gravity")
+    Ts = link_frames(arm, q2)
+    u = np.zeros(q2.shape[0])
+    for i, link in enumerate(arm.links):
+        pc = Ts[:, i, :3, :3] @ link.com + Ts[:, i, :3, 3]
+        u -= link.mass * (pc @ g)
+    return u if batched else float(u[0])
+
+
+def total_energy(arm, q, qd, gravity=GRAVITY):
+    """Kinetic plus potential energy; constant along an unforced, frictionless motion."""
+    return kinetic_energy(arm, q, qd) + potential_energy(arm, q, gravity)

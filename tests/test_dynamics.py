@@ -1,0 +1,448 @@
+"""Tests of robolib.dynamics (Chapter 6)."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from robolib.dynamics import (
+    box_inertia,
+    check_inertia,
+    configuration_space,
+    cylinder_inertia,
+    cylinder_mass,
+    forward_dynamics,
+    gravity_terms,
+    inward_step,
+    kinetic_energy,
+    link_forces,
+    mass_matrix,
+    newton_euler,
+    outward_step,
+    parallel_axis,
+    point_mass_inertia,
+    potential_energy,
+    rotate_inertia,
+    simulate,
+    total_energy,
+    velocity_products,
+    velocity_terms,
+)
+from robolib.kinematics import Link, SerialArm
+from robolib.models import planar_2link, planar_3link
+from robolib.transforms import rot_axis, rotx, transform
+from robolib.velocity import jacobian, static_torques
+
+angle = st.floats(-np.pi, np.pi, allow_nan=False)
+
+
+@st.composite
+def massive_arms(draw, max_links=5):
+    """Random arms with random mass properties: box-shaped links in random orientations."""
+    n = draw(st.integers(1, max_links))
+    links = []
+    for _ in range(n):
+        mass = draw(st.floats(0.1, 5.0))
+        box = box_inertia(mass, *(draw(st.floats(0.02, 0.5)) for _ in range(3)))
+        R = rot_axis(draw(st.lists(st.floats(-1, 1), min_size=3, max_size=3).filter(lambda k: np.linalg.norm(k) > 0.1)), draw(angle))
+        links.append(
+            Link(
+                draw(st.sampled_from([0.0, np.pi / 2, -np.pi / 2, draw(angle)])),
+                draw(st.floats(0.0, 0.5)),
+                draw(st.floats(-0.3, 0.3)),
+                draw(angle),
+                joint=draw(st.sampled_from(["revolute", "revolute", "prismatic"])),
+                mass=mass,
+                com=draw(st.lists(st.floats(-0.3, 0.3), min_size=3, max_size=3)),
+                inertia=rotate_inertia(box, R),
+            )
+        )
+    tool = None
+    if draw(st.booleans()):
+        tool = transform(rotx(draw(angle)), draw(st.lists(st.floats(-0.2, 0.2), min_size=3, max_size=3)))
+    return SerialArm(links, tool=tool)
+
+
+def _vec(data, n, lo=-2.0, hi=2.0):
+    return np.array(data.draw(st.lists(st.floats(lo, hi), min_size=n, max_size=n)))
+
+
+# ----------------------------------------------------------------------------- mass distribution
+
+
+def _grid_inertia(points, mass):
+    """Inertia about the centroid of equal point masses: an independent, brute-force reference."""
+    p = points - points.mean(axis=0)
+    mi = mass / len(p)
+    return mi * (np.sum(p * p) * np.eye(3) - p.T @ p)
+
+
+def test_cylinder_and_box_against_a_point_cloud():
+    g = (np.arange(80) + 0.5) / 80
+    X, Y, Z = np.meshgrid(g * 0.3 - 0.15, g * 0.04 - 0.02, g * 0.04 - 0.02, indexing="ij")
+    pts = np.column_stack([X.ravel(), Y.ravel(), Z.ravel()])
+    inside = pts[pts[:, 1] ** 2 + pts[:, 2] ** 2 <= 0.02**2]
+    np.testing.assert_allclose(cylinder_inertia(2.0, 0.02, 0.3, "x"), _grid_inertia(inside, 2.0), rtol=2e-3, atol=1e-7)
+    np.testing.assert_allclose(box_inertia(2.0, 0.3, 0.04, 0.04), _grid_inertia(pts, 2.0), rtol=1e-3, atol=1e-8)
+    I = cylinder_inertia(1.0, 0.1, 0.5, "z")
+    assert I[2, 2] == pytest.approx(0.005) and I[0, 0] == pytest.approx((3 * 0.01 + 0.25) / 12)
+
+
+def test_the_notes_cylinder_masses():
+    """1% Cr steel, radius 0.02 m: the notes' masses 2.965, 2.4708, 1.9767 kg."""
+    for L, m in ((0.3, 2.965), (0.25, 2.4708), (0.2, 1.9767)):
+        assert cylinder_mass(0.02, L, 7865) == pytest.approx(m, abs=1e-4)
+
+
+def test_parallel_axis_against_a_point_cloud():
+    rng = np.random.default_rng(1)
+    pts = rng.normal(size=(500, 3)) * [0.1, 0.2, 0.05]
+    pts -= pts.mean(axis=0)
+    Ic = _grid_inertia(pts, 3.0)
+    shift = np.array([0.3, -0.1, 0.2])
+    p = pts + shift
+    mi = 3.0 / len(p)
+    I_origin = mi * (np.sum(p * p) * np.eye(3) - p.T @ p)
+    np.testing.assert_allclose(parallel_axis(Ic, 3.0, shift), I_origin, atol=1e-12)
+    assert np.all(point_mass_inertia() == 0)
+
+
+def test_inertia_checks():
+    with pytest.raises(ValueError, match="symmetric"):
+        check_inertia([[1, 0.1, 0], [0, 1, 0], [0, 0, 1]])
+    with pytest.raises(ValueError, match="positive semi-definite"):
+        check_inertia(np.diag([1.0, -1.0, 1.0]))
+    with pytest.raises(ValueError, match="triangle inequality"):
+        check_inertia(np.diag([1.0, 1.0, 3.0]))
+    with pytest.raises(ValueError, match="shape"):
+        check_inertia(np.eye(2))
+    with pytest.raises(ValueError, match="finite"):
+        check_inertia(np.diag([1.0, np.nan, 1.0]))
+    with pytest.raises(ValueError, match="mass must be >= 0"):
+        cylinder_inertia(-1.0, 0.1, 1.0)
+    with pytest.raises(ValueError, match="radius must be > 0"):
+        cylinder_inertia(1.0, 0.0, 1.0)
+    with pytest.raises(ValueError, match="axis"):
+        cylinder_inertia(1.0, 0.1, 1.0, axis="w")
+    with pytest.raises(ValueError, match="mass must be >= 0"):
+        Link(0, 0, 0, mass=-2.0)
+    with pytest.raises(ValueError, match="symmetric"):
+        Link(0, 0, 0, mass=1.0, inertia=[[1, 2, 0], [0, 1, 0], [0, 0, 1]])
+    with pytest.raises(ValueError):
+        Link(0, 0, 0, mass=1.0, inertia=-np.eye(3))
+
+
+# ----------------------------------------------------------------------------- Newton-Euler
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.data())
+def test_tau_is_M_qdd_plus_V_plus_G(data):
+    arm = data.draw(massive_arms())
+    q, qd, qdd = (_vec(data, arm.n) for _ in range(3))
+    g = np.array([0.3, -1.0, -9.81])
+    tau = newton_euler(arm, q, qd, qdd, gravity=g)
+    M = mass_matrix(arm, q)
+    np.testing.assert_allclose(M, M.T, atol=1e-10)
+    assert np.all(np.linalg.eigvalsh(M) > 0)
+    np.testing.assert_allclose(tau, M @ qdd + velocity_terms(arm, q, qd) + gravity_terms(arm, q, g), atol=1e-9)
+    cs = configuration_space(arm, q, g)
+    np.testing.assert_allclose(cs.torque(qd, qdd), tau, atol=1e-9)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.data())
+def test_newton_euler_equals_lagrange_by_finite_differences(data):
+    """tau = d/dt dL/dqd - dL/dq, with L = K - U from the link velocities and positions alone (no M, no recursion)."""
+    arm = data.draw(massive_arms(max_links=4))
+    q, qd, qdd = (_vec(data, arm.n, -1.0, 1.0) for _ in range(3))
+    g = np.array([0.0, -3.0, -9.81])
+    n, h = arm.n, 1e-5
+    E = np.eye(n)
+
+    def dK_dqd(q_, qd_):
+        return np.array([(kinetic_energy(arm, q_, qd_ + h * E[i]) - kinetic_energy(arm, q_, qd_ - h * E[i])) / (2 * h) for i in range(n)])
+
+    def L(q_, qd_):
+        return kinetic_energy(arm, q_, qd_) - potential_energy(arm, q_, g)
+
+    ddt = (dK_dqd(q + h * qd + 0.5 * h * h * qdd, qd + h * qdd) - dK_dqd(q - h * qd + 0.5 * h * h * qdd, qd - h * qdd)) / (2 * h)
+    dL_dq = np.array([(L(q + h * E[i], qd) - L(q - h * E[i], qd)) / (2 * h) for i in range(n)])
+    np.testing.assert_allclose(newton_euler(arm, q, qd, qdd, gravity=g), ddt - dL_dq, atol=2e-4, rtol=1e-4)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.data())
+def test_kinetic_energy_is_half_qd_M_qd(data):
+    arm = data.draw(massive_arms())
+    q, qd = _vec(data, arm.n), _vec(data, arm.n)
+    assert kinetic_energy(arm, q, qd) == pytest.approx(0.5 * qd @ mass_matrix(arm, q) @ qd, rel=1e-9, abs=1e-12)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.data())
+def test_batch_equals_single_and_trace_equals_steps(data):
+    arm = data.draw(massive_arms())
+    m = 4
+    Q, QD, QDD = (np.array([_vec(data, arm.n) for _ in range(m)]) for _ in range(3))
+    ft, nt = _vec(data, 3), _vec(data, 3)
+    tau_b = newton_euler(arm, Q, QD, QDD, f_tip=ft, n_tip=nt)
+    assert tau_b.shape == (m, arm.n)
+    for k in range(m):
+        np.testing.assert_allclose(tau_b[k], newton_euler(arm, Q[k], QD[k], QDD[k], f_tip=ft, n_tip=nt), atol=1e-10)
+    np.testing.assert_allclose(mass_matrix(arm, Q)[1], mass_matrix(arm, Q[1]), atol=1e-10)
+    np.testing.assert_allclose(forward_dynamics(arm, Q, QD, tau_b, f_tip=ft, n_tip=nt), QDD, atol=1e-7)
+    # the trace of state 0, against one step at a time
+    tau, tr = newton_euler(arm, Q[0], QD[0], QDD[0], f_tip=ft, n_tip=nt, trace=True)
+    np.testing.assert_allclose(tau, tau_b[0], atol=1e-10)
+    from robolib.velocity import _link_rp
+
+    Rs = [(R[0], P[0]) for R, P in _link_rp(arm, Q[:1])]
+    w, e, a = np.zeros(3), np.zeros(3), np.array([0.0, 0.0, 9.81])
+    for i, link in enumerate(arm.links):
+        w, e, a = outward_step(Rs[i][0], w, e, a, Rs[i][1], QD[0, i], QDD[0, i], link.joint)
+        ac, F, N = link_forces(w, e, a, link.com, link.mass, link.inertia)
+        for name, val in (("omega", w), ("omegadot", e), ("vdot", a), ("vdot_c", ac), ("F", F), ("N", N)):
+            np.testing.assert_allclose(getattr(tr, name)[i], val, atol=1e-10)
+    if arm.tool is None:
+        f, nn = ft, nt
+        R_next, P_next = np.eye(3), np.zeros(3)
+    else:
+        f, nn = ft, nt
+        R_next, P_next = arm.tool[:3, :3], arm.tool[:3, 3]
+    for i in range(arm.n - 1, -1, -1):
+        f, nn = inward_step(R_next, f, nn, tr.F[i], tr.N[i], P_next, arm.links[i].com)
+        np.testing.assert_allclose(tr.f[i], f, atol=1e-9)
+        np.testing.assert_allclose(tr.n[i], nn, atol=1e-9)
+        R_next, P_next = Rs[i]
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.data())
+def test_tip_load_enters_as_J_transpose_F(data):
+    arm = data.draw(massive_arms())
+    q, qd, qdd = (_vec(data, arm.n) for _ in range(3))
+    F = _vec(data, 6, -5, 5)
+    diff = newton_euler(arm, q, qd, qdd, f_tip=F[:3], n_tip=F[3:]) - newton_euler(arm, q, qd, qdd)
+    np.testing.assert_allclose(diff, jacobian(arm, q, "tool").T @ F, atol=1e-9)
+    np.testing.assert_allclose(diff, static_torques(arm, q, F[:3], F[3:]), atol=1e-9)
+
+
+def test_planar_2link_against_the_closed_form_M_V_G():
+    """Craig eq. 6.60-6.62, typed in from the closed forms."""
+    l1, l2, m1, m2, g = 0.8, 0.5, 2.0, 1.5, 9.81
+    arm = planar_2link(l1, l2, m1, m2)
+    rng = np.random.default_rng(2)
+    for _ in range(5):
+        (t1, t2), (d1, d2), qdd = rng.normal(size=(3, 2))
+        c2, s2 = np.cos(t2), np.sin(t2)
+        M = np.array([[l2**2 * m2 + 2 * l1 * l2 * m2 * c2 + l1**2 * (m1 + m2), l2**2 * m2 + l1 * l2 * m2 * c2], [l2**2 * m2 + l1 * l2 * m2 * c2, l2**2 * m2]])
+        V = np.array([-m2 * l1 * l2 * s2 * d2**2 - 2 * m2 * l1 * l2 * s2 * d1 * d2, m2 * l1 * l2 * s2 * d1**2])
+        G = np.array([m2 * l2 * g * np.cos(t1 + t2) + (m1 + m2) * l1 * g * np.cos(t1), m2 * l2 * g * np.cos(t1 + t2)])
+        np.testing.assert_allclose(newton_euler(arm, [t1, t2], [d1, d2], qdd, gravity=(0, -g, 0)), M @ qdd + V + G, atol=1e-10)
+        cs = configuration_space(arm, [t1, t2], (0, -g, 0))
+        np.testing.assert_allclose(cs.B, [[-2 * m2 * l1 * l2 * s2], [0.0]], atol=1e-12)
+        np.testing.assert_allclose(cs.C, [[0.0, -m2 * l1 * l2 * s2], [m2 * l1 * l2 * s2, 0.0]], atol=1e-12)
+
+
+def test_the_notes_three_link_arm():
+    """The notes' dynamics example, with their inputs (and the tip force in their program's log).
+
+    The reference is not robolib: it is the closed-form sum of the links' own
+    accelerations, done here with complex numbers in the plane.
+    """
+    L = np.array([0.3, 0.25, 0.2])
+    m = np.array([cylinder_mass(0.02, x, 7865) for x in L])
+    Izz = m * (3 * 0.02**2 + L**2) / 12
+    arm = planar_3link(*L, m=m, com=[(x / 2, 0, 0) for x in L], inertia=[cylinder_inertia(mi, 0.02, x) for mi, x in zip(m, L)])
+    th, thd, thdd = np.radians([30, 80, 0]), np.array([3.0, 2, 4]), np.array([4.0, 5, 7])
+    tau = newton_euler(arm, th, thd, thdd, gravity=(0, -9.81, 0), f_tip=(8.6602, 5.0, 0))
+    # planar reference: positions as complex numbers; acceleration of a point = sum over the links behind it
+    phi, w, wd = np.cumsum(th), np.cumsum(thd), np.cumsum(thdd)
+    joints = np.concatenate([[0], np.cumsum(L * np.exp(1j * phi))])
+    comz = joints[:3] + 0.5 * L * np.exp(1j * phi)
+
+    def acc(point, k):  # acceleration of a point carried by link k (0-based)
+        a = 0
+        for j in range(k + 1):
+            r = (joints[j + 1] if j < k else point) - joints[j]
+            a += (1j * wd[j] - w[j] ** 2) * r
+        return a
+
+    F = [m[k] * (acc(comz[k], k) + 9.81j) for k in range(3)]
+    f_tip = (8.6602 + 5.0j) * np.exp(1j * phi[2])
+    cross = lambda r, f: (np.conj(r) * f).imag  # noqa: E731
+    ref = []
+    for i in range(3):  # tau_i = moment about joint i of everything beyond it
+        t = cross(joints[3] - joints[i], f_tip)
+        for k in range(i, 3):
+            t += cross(comz[k] - joints[i], F[k]) + Izz[k] * wd[k]
+        ref.append(t)
+    np.testing.assert_allclose(tau, ref, atol=1e-10)
+    assert tau[0] == pytest.approx(14.7552, abs=0.03)  # the notes' program; their table prints 4.7552
+
+
+def test_the_notes_static_table():
+    """With the arm at rest, the torques are G + J^T F; the notes' table has n2 = -1.4502 and n1 = 17.929."""
+    L = np.array([0.3, 0.25, 0.2])
+    m = [cylinder_mass(0.02, x, 7865) for x in L]
+    arm = planar_3link(*L, m=m, com=[(x / 2, 0, 0) for x in L], inertia=[cylinder_inertia(mi, 0.02, x) for mi, x in zip(m, L)])
+    q = np.radians([30, 80, 0])
+    tau = newton_euler(arm, q, np.zeros(3), np.zeros(3), gravity=(0, -9.81, 0), f_tip=(8.6602, 5.0, 0))
+    ref = gravity_terms(arm, q, (0, -9.81, 0)) + jacobian(arm, q, "tool")[[0, 1, 5]].T @ [8.6602, 5.0, 0.0]
+    np.testing.assert_allclose(tau, ref, atol=1e-10)
+    assert tau[2] == pytest.approx(0.3353, abs=2e-3)
+    assert tau[1] == pytest.approx(-1.1151, abs=1e-2) and abs(tau[1] - -1.4502) > 0.3
+    assert tau[0] == pytest.approx(16.8157, abs=2e-2) and abs(tau[0] - 17.929) > 1.0
+
+
+def test_velocity_products():
+    pairs, squares = velocity_products([1.0, 2.0, 3.0])
+    np.testing.assert_allclose(pairs, [2.0, 3.0, 6.0])
+    np.testing.assert_allclose(squares, [1.0, 4.0, 9.0])
+
+
+# ----------------------------------------------------------------------------- forward dynamics and simulation
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.data())
+def test_forward_dynamics_inverts_newton_euler(data):
+    arm = data.draw(massive_arms())
+    q, qd, qdd = (_vec(data, arm.n) for _ in range(3))
+    tau = newton_euler(arm, q, qd, qdd)
+    np.testing.assert_allclose(forward_dynamics(arm, q, qd, tau), qdd, atol=1e-7)
+
+
+def test_forward_dynamics_with_friction():
+    arm = planar_2link(1, 1, 1, 1)
+    q, qd, qdd = [0.2, 0.3], [1.0, -1.0], [0.5, 0.1]
+    tau = newton_euler(arm, q, qd, qdd) + 0.4 * np.array(qd)
+    np.testing.assert_allclose(forward_dynamics(arm, q, qd, tau, friction=lambda q, qd: 0.4 * np.asarray(qd)), qdd, atol=1e-10)
+
+
+def _drift(arm, method, dt, duration=1.0):
+    sim = simulate(arm, None, [0.4, 1.2], [2.0, -1.0], dt, duration, method=method, gravity=(0, 0, 0), progress=False)
+    E = total_energy(arm, sim.q, sim.qd, gravity=(0, 0, 0))
+    return np.max(np.abs(E - E[0]))
+
+
+def test_rk4_conserves_energy_to_fourth_order_and_euler_to_first():
+    """No torque, no gravity: the energy is constant, and the integrators' drift shrinks as dt^4 and dt."""
+    arm = planar_2link(1.0, 0.7, 1.0, 0.6)
+    r4 = _drift(arm, "rk4", 0.02) / _drift(arm, "rk4", 0.01)
+    r1 = _drift(arm, "euler", 0.002) / _drift(arm, "euler", 0.001)
+    assert 10 < r4 < 24, r4  # 2^4 = 16
+    assert 1.6 < r1 < 2.5, r1  # 2^1 = 2
+    assert _drift(arm, "rk4", 0.001) < 1e-9
+
+
+def test_simulate_holds_a_gravity_compensated_arm_still_and_follows_a_torque_function():
+    arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    q0 = [0.3, 0.4]
+    sim = simulate(arm, gravity_terms(arm, q0, (0, -9.81, 0)), q0, [0, 0], 0.01, 1.0, gravity=(0, -9.81, 0))
+    np.testing.assert_allclose(sim.q[-1], q0, atol=1e-9)
+    assert sim.t.shape == (101,) and sim.q.shape == (101, 2)
+    # a torque function of time: tau = M qdd_ref + V + G with constant qdd_ref gives q = q0 + qdd_ref t^2 / 2
+    qdd_ref = np.array([0.5, -0.2])
+
+    def tau(t, q, qd):
+        return newton_euler(arm, q, qd, qdd_ref, gravity=(0, -9.81, 0))
+
+    sim = simulate(arm, tau, q0, [0, 0], 0.01, 1.0, gravity=(0, -9.81, 0), method="rk4")
+    np.testing.assert_allclose(sim.q[-1], np.array(q0) + 0.5 * qdd_ref, atol=1e-9)
+    np.testing.assert_allclose(sim.qdd[50], qdd_ref, atol=1e-9)
+    # the notes' Euler scheme is exact for constant acceleration too
+    sim = simulate(arm, tau, q0, [0, 0], 0.01, 1.0, gravity=(0, -9.81, 0), method="euler")
+    np.testing.assert_allclose(sim.q[-1], np.array(q0) + 0.5 * qdd_ref, atol=1e-9)
+
+
+def test_potential_energy_of_the_2link_arm():
+    arm = planar_2link(1.0, 0.5, 2.0, 3.0)
+    q = [0.3, 0.5]
+    y1, y2 = np.sin(0.3), np.sin(0.3) + 0.5 * np.sin(0.8)
+    assert potential_energy(arm, q, (0, -9.81, 0)) == pytest.approx(9.81 * (2.0 * y1 + 3.0 * y2))
+
+
+# ----------------------------------------------------------------------------- bad input
+
+
+def test_bad_input():
+    arm = planar_2link(1, 1)
+    with pytest.raises(ValueError, match="qd must have shape"):
+        newton_euler(arm, [0, 0], [0, 0, 0], [0, 0])
+    with pytest.raises(ValueError, match="same shape"):
+        newton_euler(arm, [[0, 0], [1, 1]], [[0, 0]], [[0, 0]])
+    with pytest.raises(ValueError, match="finite"):
+        newton_euler(arm, [0, np.nan], [0, 0], [0, 0])
+    with pytest.raises(ValueError, match="finite"):
+        newton_euler(arm, [[0, np.nan]], [[0, 0]], [[0, 0]])
+    with pytest.raises(ValueError, match="gravity must have shape"):
+        newton_euler(arm, [0, 0], [0, 0], [0, 0], gravity=(0, -9.81))
+    with pytest.raises(TypeError, match="numeric"):
+        newton_euler(arm, "0, 0", [0, 0], [0, 0])
+    with pytest.raises(TypeError, match="arm must be a SerialArm"):
+        mass_matrix(None, [0, 0])
+    with pytest.raises(ValueError, match='method must be "euler" or "rk4"'):
+        simulate(arm, None, [0, 0], [0, 0], 0.01, 1.0, method="leapfrog")
+    with pytest.raises(ValueError, match="dt must be > 0"):
+        simulate(arm, None, [0, 0], [0, 0], 0.0, 1.0)
+    with pytest.raises(ValueError, match=r"torque\(t, q, qd\) must return shape"):
+        simulate(arm, lambda t, q, qd: [1.0], [0, 0], [0, 0], 0.01, 0.1)
+    massless = SerialArm([Link(0, 0, 0), Link(0, 1, 0)])
+    with pytest.raises(ValueError, match="mass matrix is singular"):
+        forward_dynamics(massless, [0, 0], [0, 0], [1, 1])
+    with pytest.raises(ValueError, match="orthonormal"):
+        outward_step(2 * np.eye(3), [0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0], 1.0, 0.0)
+    with pytest.raises(ValueError, match="joint must be"):
+        outward_step(np.eye(3), [0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0], 1.0, 0.0, joint="spherical")
+
+
+def test_puma560_gravity_torques_in_a_batch():
+    models = pytest.importorskip("robolib.models")
+    if not hasattr(models, "puma560"):
+        pytest.skip("robolib.models.puma560 is not there yet")
+    arm = models.puma560()
+    rng = np.random.default_rng(3)
+    Q = rng.uniform(-np.pi, np.pi, size=(20, 6))
+    G = gravity_terms(arm, Q)
+    assert G.shape == (20, 6)
+    for k in (0, 7, 19):
+        np.testing.assert_allclose(G[k], gravity_terms(arm, Q[k]), atol=1e-10)
+    # joint 1's axis is vertical: gravity does no work on it
+    np.testing.assert_allclose(G[:, 0], 0.0, atol=1e-10)
+    # the potential energy's gradient is G
+    h, q = 1e-6, Q[0]
+    grad = [(potential_energy(arm, q + h * e) - potential_energy(arm, q - h * e)) / (2 * h) for e in np.eye(6)]
+    np.testing.assert_allclose(G[0], grad, atol=1e-5)
+
+
+# ----------------------------------------------------------------------------- the explorers
+
+
+def test_explorers_and_their_kernel_free_counterparts():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from robolib.widgets.dynamics import EllipseView, TorqueView, ellipse_explorer, ellipse_scrubber, torque_explorer, torque_scrubber
+
+    arm = planar_2link(0.6, 0.3, 1.0, 1.0)
+    view = EllipseView(arm, [0.2, 1.0])
+    assert view.update([0.2, 0.7]) == pytest.approx(0.6 * 0.3 * np.sin(0.7))
+    assert view.update([0.2, 0.0]) == pytest.approx(0.0, abs=1e-12)
+    assert "singular" in view.title.get_text()
+    sim = TorqueView(arm, [0.0, 0.0], duration=0.2).update(gravity_terms(arm, [0.0, 0.0], (0, -9.81, 0)))
+    np.testing.assert_allclose(sim.q[-1], [0.0, 0.0], atol=1e-9)  # the holding torques hold it
+    # live explorers: moving a slider changes the picture
+    for box in (ellipse_explorer(arm, [0.2, 1.0]), torque_explorer(arm, [0.0, 0.0], duration=0.2)):
+        image = box.children[0]
+        sliders = box.children[1].children
+        before = image.value
+        sliders[1].value = sliders[1].value + 10.0
+        assert image.value != before
+    html = ellipse_scrubber(arm, [0.2, 1.0], 1, [0, 90, 180], alt="ellipses").html
+    assert html.count("data:image/png;base64,") == 4  # the first picture and three frames
+    html = torque_scrubber(arm, [0.0, 0.0], 0, [0.0, 5.0], [0.0, 0.0], alt="arm", duration=0.2).html
+    assert 'type="range"' in html
+    with pytest.raises(ValueError, match="planar"):
+        EllipseView(SerialArm([Link(np.pi / 2, 0, 0), Link(0, 1, 0)]))

@@ -1,0 +1,763 @@
+"""Linear control of manipulators (Craig, Chapter 9), and computed-torque control of an arm.
+
+The module follows the notes' order:
+
+* a second-order system ``m x'' + b x' + k x = f`` (Craig eq. 9.34): its
+  characteristic roots, natural frequency and damping ratio, the three
+  damping cases and the closed-form response to initial conditions
+  (Craig Sec. 9.2-9.3);
+* position control with a PD law ``f = -kp x - kv x'`` (Craig eq. 9.35-9.38),
+  and the gains that give a critically damped loop or a chosen natural
+  frequency;
+* control-law partitioning, ``f = alpha f' + beta`` (Craig Sec. 9.5), and with
+  it trajectory following (eq. 9.50-9.52), disturbance rejection and the
+  steady-state error ``f_dist / kp`` (eq. 9.53-9.56), and PID control
+  (eq. 9.57-9.59);
+* computed-torque (model-based) control of a serial arm, whose feedforward
+  part is the notes' eq. 9.1, built on :mod:`robolib.dynamics`.
+
+Every simulation returns a :class:`Response` holding time histories.  They
+are integrated with the classic fourth-order Runge-Kutta scheme on a fixed
+grid (:func:`rk4`); the tests check it against ``scipy.integrate.solve_ivp``.
+
+Sign conventions.  The error is ``e = x_d - x`` (eq. 9.2).  A disturbance
+``f_dist`` is a constant load that pushes the block back, towards -x (like
+the weight of a vertical axis): the plant is ``m x'' + b x' + k x = f - f_dist``.
+With that sign the error equation of the partitioned servo on a unit mass
+is exactly the notes' ``e'' + kv e' + kp e = f_dist`` (eq. 9.53); for a mass
+``m`` the right-hand side is ``f_dist / m``.
+"""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validate import as_float_array, as_scalar, check_finite
+
+__all__ = [
+    "DAMPING_TOL",
+    "characteristic_roots",
+    "natural_frequency",
+    "damping_ratio",
+    "classify",
+    "free_response",
+    "peak_overshoot",
+    "closed_loop",
+    "critical_gains",
+    "gains_for",
+    "steady_state_error",
+    "pid_roots",
+    "pid_is_stable",
+    "Trajectory",
+    "cubic_trajectory",
+    "quintic_trajectory",
+    "Response",
+    "rk4",
+    "time_grid",
+    "pd_control",
+    "servo",
+    "computed_torque",
+]
+
+#: Relative tolerance on the discriminant b^2 - 4 m k below which a system
+#: counts as critically damped: |b^2 - 4mk| <= DAMPING_TOL * (b^2 + 4mk).
+DAMPING_TOL = 1e-9
+
+
+# --------------------------------------------------------------------------
+# input checks
+# --------------------------------------------------------------------------
+
+
+def _positive(value, name):
+    value = as_scalar(value, name)
+    if value <= 0:
+        raise ValueError(f"{name} must be > 0, got {value}")
+    return value
+
+
+def _nonnegative(value, name):
+    value = as_scalar(value, name)
+    if value < 0:
+        raise ValueError(f"{name} must be >= 0, got {value}")
+    return value
+
+
+def _mbk(m, b, k):
+    return _positive(m, "m"), as_scalar(b, "b"), as_scalar(k, "k")
+
+
+# --------------------------------------------------------------------------
+# second-order systems (Craig Sec. 9.2-9.3, eq. 9.34)
+# --------------------------------------------------------------------------
+
+
+def characteristic_roots(m, b, k):
+    """The two roots of m s^2 + b s + k = 0, the characteristic equation of eq. 9.34 (Craig Sec. 9.2).
+
+    s = -b / 2m +- sqrt(b^2 - 4 m k) / 2m.  Returned as a complex array of
+    shape (2,), the root with the larger real part (or positive imaginary
+    part) first.
+
+    >>> characteristic_roots(1, 5, 6)
+    array([-2.+0.j, -3.+0.j])
+    >>> characteristic_roots(1, 2, 5)
+    array([-1.+2.j, -1.-2.j])
+    """
+    m, b, k = _mbk(m, b, k)
+    disc = b * b - 4.0 * m * k
+    if abs(disc) <= DAMPING_TOL * (b * b + 4.0 * m * abs(k)):
+        disc = 0.0
+    if disc >= 0:
+        r = math.sqrt(disc)
+        return np.array([(-b + r) / (2 * m), (-b - r) / (2 * m)], dtype=complex)
+    r = math.sqrt(-disc)
+    return np.array([complex(-b / (2 * m), r / (2 * m)), complex(-b / (2 * m), -r / (2 * m))])
+
+
+def natural_frequency(m, k):
+    """omega_n = sqrt(k / m), in rad/s (Craig Sec. 9.2).  Needs k >= 0.
+
+    >>> natural_frequency(1, 16)
+    4.0
+    """
+    m, k = _positive(m, "m"), as_scalar(k, "k")
+    if k < 0:
+        raise ValueError(f"k must be >= 0 for a natural frequency, got {k}: a negative stiffness has no oscillation, only divergence")
+    return math.sqrt(k / m)
+
+
+def damping_ratio(m, b, k):
+    """zeta = b / (2 sqrt(m k)) (Craig Sec. 9.2).  Needs k > 0.
+
+    zeta < 1 underdamped, zeta = 1 critically damped, zeta > 1 overdamped.
+
+    >>> damping_ratio(1, 8, 16)
+    1.0
+    """
+    m, b, k = _mbk(m, b, k)
+    if k <= 0:
+        raise ValueError(f"k must be > 0 for a damping ratio, got {k}")
+    return b / (2.0 * math.sqrt(m * k))
+
+
+def classify(m, b, k):
+    """Name the behaviour of m x'' + b x' + k x = 0 (Craig Sec. 9.2).
+
+    Returns "underdamped" (complex roots), "critically damped" (a repeated
+    real root), "overdamped" (two distinct real roots), "undamped" (b = 0:
+    roots on the imaginary axis, oscillation that never dies), "marginally
+    stable" (k = 0: a root at the origin, so the block does not return), or
+    "unstable" (b < 0 or k < 0: a root in the right half-plane).
+
+    >>> classify(1, 8, 16), classify(1, 2, 16), classify(1, 10, 16)
+    ('critically damped', 'underdamped', 'overdamped')
+    """
+    m, b, k = _mbk(m, b, k)
+    if b < 0 or k < 0:
+        return "unstable"
+    if k == 0:
+        return "marginally stable"
+    if b == 0:
+        return "undamped"
+    disc = b * b - 4.0 * m * k
+    if abs(disc) <= DAMPING_TOL * (b * b + 4.0 * m * k):
+        return "critically damped"
+    return "overdamped" if disc > 0 else "underdamped"
+
+
+def free_response(m, b, k, x0, xd0, t):
+    """Closed-form response of m x'' + b x' + k x = 0 to x(0) = x0, x'(0) = xd0 (Craig Sec. 9.2).
+
+    * distinct real roots s1, s2 (overdamped): x = c1 e^{s1 t} + c2 e^{s2 t};
+    * complex roots lambda +- i mu (underdamped): x = e^{lambda t} (c1 cos mu t + c2 sin mu t);
+    * a repeated root s (critically damped): x = (c1 + c2 t) e^{s t},
+
+    with c1 and c2 fitted to the initial conditions.  Valid for any real b
+    and k (the unstable cases grow instead of decaying).  Returns ``(x, xd)``,
+    arrays of the shape of ``t``.
+
+    >>> x, xd = free_response(1, 8, 16, 1.0, 0.0, [0.0, 0.5])
+    >>> x.round(4).tolist()             # (1 + 4 t) e^{-4 t}
+    [1.0, 0.406]
+    """
+    m, b, k = _mbk(m, b, k)
+    x0, xd0 = as_scalar(x0, "x0"), as_scalar(xd0, "xd0")
+    t = check_finite(as_float_array(t, "t"), "t")
+    s1, s2 = characteristic_roots(m, b, k)
+    if s1 == s2:  # critically damped (or b = k = 0, a free mass)
+        s = s1.real
+        c1, c2 = x0, xd0 - s * x0
+        e = np.exp(s * t)
+        return (c1 + c2 * t) * e, (c2 + s * (c1 + c2 * t)) * e
+    if s1.imag == 0:  # overdamped: two distinct real roots
+        s1, s2 = s1.real, s2.real
+        c1 = (xd0 - s2 * x0) / (s1 - s2)
+        c2 = (s1 * x0 - xd0) / (s1 - s2)
+        e1, e2 = np.exp(s1 * t), np.exp(s2 * t)
+        return c1 * e1 + c2 * e2, c1 * s1 * e1 + c2 * s2 * e2
+    lam, mu = s1.real, s1.imag  # underdamped
+    c1, c2 = x0, (xd0 - lam * x0) / mu
+    e, c, s = np.exp(lam * t), np.cos(mu * t), np.sin(mu * t)
+    x = e * (c1 * c + c2 * s)
+    xd = e * ((lam * c1 + mu * c2) * c + (lam * c2 - mu * c1) * s)
+    return x, xd
+
+
+def peak_overshoot(zeta):
+    """The fractional overshoot exp(-pi zeta / sqrt(1 - zeta^2)) of an underdamped system, 0 for zeta >= 1.
+
+    It is how far the response to x(0) = x0, x'(0) = 0 swings past the rest
+    position, as a fraction of x0, at its first extreme t = pi / omega_d
+    (equally, the overshoot of a step response).
+
+    >>> round(peak_overshoot(0.5), 4)
+    0.163
+    """
+    zeta = _nonnegative(zeta, "zeta")
+    if zeta >= 1:
+        return 0.0
+    return math.exp(-math.pi * zeta / math.sqrt(1.0 - zeta * zeta))
+
+
+# --------------------------------------------------------------------------
+# gains (Craig eq. 9.35-9.38)
+# --------------------------------------------------------------------------
+
+
+def closed_loop(m, b, k, kp, kv):
+    """The closed loop of the PD law f = -kp x - kv x' on m x'' + b x' + k x = f.
+
+    m x'' + (b + kv) x' + (k + kp) x = 0, that is b' = b + kv and
+    k' = k + kp (Craig eq. 9.36-9.38).  Returns ``(b', k')``.  Gains that make
+    b' or k' negative are rejected: the closed loop would then have a root in
+    the right half-plane and the error would grow without bound.
+
+    >>> closed_loop(1, 1, 1, 15, 7)
+    (8.0, 16.0)
+    """
+    m, b, k = _mbk(m, b, k)
+    kp, kv = as_scalar(kp, "kp"), as_scalar(kv, "kv")
+    bp, kpr = b + kv, k + kp
+    if bp < 0:
+        raise ValueError(
+            f"kv = {kv:g} makes b' = b + kv = {b:g} {'+' if kv >= 0 else '-'} {abs(kv):g} = {bp:g} negative (Craig eq. 9.38): "
+            "the closed loop would be unstable, its error growing instead of dying out"
+        )
+    if kpr < 0:
+        raise ValueError(
+            f"kp = {kp:g} makes k' = k + kp = {k:g} {'+' if kp >= 0 else '-'} {abs(kp):g} = {kpr:g} negative (Craig eq. 9.38): "
+            "the closed loop would be unstable, pushed away from its set point"
+        )
+    return bp, kpr
+
+
+def critical_gains(m, b, k, stiffness):
+    """PD gains that give the closed loop the stiffness k' = ``stiffness`` and critical damping.
+
+    k' = k + kp and b' = b + kv = 2 sqrt(m k') (Craig eq. 9.37-9.38 with
+    zeta = 1), so kp = k' - k and kv = 2 sqrt(m k') - b.  A gain may come out
+    negative when the plant alone is already stiffer or more damped than
+    asked; the closed loop is still the one requested.  Returns ``(kp, kv)``.
+
+    >>> critical_gains(1, 1, 1, 16)
+    (15.0, 7.0)
+    """
+    m, b, k = _mbk(m, b, k)
+    stiffness = _positive(stiffness, "stiffness")
+    return stiffness - k, 2.0 * math.sqrt(m * stiffness) - b
+
+
+def gains_for(m, b, k, wn, zeta=1.0):
+    """PD gains that place the closed loop at natural frequency ``wn`` (rad/s) and damping ratio ``zeta``.
+
+    k' = m wn^2 and b' = 2 zeta m wn, so kp = m wn^2 - k and kv = 2 zeta m wn - b
+    (Craig eq. 9.37-9.38).  Returns ``(kp, kv)``.  For the partitioned unit-mass
+    servo (m = 1, b = k = 0) these are kp = wn^2 and kv = 2 zeta wn.
+
+    >>> gains_for(1, 0, 0, 10)
+    (100.0, 20.0)
+    """
+    m, b, k = _mbk(m, b, k)
+    wn, zeta = _positive(wn, "wn"), _nonnegative(zeta, "zeta")
+    return m * wn * wn - k, 2.0 * zeta * m * wn - b
+
+
+def steady_state_error(kp, f_dist, m=1.0, ki=0.0):
+    """The steady-state error of the partitioned servo under a constant disturbance (Craig eq. 9.55-9.56).
+
+    With PD control, e'' + kv e' + kp e = f_dist / m settles where kp e = f_dist / m,
+    so e = f_dist / (m kp): the notes' f_dist / kp for the unit mass.  With an
+    integral term (ki > 0, eq. 9.57-9.59) it is 0.
+
+    >>> steady_state_error(10, 2.0)
+    0.2
+    """
+    kp, f_dist, m = _positive(kp, "kp"), as_scalar(f_dist, "f_dist"), _positive(m, "m")
+    if _nonnegative(ki, "ki") > 0:
+        return 0.0
+    return f_dist / (m * kp)
+
+
+def pid_roots(kp, kv, ki):
+    """Roots of s^3 + kv s^2 + kp s + ki = 0, the characteristic equation of the PID error (Craig eq. 9.59).
+
+    Differentiating eq. 9.58 once removes the integral and the constant
+    disturbance: e''' + kv e'' + kp e' + ki e = 0.  Returned sorted by real
+    part, largest first.
+    """
+    kp, kv, ki = as_scalar(kp, "kp"), as_scalar(kv, "kv"), as_scalar(ki, "ki")
+    r = np.roots([1.0, kv, kp, ki]).astype(complex)
+    return r[np.lexsort((-r.imag, -r.real))]
+
+
+def pid_is_stable(kp, kv, ki):
+    """Whether every root of s^3 + kv s^2 + kp s + ki lies in the left half-plane.
+
+    The Routh-Hurwitz conditions for a cubic: kv > 0, kp > 0, ki > 0 and
+    kv kp > ki.  With ki = 0 the cubic has a root at the origin: PD control
+    seen through the differentiated equation, stable but keeping its offset.
+    """
+    kp, kv, ki = as_scalar(kp, "kp"), as_scalar(kv, "kv"), as_scalar(ki, "ki")
+    return kv > 0 and kp > 0 and ki > 0 and kv * kp > ki
+
+
+# --------------------------------------------------------------------------
+# reference trajectories (Craig Sec. 7.3)
+# --------------------------------------------------------------------------
+
+
+class Trajectory:
+    """A polynomial joint trajectory on [0, tf], held at its end points outside.
+
+    ``traj(t)`` returns ``(q, qd, qdd)`` for an array ``t``: arrays of shape
+    ``t.shape + (n,)`` (``t.shape`` for a single joint).  After ``tf`` the
+    trajectory continues at its final velocity with zero acceleration (so it
+    rests at ``qf`` when that velocity is 0); before 0 likewise from ``q0``.
+    ``coeffs[j]`` multiplies t^j.
+    """
+
+    def __init__(self, coeffs, tf, scalar, kind):
+        self.coeffs = np.asarray(coeffs, dtype=float)  # (degree + 1, n)
+        self.tf = float(tf)
+        self.scalar = bool(scalar)
+        self.kind = kind
+        self._d1 = self.coeffs[1:] * np.arange(1, len(self.coeffs))[:, None]
+        self._d2 = self._d1[1:] * np.arange(1, len(self._d1))[:, None]
+
+    @property
+    def n(self):
+        return self.coeffs.shape[1]
+
+    def __repr__(self):
+        return f"Trajectory({self.kind}, tf={self.tf:g}, joints={self.n})"
+
+    @staticmethod
+    def _poly(c, t):
+        out = np.zeros(t.shape + (c.shape[1],))
+        for cj in c[::-1]:
+            out = out * t[..., None] + cj
+        return out
+
+    def __call__(self, t):
+        t = check_finite(as_float_array(t, "t"), "t")
+        tc = np.clip(t, 0.0, self.tf)
+        q = self._poly(self.coeffs, tc)
+        qd = self._poly(self._d1, tc)
+        qdd = self._poly(self._d2, tc)
+        outside = (t < 0) | (t > self.tf)
+        if np.any(outside):
+            q = q + qd * (t - tc)[..., None]
+            qdd = np.where(outside[..., None], 0.0, qdd)
+        if self.scalar:
+            return q[..., 0], qd[..., 0], qdd[..., 0]
+        return q, qd, qdd
+
+
+def _endpoints(q0, qf, tf, extra):
+    q0a = as_float_array(q0, "q0")
+    scalar = q0a.ndim == 0
+    q0a = np.atleast_1d(q0a)
+    if q0a.ndim != 1:
+        raise ValueError(f"q0 must be a number or a vector of joint values, got shape {np.shape(q0)}")
+    n = q0a.shape[0]
+    check_finite(q0a, "q0")
+
+    def vec(v, name):
+        a = np.broadcast_to(as_float_array(v, name), (n,)) if np.ndim(v) == 0 else as_float_array(v, name)
+        if a.shape != (n,):
+            raise ValueError(f"{name} must have the shape of q0, ({n},), got shape {a.shape}")
+        return check_finite(np.array(a, dtype=float), name)
+
+    qfa = vec(qf, "qf")
+    return q0a, qfa, _positive(tf, "tf"), [vec(v, name) for name, v in extra], scalar
+
+
+def cubic_trajectory(q0, qf, tf, qd0=0.0, qdf=0.0):
+    """A cubic from q0 to qf in time tf with end velocities qd0, qdf (Craig Sec. 7.3).
+
+    q(t) = a0 + a1 t + a2 t^2 + a3 t^3 with a0 = q0, a1 = qd0,
+    a2 = 3 (qf - q0) / tf^2 - (2 qd0 + qdf) / tf, a3 = -2 (qf - q0) / tf^3 + (qd0 + qdf) / tf^2.
+    Its acceleration jumps at both ends.  ``q0`` and ``qf`` are numbers or
+    joint vectors.
+
+    >>> q, qd, qdd = cubic_trajectory(0.0, 1.0, 2.0)([1.0])
+    >>> float(q[0]), float(qd[0])
+    (0.5, 0.75)
+    """
+    q0, qf, tf, (qd0, qdf), scalar = _endpoints(q0, qf, tf, [("qd0", qd0), ("qdf", qdf)])
+    d = qf - q0
+    a2 = 3 * d / tf**2 - (2 * qd0 + qdf) / tf
+    a3 = -2 * d / tf**3 + (qd0 + qdf) / tf**2
+    return Trajectory([q0, qd0, a2, a3], tf, scalar, "cubic")
+
+
+def quintic_trajectory(q0, qf, tf, qd0=0.0, qdf=0.0, qdd0=0.0, qddf=0.0):
+    """A quintic from q0 to qf in time tf with given end velocities and accelerations (Craig Sec. 7.3).
+
+    With h = qf - q0:
+    a0 = q0, a1 = qd0, a2 = qdd0 / 2,
+    a3 = (20 h - (8 qdf + 12 qd0) tf - (3 qdd0 - qddf) tf^2) / (2 tf^3),
+    a4 = (-30 h + (14 qdf + 16 qd0) tf + (3 qdd0 - 2 qddf) tf^2) / (2 tf^4),
+    a5 = (12 h - 6 (qdf + qd0) tf - (qdd0 - qddf) tf^2) / (2 tf^5).
+    With zero end velocities and accelerations the motion starts and stops
+    smoothly, so a servo that tracks it is never asked for a jump in force.
+
+    >>> q, qd, qdd = quintic_trajectory(0.0, 1.0, 2.0)([1.0])
+    >>> float(q[0]), float(qd[0]), float(qdd[0])
+    (0.5, 0.9375, 0.0)
+    """
+    q0, qf, tf, (qd0, qdf, qdd0, qddf), scalar = _endpoints(
+        q0, qf, tf, [("qd0", qd0), ("qdf", qdf), ("qdd0", qdd0), ("qddf", qddf)]
+    )
+    h = qf - q0
+    a3 = (20 * h - (8 * qdf + 12 * qd0) * tf - (3 * qdd0 - qddf) * tf**2) / (2 * tf**3)
+    a4 = (-30 * h + (14 * qdf + 16 * qd0) * tf + (3 * qdd0 - 2 * qddf) * tf**2) / (2 * tf**4)
+    a5 = (12 * h - 6 * (qdf + qd0) * tf - (qdd0 - qddf) * tf**2) / (2 * tf**5)
+    return Trajectory([q0, qd0, qdd0 / 2, a3, a4, a5], tf, scalar, "quintic")
+
+
+# --------------------------------------------------------------------------
+# simulation
+# --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Response:
+    """Time histories of a servo simulation.
+
+    ``x``, ``xd`` are the actual position and velocity, ``x_des``, ``xd_des``,
+    ``xdd_des`` the reference, ``f`` the actuator force (or joint torques) and
+    ``integral`` the running integral of the error (zeros without an
+    integral term).  For an arm each is an array (N, n) and ``q``, ``qd`` are
+    aliases of ``x``, ``xd``.  ``e`` and ``ed`` are the errors of eq. 9.2.
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    xd: np.ndarray
+    x_des: np.ndarray
+    xd_des: np.ndarray
+    xdd_des: np.ndarray
+    f: np.ndarray
+    integral: np.ndarray
+    label: str = ""
+
+    @property
+    def e(self):
+        """Position error e = x_d - x (Craig eq. 9.2)."""
+        return self.x_des - self.x
+
+    @property
+    def ed(self):
+        """Velocity error e' = x_d' - x' (Craig eq. 9.2)."""
+        return self.xd_des - self.xd
+
+    @property
+    def q(self):
+        return self.x
+
+    @property
+    def qd(self):
+        return self.xd
+
+    def __repr__(self):
+        shape = "x".join(str(s) for s in np.shape(self.x))
+        return f"Response({self.label or 'servo'}, {len(self.t)} samples over {self.t[-1]:g} s, x {shape})"
+
+
+def time_grid(duration, dt):
+    """The fixed grid 0, dt, 2 dt, ..., N dt with N = round(duration / dt)."""
+    duration, dt = _positive(duration, "duration"), _positive(dt, "dt")
+    if dt > duration:
+        raise ValueError(f"dt must be <= duration, got dt = {dt:g} and duration = {duration:g}")
+    n = int(round(duration / dt))
+    return np.arange(n + 1) * dt
+
+
+def rk4(fun, y0, t):
+    """Integrate y' = fun(t, y) with the classic fourth-order Runge-Kutta scheme on the grid ``t``.
+
+    ``y0`` is the state at t[0]; returns an array (len(t),) + y0.shape.  The
+    local error is O(h^5), the global error O(h^4).
+    """
+    y0 = check_finite(np.array(as_float_array(y0, "y0"), dtype=float), "y0")
+    t = check_finite(as_float_array(t, "t"), "t")
+    if t.ndim != 1 or len(t) < 2 or np.any(np.diff(t) <= 0):
+        raise ValueError(f"t must be an increasing 1-D grid of at least 2 times, got shape {t.shape}")
+    y = np.empty((len(t),) + y0.shape)
+    y[0] = y0
+    for i in range(len(t) - 1):
+        h, ti, yi = t[i + 1] - t[i], t[i], y[i]
+        k1 = fun(ti, yi)
+        k2 = fun(ti + h / 2, yi + h / 2 * k1)
+        k3 = fun(ti + h / 2, yi + h / 2 * k2)
+        k4 = fun(ti + h, yi + h * k3)
+        y[i + 1] = yi + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return y
+
+
+def _rk4_half_grid(rhs, y0, n, h):
+    """RK4 on a fixed grid with the right-hand side called as rhs(i, stage, y).
+
+    ``stage`` is 0 at the start of step i (t = i h), 1 at its middle and 2 at
+    its end (t = (i + 1) h).  Telling the start of a step from the end of the
+    previous one lets the caller use one-sided limits of a reference whose
+    acceleration jumps at a grid point (a cubic at its ends), which keeps
+    RK4 fourth-order there.  The states are plain Python lists, several
+    times faster than numpy for the two or three states of a single joint.
+    """
+    ys = [list(y0)]
+    y = list(y0)
+    m = len(y)
+    for i in range(n):
+        k1 = rhs(i, 0, y)
+        k2 = rhs(i, 1, [y[c] + 0.5 * h * k1[c] for c in range(m)])
+        k3 = rhs(i, 1, [y[c] + 0.5 * h * k2[c] for c in range(m)])
+        k4 = rhs(i, 2, [y[c] + h * k3[c] for c in range(m)])
+        y = [y[c] + h / 6.0 * (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c]) for c in range(m)]
+        ys.append(y)
+    return np.array(ys)
+
+
+def _staged_reference(reference, t):
+    """The reference at every RK4 stage of the grid t: arrays (N-1, 3) of x_d, x_d', x_d''.
+
+    Stage 0 is the right limit at t_i, stage 1 the midpoint, stage 2 the left
+    limit at t_{i+1}; the limits are taken a hair (1e-9 of a step) inside the step.
+    """
+    h = t[1] - t[0]
+    ts = t[:-1, None] + h * np.array([1e-9, 0.5, 1.0 - 1e-9])
+    return tuple(a.reshape(ts.shape + a.shape[1:]) for a in _reference(reference, ts.ravel()))
+
+
+def _reference(reference, t):
+    """(x_d, x_d', x_d'') on the grid t from None, a constant set point or a callable."""
+    if reference is None:
+        z = np.zeros_like(t)
+        return z, z.copy(), z.copy()
+    if callable(reference):
+        out = reference(t)
+        if not (isinstance(out, tuple) and len(out) == 3):
+            raise TypeError("reference(t) must return a tuple (x_d, xd_d, xdd_d)")
+        arrs = []
+        for name, a in zip(("x_d", "xd_d", "xdd_d"), out):
+            a = check_finite(as_float_array(a, f"reference(t)'s {name}"), f"reference(t)'s {name}")
+            if a.shape[: t.ndim] != t.shape:
+                raise ValueError(f"reference(t)'s {name} must start with the shape of t, {t.shape}, got {a.shape}")
+            arrs.append(a)
+        return tuple(arrs)
+    x = as_scalar(reference, "reference")
+    return np.full_like(t, x), np.zeros_like(t), np.zeros_like(t)
+
+
+def pd_control(m, b, k, kp, kv, x0, xd0=0.0, f_dist=0.0, duration=3.0, dt=1e-3):
+    """Simulate position regulation with the PD law f = -kp x - kv x' (Craig eq. 9.35-9.38).
+
+    The plant is m x'' + b x' + k x = f - f_dist; the set point is x = 0, so
+    the error is e = -x.  The closed loop is m x'' + b' x' + k' x = -f_dist
+    with b' = b + kv, k' = k + kp, and gains that make either negative are
+    rejected (:func:`closed_loop`).  Returns a :class:`Response`.
+    """
+    m, b, k = _mbk(m, b, k)
+    kp, kv = as_scalar(kp, "kp"), as_scalar(kv, "kv")
+    closed_loop(m, b, k, kp, kv)
+    x0, xd0, f_dist = as_scalar(x0, "x0"), as_scalar(xd0, "xd0"), as_scalar(f_dist, "f_dist")
+    t = time_grid(duration, dt)
+    h = t[1] - t[0]
+
+    def rhs(i, stage, y):
+        x, v = y
+        f = -kp * x - kv * v
+        return [v, (f - f_dist - b * v - k * x) / m]
+
+    y = _rk4_half_grid(rhs, [x0, xd0], len(t) - 1, h)
+    x, v = y[:, 0], y[:, 1]
+    z = np.zeros_like(t)
+    return Response(t, x, v, z, z.copy(), z.copy(), -kp * x - kv * v, z.copy(), label="PD regulation")
+
+
+def servo(m, b, k, kp, kv, ki=0.0, reference=None, x0=None, xd0=None, f_dist=0.0, model=None, duration=3.0, dt=1e-3):
+    """Simulate the partitioned servo f = alpha f' + beta on m x'' + b x' + k x = f - f_dist.
+
+    The model-based part uses the model (m^, b^, k^) = ``model`` (default:
+    the true m, b, k): alpha = m^, beta = b^ x' + k^ x (Craig Sec. 9.5).  The
+    servo part is the trajectory-following law (Craig eq. 9.50, with
+    eq. 9.57's integral term when ki > 0):
+
+        f' = x_d'' + kv e' + kp e + ki * integral of e dt,
+
+    so that with an exact model the error obeys e'' + kv e' + kp e + ki int e = f_dist / m
+    (eq. 9.52-9.53 and 9.58).  Under a constant f_dist, PD settles at
+    e = f_dist / (m kp) (eq. 9.56) and PID at e = 0.
+
+    ``reference`` is None (hold x = 0), a number (a set point) or a callable
+    t -> (x_d, x_d', x_d''), such as a :class:`Trajectory`.  The initial state
+    defaults to the reference's, so that the error starts at zero.  Gains are
+    those of the unit-mass system, whose b' = kv and k' = kp must not be
+    negative (Craig eq. 9.38); ki must be >= 0.  Returns a :class:`Response`
+    whose ``integral`` is the running integral of e.
+    """
+    m, b, k = _mbk(m, b, k)
+    kp, kv, ki = as_scalar(kp, "kp"), as_scalar(kv, "kv"), _nonnegative(ki, "ki")
+    closed_loop(1.0, 0.0, 0.0, kp, kv)
+    f_dist = as_scalar(f_dist, "f_dist")
+    if model is None:
+        mh, bh, kh = m, b, k
+    else:
+        if len(model) != 3:
+            raise ValueError(f"model must be (m, b, k), got {model!r}")
+        mh, bh, kh = _mbk(*model)
+    t = time_grid(duration, dt)
+    n = len(t) - 1
+    h = t[1] - t[0]
+    xs, vs, as_ = (a.tolist() for a in _staged_reference(reference, t))
+    xr, vr, ar = _reference(reference, t)
+    x0 = float(xr[0]) if x0 is None else as_scalar(x0, "x0")
+    xd0 = float(vr[0]) if xd0 is None else as_scalar(xd0, "xd0")
+
+    def force(xd_, vd_, ad_, x, v, z):
+        fprime = ad_ + kv * (vd_ - v) + kp * (xd_ - x) + ki * z
+        return mh * fprime + bh * v + kh * x
+
+    def rhs(i, stage, y):
+        x, v, z = y
+        xd_ = xs[i][stage]
+        f = force(xd_, vs[i][stage], as_[i][stage], x, v, z)
+        return [v, (f - f_dist - b * v - k * x) / m, xd_ - x]
+
+    y = _rk4_half_grid(rhs, [x0, xd0, 0.0], n, h)
+    x, v, z = y[:, 0], y[:, 1], y[:, 2]
+    f = force(xr, vr, ar, x, v, z)
+    label = "PID servo" if ki > 0 else "PD servo"
+    return Response(t, x, v, xr, vr, ar, f, z, label=label)
+
+
+# --------------------------------------------------------------------------
+# computed-torque control of an arm
+# --------------------------------------------------------------------------
+
+
+def _gain_matrix(g, n, name):
+    g = as_float_array(g, name)
+    if g.ndim == 0:
+        g = np.full(n, float(g))
+    if g.shape == (n,):
+        check_finite(g, name)
+        if np.any(g < 0):
+            raise ValueError(f"{name} must be >= 0 on every joint (a negative gain makes b' or k' negative, Craig eq. 9.38), got {g.tolist()}")
+        return np.diag(g)
+    raise ValueError(f"{name} must be a number or a vector of {n} joint gains, got shape {g.shape}")
+
+
+def computed_torque(
+    arm,
+    reference,
+    kp,
+    kv,
+    q0=None,
+    qd0=None,
+    model=None,
+    law="computed-torque",
+    gravity=(0.0, -9.81, 0.0),
+    duration=None,
+    dt=0.005,
+):
+    """Simulate model-based control of ``arm`` following ``reference`` (the notes' eq. 9.1; Craig Ch. 10).
+
+    The controller computes torques from ``model`` (an arm with the same
+    joints whose masses may be wrong; by default ``arm`` itself), while the
+    plant moves according to ``arm`` through :func:`robolib.dynamics.forward_dynamics`.
+
+    * ``law="computed-torque"``: tau = M^(q) (q_d'' + Kv e' + Kp e) + V^(q, q') + G^(q),
+      the partitioned law of Craig Sec. 9.5 for an arm.  With an exact model
+      every joint's error obeys e'' + kv e' + kp e = 0, decoupled.
+    * ``law="feedforward"``: tau = M^(q_d) q_d'' + V^(q_d, q_d') + G^(q_d) + Kp e + Kv e',
+      the notes' eq. 9.1 evaluated along the desired path plus PD feedback;
+      with Kp = Kv = 0 it is the open-loop control of the notes' Step 2.
+
+    ``reference`` is a callable t -> (q_d, q_d', q_d''), such as a
+    :class:`Trajectory`; ``kp`` and ``kv`` are numbers or per-joint vectors.
+    The initial state defaults to the reference's.  ``duration`` defaults to
+    the trajectory's ``tf`` plus half of it.  Integration is RK4 with step
+    ``dt``.  Returns a :class:`Response` with arrays (N, n).
+    """
+    from . import dynamics
+    from .kinematics import SerialArm
+
+    if not isinstance(arm, SerialArm):
+        raise TypeError(f"arm must be a SerialArm, got {type(arm).__name__}")
+    model = arm if model is None else model
+    if not isinstance(model, SerialArm):
+        raise TypeError(f"model must be a SerialArm, got {type(model).__name__}")
+    if model.n != arm.n:
+        raise ValueError(f"model must have the arm's {arm.n} joints, got {model.n}")
+    if law not in ("computed-torque", "feedforward"):
+        raise ValueError(f"law must be 'computed-torque' or 'feedforward', got {law!r}")
+    if not callable(reference):
+        raise TypeError("reference must be a callable t -> (q_d, qd_d, qdd_d), such as a Trajectory")
+    n = arm.n
+    Kp, Kv = _gain_matrix(kp, n, "kp"), _gain_matrix(kv, n, "kv")
+    g = as_float_array(gravity, "gravity")
+    if g.shape != (3,):
+        raise ValueError(f"gravity must have shape (3,), got shape {g.shape}")
+    check_finite(g, "gravity")
+    if duration is None:
+        duration = 1.5 * getattr(reference, "tf", 1.0)
+    t = time_grid(duration, dt)
+    steps = len(t) - 1
+    h = t[1] - t[0]
+    staged = [np.asarray(a, dtype=float).reshape(steps, 3, n) for a in _staged_reference(reference, t)]
+    qr, vr, ar = (np.asarray(a, dtype=float).reshape(len(t), n) for a in _reference(reference, t))
+    q0 = qr[0].copy() if q0 is None else check_finite(as_float_array(q0, "q0").reshape(n), "q0")
+    qd0 = vr[0].copy() if qd0 is None else check_finite(as_float_array(qd0, "qd0").reshape(n), "qd0")
+
+    def torque(q_d, qd_d, qdd_d, q, qd):
+        e, ed = q_d - q, qd_d - qd
+        if law == "computed-torque":
+            M = dynamics.mass_matrix(model, q)
+            return M @ (qdd_d + Kv @ ed + Kp @ e) + dynamics.velocity_terms(model, q, qd) + dynamics.gravity_terms(model, q, g)
+        M = dynamics.mass_matrix(model, q_d)
+        tau_ff = M @ qdd_d + dynamics.velocity_terms(model, q_d, qd_d) + dynamics.gravity_terms(model, q_d, g)
+        return tau_ff + Kp @ e + Kv @ ed
+
+    def rhs(i, stage, y):
+        q, qd = y[:n], y[n:]
+        tau = torque(staged[0][i, stage], staged[1][i, stage], staged[2][i, stage], q, qd)
+        return np.concatenate([qd, dynamics.forward_dynamics(arm, q, qd, tau, g)])
+
+    y = np.empty((steps + 1, 2 * n))
+    y[0] = np.concatenate([q0, qd0])
+    for i in range(steps):
+        yi = y[i]
+        k1 = rhs(i, 0, yi)
+        k2 = rhs(i, 1, yi + h / 2 * k1)
+        k3 = rhs(i, 1, yi + h / 2 * k2)
+        k4 = rhs(i, 2, yi + h * k3)
+        y[i + 1] = yi + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    q, qd = y[:, :n], y[:, n:]
+    tau = np.array([torque(qr[i], vr[i], ar[i], q[i], qd[i]) for i in range(steps + 1)])
+    e = qr - q
+    z = np.concatenate([np.zeros((1, n)), np.cumsum(0.5 * h * (e[1:] + e[:-1]), axis=0)])
+    return Response(t, q, qd, qr, vr, ar, tau, z, label=law)

@@ -1,0 +1,171 @@
+"""PD gain explorers for Chapter 9: a live ipywidgets version and its kernel-free scrubber.
+
+Both draw the same figure: the closed-loop roots of m s^2 + (b + kv) s + (k + kp) = 0
+in the s-plane (Craig eq. 9.37-9.38), and the response of the block released
+from x(0) = x0 at rest, which is the error's response to a unit step of the set
+point.  The live version keeps one matplotlib figure and only moves its lines,
+then sends a PNG to an ``ipywidgets.Image``, so a slider move costs one redraw.
+"""
+
+import numpy as np
+
+from .. import control as ctl
+from . import scrubber
+
+__all__ = ["PDExplorer", "pd_explorer", "pd_scrubber"]
+
+_CLASS_COLORS = {
+    "underdamped": "tab:orange",
+    "critically damped": "tab:green",
+    "overdamped": "tab:blue",
+    "undamped": "tab:red",
+    "marginally stable": "tab:red",
+}
+
+
+class PDExplorer:
+    """The figure behind :func:`pd_explorer` and :func:`pd_scrubber`.
+
+    ``draw(kp, kv)`` updates it for one pair of gains; ``render(kp, kv)``
+    returns it as PNG bytes.  ``kp_max`` and ``kv_max`` fix the axes so the
+    picture does not jump while the gains change.
+    """
+
+    def __init__(self, m=1.0, b=1.0, k=1.0, x0=1.0, duration=3.0, kp_max=100.0, kv_max=20.0, dpi=72, figsize=(9.6, 3.9)):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+
+        self.m, self.b, self.k = ctl._mbk(m, b, k)
+        self.x0 = float(x0)
+        self.dpi = dpi
+        self.t = np.linspace(0.0, float(duration), 400)
+        bmax, kmax = self.b + kv_max, self.k + kp_max
+        re_min = -bmax / self.m * 1.05 - 0.5
+        im_max = np.sqrt(kmax / self.m) * 1.1 + 0.5
+        # A figure outside pyplot, on its own Agg canvas: never shown by the notebook itself.
+        self.fig = Figure(figsize=figsize, dpi=dpi)
+        FigureCanvasAgg(self.fig)
+        self.ax_s, self.ax_x = self.fig.subplots(1, 2, gridspec_kw={"width_ratios": [1, 1.5]})
+        ax = self.ax_s
+        ax.axhline(0, color="0.5", lw=0.8)
+        ax.axvline(0, color="0.5", lw=0.8)
+        ax.axvspan(0, 10 * abs(re_min), color="tab:red", alpha=0.06)
+        ax.set_xlim(re_min, 0.08 * abs(re_min))
+        ax.set_ylim(-im_max, im_max)
+        ax.set_xlabel("real part (1/s)")
+        ax.set_ylabel("imaginary part (rad/s)")
+        ax.set_title("closed-loop roots")
+        (self.roots,) = ax.plot([], [], "x", ms=13, mew=3)
+        ax = self.ax_x
+        ax.axhline(0, color="0.5", lw=0.8)
+        (self.env_hi,) = ax.plot([], [], ":", color="0.5", lw=1.2, label="envelope")
+        (self.env_lo,) = ax.plot([], [], ":", color="0.5", lw=1.2)
+        (self.line,) = ax.plot([], [], lw=2.5, label="x(t)")
+        ax.set_xlim(0, self.t[-1])
+        ax.set_ylim(-1.05 * abs(self.x0), 1.15 * abs(self.x0))
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("position x")
+        ax.legend(loc="upper right")
+        self.title = ax.set_title("")
+        self.fig.tight_layout()
+        self._dynamic = (self.roots, self.env_hi, self.env_lo, self.line, self.title)
+        self._background = None
+
+    def draw(self, kp, kv):
+        """Redraw for the gains kp, kv; returns the classification."""
+        try:
+            bp, kpr = ctl.closed_loop(self.m, self.b, self.k, kp, kv)
+        except ValueError:
+            self.roots.set_data([], [])
+            self.line.set_data([], [])
+            self.title.set_text("b' or k' < 0: unstable")
+            return "unstable"
+        s = ctl.characteristic_roots(self.m, bp, kpr)
+        kind = ctl.classify(self.m, bp, kpr)
+        color = _CLASS_COLORS.get(kind, "k")
+        self.roots.set_data(s.real, s.imag)
+        self.roots.set_color(color)
+        x, _ = ctl.free_response(self.m, bp, kpr, self.x0, 0.0, self.t)
+        self.line.set_data(self.t, x)
+        self.line.set_color(color)
+        if kind == "underdamped":
+            env = abs(self.x0) * np.exp(s[0].real * self.t) / np.sqrt(1 - ctl.damping_ratio(self.m, bp, kpr) ** 2)
+            self.env_hi.set_data(self.t, env)
+            self.env_lo.set_data(self.t, -env)
+        else:
+            self.env_hi.set_data([], [])
+            self.env_lo.set_data([], [])
+        if kpr > 0:
+            zeta, wn = ctl.damping_ratio(self.m, bp, kpr), ctl.natural_frequency(self.m, kpr)
+            text = f"ζ = {zeta:.2f}, ωn = {wn:.2f} rad/s: {kind}"
+        else:
+            text = kind
+        self.title.set_text(text)
+        return kind
+
+    def render(self, kp, kv):
+        """The figure for kp, kv as PNG bytes, fast: only the lines, markers and title are redrawn.
+
+        The axes, ticks and labels are rendered once and kept as a bitmap
+        (blitting); each call restores it, draws the moving artists over it
+        and encodes the PNG with OpenCV.
+        """
+        import cv2
+
+        self.draw(kp, kv)
+        canvas = self.fig.canvas
+        if self._background is None:
+            text = self.title.get_text()
+            self.title.set_text("")  # an empty, visible title keeps its place above the axes
+            for a in self._dynamic[:-1]:
+                a.set_visible(False)
+            canvas.draw()
+            self._background = canvas.copy_from_bbox(self.fig.bbox)
+            for a in self._dynamic[:-1]:
+                a.set_visible(True)
+            self.title.set_text(text)
+        canvas.restore_region(self._background)
+        for a in self._dynamic:
+            a.axes.draw_artist(a)
+        rgba = np.asarray(canvas.buffer_rgba())
+        return cv2.imencode(".png", cv2.cvtColor(rgba, cv2.COLOR_RGBA2BGR))[1].tobytes()
+
+
+def pd_explorer(m=1.0, b=1.0, k=1.0, kp=15.0, kv=7.0, kp_max=100.0, kv_max=20.0, x0=1.0, duration=3.0):
+    """Live sliders for the PD gains of m x'' + b x' + k x = -kp x - kv x' (needs a kernel).
+
+    Dragging kp or kv moves the two closed-loop roots and redraws the
+    response at once.  Returns an ``ipywidgets.VBox``.
+    """
+    import ipywidgets as w
+
+    ex = PDExplorer(m, b, k, x0=x0, duration=duration, kp_max=kp_max, kv_max=kv_max)
+    s_kp = w.FloatSlider(value=kp, min=0.0, max=kp_max, step=0.5, description="kp", continuous_update=True)
+    s_kv = w.FloatSlider(value=kv, min=0.0, max=kv_max, step=0.1, description="kv", continuous_update=True)
+    image = w.Image(value=ex.render(kp, kv), format="png")
+
+    def update(_change=None):
+        image.value = ex.render(s_kp.value, s_kv.value)
+
+    s_kp.observe(update, names="value")
+    s_kv.observe(update, names="value")
+    box = w.VBox([w.HBox([s_kp, s_kv]), image])
+    box.explorer = ex
+    return box
+
+
+def pd_scrubber(m=1.0, b=1.0, k=1.0, kv=7.0, kp_values=None, x0=1.0, duration=3.0, initial=None):
+    """The kernel-free counterpart of :func:`pd_explorer`: scrubs kp at a fixed kv."""
+    if kp_values is None:
+        kp_values = [0, 1, 2, 4, 6, 8, 10, 12, 15, 20, 25, 30, 40, 50, 60, 80, 100]
+    kp_values = [float(v) for v in kp_values]
+    ex = PDExplorer(m, b, k, x0=x0, duration=duration, kp_max=max(kp_values), kv_max=max(kv, 1.0))
+    alt = (
+        f"Left: the two closed-loop roots in the complex plane; right: the block's position released from x = {x0:g}, "
+        f"for kv = {kv:g} and the chosen kp. Small kp gives two real roots and a slow creep back; "
+        "large kp gives complex roots and an oscillation that overshoots."
+    )
+    import matplotlib
+
+    with matplotlib.rc_context({"savefig.bbox": None}):  # laid out once by tight_layout
+        return scrubber(ex.fig, lambda kp: ex.draw(kp, kv), kp_values, f"kp (with kv = {kv:g})", fmt="{:g}", initial=initial, alt=alt)

@@ -39,3 +39,12 @@ def test_scrubber_needs_values_and_alt_text():
         scrubber(fig, lambda v: None, [1.0], "x", alt="x")
     with pytest.raises(ValueError, match="alt"):
         scrubber(fig, lambda v: None, [1.0, 2.0], "x")
+
+
+def test_every_explorer_is_reachable_from_robolib_widgets():
+    import robolib.widgets as w
+
+    for name in w._EXPLORERS:
+        assert callable(getattr(w, name)), name
+    with pytest.raises(AttributeError, match="no attribute 'nope'"):
+        w.nope

@@ -88,3 +88,40 @@ def scrubber(fig, update, values, label, *, fmt="{:.3g}", initial=None, alt="", 
 </div>"""
     return Scrubber(text)
 
+
+
+# The chapter explorers live beside each other in submodules; they are also
+# reachable here (``from robolib.widgets import fk_explorer``), loaded on first use
+# so that importing robolib.widgets stays cheap.
+_EXPLORERS = {
+    "rotation_explorer": "transforms",
+    "rotation_scrubber": "transforms",
+    "fk_explorer": "kinematics",
+    "fk_scrubber": "kinematics",
+    "ik_explorer": "kinematics",
+    "ik_scrubber": "kinematics",
+    "puma_ik_explorer": "kinematics",
+    "puma_ik_scrubber": "kinematics",
+    "ellipse_explorer": "dynamics",
+    "ellipse_scrubber": "dynamics",
+    "torque_explorer": "dynamics",
+    "torque_scrubber": "dynamics",
+    "pd_explorer": "control",
+    "pd_scrubber": "control",
+    "threshold_explorer": "vision",
+    "threshold_scrubber": "vision",
+    "filter_explorer": "vision",
+    "filter_scrubber": "vision",
+}
+
+
+def __getattr__(name):
+    if name in _EXPLORERS:
+        import importlib
+
+        return getattr(importlib.import_module(f".{_EXPLORERS[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(list(globals()) + list(_EXPLORERS))

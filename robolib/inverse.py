@@ -18,8 +18,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validate import ROTATION_TOL, as_float_array, as_scalar, as_transform, as_vector, check_finite
-from .kinematics import SerialArm, fk, link_frames, wrap_to_limits
+from .kinematics import SerialArm, fk, wrap_to_limits
 from .transforms import inverse, to_angle_axis
+from .velocity import jacobian
 
 __all__ = [
     "ik_planar3",
@@ -343,23 +344,12 @@ def ik_puma560_batch(arm, T, within_limits=False, tol=ROTATION_TOL, theta4_at_si
 
 
 def geometric_jacobian(arm, q):
-    """The 6 x n Jacobian of the last frame (tool if any) in the base frame, linear rows first.
+    """The base-frame Jacobian of the last frame (tool if any) and that frame: ``(J, T)``.
 
-    Column i is (z_i x (p - o_i), z_i) for a revolute joint and (z_i, 0) for a
-    prismatic one, with z_i and o_i the axis and origin of frame {i} (in
-    Craig's frames, joint i acts about z_i) and p the origin of the last frame.
+    The Jacobian is :func:`robolib.velocity.jacobian` (6 x n, linear rows
+    first); the frame comes with it because the numeric solver needs both.
     """
-    frames = link_frames(arm, q)
-    p = frames[-1][:3, 3]
-    J = np.zeros((6, arm.n))
-    for i, link in enumerate(arm.links):
-        z, o = frames[i][:3, 2], frames[i][:3, 3]
-        if link.is_revolute:
-            J[:3, i] = np.cross(z, p - o)
-            J[3:, i] = z
-        else:
-            J[:3, i] = z
-    return J, frames[-1]
+    return jacobian(arm, q), fk(arm, q)
 
 
 def pose_error(T_target, T):

@@ -23,9 +23,18 @@ __all__ = ["scrubber", "figure_to_png", "Scrubber"]
 
 
 def figure_to_png(fig, dpi=72):
-    """The figure as PNG bytes, without the timestamp or software tags that change between runs."""
+    """The figure as PNG bytes, without the software tag that changes between versions.
+
+    The whole canvas is rendered, never a tight bounding box: a scrubber's
+    frames must all have one size (a box fitted to each frame would make the
+    picture jump), and fitting it would draw every frame twice.  Lay the
+    figure out once beforehand (``fig.tight_layout()`` or a constrained layout).
+    """
+    import matplotlib as mpl
+
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None})
+    with mpl.rc_context({"savefig.bbox": "standard"}):
+        fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None})
     return buf.getvalue()
 
 

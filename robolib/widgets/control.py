@@ -165,7 +165,4 @@ def pd_scrubber(m=1.0, b=1.0, k=1.0, kv=7.0, kp_values=None, x0=1.0, duration=3.
         f"for kv = {kv:g} and the chosen kp. Small kp gives two real roots and a slow creep back; "
         "large kp gives complex roots and an oscillation that overshoots."
     )
-    import matplotlib
-
-    with matplotlib.rc_context({"savefig.bbox": None}):  # laid out once by tight_layout
-        return scrubber(ex.fig, lambda kp: ex.draw(kp, kv), kp_values, f"kp (with kv = {kv:g})", fmt="{:g}", initial=initial, alt=alt)
+    return scrubber(ex.fig, lambda kp: ex.draw(kp, kv), kp_values, f"kp (with kv = {kv:g})", fmt="{:g}", initial=initial, alt=alt)

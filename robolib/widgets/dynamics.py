@@ -60,15 +60,6 @@ def _figure(figsize, ncols=1, width_ratios=None):
     return fig, axes
 
 
-def _scrub(fig, update, values, label, fmt, alt):
-    """:func:`robolib.widgets.scrubber`, rendering each frame once (the views lay themselves out,
-    so the book style's tight bounding box, which draws every frame twice, is not needed)."""
-    import matplotlib as mpl
-
-    with mpl.rc_context({"savefig.bbox": None}):
-        return scrubber(fig, update, values, label, fmt=fmt, alt=alt)
-
-
 def _ellipse_points(radii, axes, scale, cap):
     t = np.linspace(0.0, 2.0 * np.pi, 121)
     r = np.minimum(np.asarray(radii, float) * scale, cap)
@@ -186,7 +177,7 @@ def ellipse_scrubber(arm, q0, joint, values_deg, alt, **view_options):
         q[joint] = np.radians(v)
         view.update(q)
 
-    return _scrub(view.fig, update, list(values_deg), f"θ{joint + 1} (deg)", "{:.0f}", alt)
+    return scrubber(view.fig, update, list(values_deg), f"θ{joint + 1} (deg)", fmt="{:.0f}", alt=alt)
 
 
 class TorqueView:
@@ -288,4 +279,4 @@ def torque_scrubber(arm, q0, joint, values, tau, alt, **view_options):
         t[joint] = v
         view.update(t)
 
-    return _scrub(view.fig, update, list(values), f"τ{joint + 1} (N m)", "{:.1f}", alt)
+    return scrubber(view.fig, update, list(values), f"τ{joint + 1} (N m)", fmt="{:.1f}", alt=alt)

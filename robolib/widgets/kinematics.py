@@ -181,14 +181,6 @@ class ArmView(_View):
         return _drawing_artists(self.drawing) + [self.readout]
 
 
-def _scrub(fig, update, values, label, fmt, alt):
-    """:func:`robolib.widgets.scrubber` with the figure's own layout (no tight bounding box, one draw per frame)."""
-    import matplotlib as mpl
-
-    with mpl.rc_context({"savefig.bbox": None}):
-        return scrubber(fig, update, values, label, fmt=fmt, alt=alt)
-
-
 def _matrix_html(T):
     rows = "".join("<tr>" + "".join(f"<td style='padding:0 8px;text-align:right'>{v:+.4f}</td>" for v in row) + "</tr>" for row in T)
     return f"<div><b>^0_T T =</b><table style='font-family:monospace'>{rows}</table></div>"
@@ -258,7 +250,7 @@ def fk_scrubber(arm, q0, joint, values_deg, alt, trace=True, title="", figsize=N
         q[joint] = np.radians(v)
         view.update(q)
 
-    return _scrub(view.fig, update, list(values_deg), f"θ{joint + 1} (deg)", "{:.0f}", alt)
+    return scrubber(view.fig, update, list(values_deg), f"θ{joint + 1} (deg)", fmt="{:.0f}", alt=alt)
 
 
 class PlanarIKView(_View):
@@ -346,7 +338,7 @@ def ik_explorer(arm, goal=(0.12, 0.14, np.radians(100))):
 def ik_scrubber(arm, y, phi, xs, alt):
     """Kernel-free inverse kinematics of the planar arm: scrub the goal's x over ``xs`` at fixed y and phi."""
     view = PlanarIKView(arm, (xs[0], y, phi))
-    return _scrub(view.fig, lambda x: view.update(x, y, phi), list(xs), "goal x (m)", "{:.3f}", alt)
+    return scrubber(view.fig, lambda x: view.update(x, y, phi), list(xs), "goal x (m)", fmt="{:.3f}", alt=alt)
 
 
 class PumaIKView(_View):
@@ -418,5 +410,5 @@ def puma_ik_explorer(arm, goal=(0.45, 0.15, -0.2, 0.0, 180.0, 0.0)):
 def puma_ik_scrubber(arm, xs, alt, y=0.15, z=-0.2, euler_deg=(0.0, 180.0, 0.0)):
     """Kernel-free PUMA 560 inverse kinematics: scrub the goal's x over ``xs``, orientation fixed."""
     view = PumaIKView(arm)
-    return _scrub(view.fig, lambda x: view.update(_puma_goal(x, y, z, *euler_deg)), list(xs), "goal x (m)", "{:.2f}", alt)
+    return scrubber(view.fig, lambda x: view.update(_puma_goal(x, y, z, *euler_deg)), list(xs), "goal x (m)", fmt="{:.2f}", alt=alt)
 

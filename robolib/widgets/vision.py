@@ -21,13 +21,6 @@ _ABOVE = (40, 160, 240)  # BGR: orange for the levels that become 1
 _CUT = (40, 40, 220)  # BGR: red
 
 
-def _no_tight_bbox():
-    """The figures are laid out once with tight_layout; a tight bbox on every frame would only double the work."""
-    import matplotlib
-
-    return matplotlib.rc_context({"savefig.bbox": None})
-
-
 def _png(img):
     ok, buf = cv2.imencode(".png", img, [cv2.IMWRITE_PNG_COMPRESSION, 1])
     if not ok:  # pragma: no cover - OpenCV always encodes a uint8 array
@@ -148,8 +141,7 @@ def threshold_scrubber(image, values=None, alt=None):
             "Left: the binary image for the chosen threshold, white where the gray level is above it; "
             "right: the image's histogram with the cut drawn as a red line, the levels below it in blue and above it in orange."
         )
-    with _no_tight_bbox():
-        return scrubber(fig, update, list(values), "threshold t", fmt="{:d}", initial=ex.otsu, alt=alt)
+    return scrubber(fig, update, list(values), "threshold t", fmt="{:d}", initial=ex.otsu, alt=alt)
 
 
 class FilterExplorer:
@@ -266,5 +258,4 @@ def filter_scrubber(image, cutoffs=None, shape="gaussian", alt=None):
             "the image after the matching high-pass filter, which keeps only edges and noise; and the two filters' gains "
             "against frequency, drawn over the image's spectrum, which is large at low frequencies and small at high ones."
         )
-    with _no_tight_bbox():
-        return scrubber(fig, update, list(cutoffs), "cutoff", fmt="{:g}", initial=0.2, alt=alt)
+    return scrubber(fig, update, list(cutoffs), "cutoff", fmt="{:g}", initial=0.2, alt=alt)

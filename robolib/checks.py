@@ -13,20 +13,32 @@ import numpy as np
 __all__ = ["Comparison", "compare", "check", "fmt", "fmt_diff"]
 
 
-def fmt(value, digits=4):
-    """Format a number or array with a fixed number of decimals and no ``-0``."""
-    arr = np.asarray(value, dtype=float)
-    arr = np.where(np.abs(arr) < 0.5 * 10.0**-digits, 0.0, arr)
-    if arr.ndim == 0:
-        return f"{float(arr):.{digits}f}"
-    if arr.ndim == 1:
-        return "[" + ", ".join(f"{v:.{digits}f}" for v in arr) + "]"
-    return "[" + ",\n ".join(fmt(row, digits) for row in arr) + "]"
-
-
 #: Differences below this are rounding noise, whose last bits vary between machines;
 #: they are shown as "< 1e-12" so that stored notebook outputs stay the same everywhere.
 NOISE = 1e-12
+
+
+def fmt(value, digits=4):
+    """Format a number or array for a table: ``digits`` decimals, no ``-0``.
+
+    Entries below 1e-12 are rounding noise and print as 0.  An array whose
+    largest entry is below 10^-(digits-1) (say 5.93e-4) would print as
+    0.0006 with fixed decimals, so it is shown in scientific notation.
+    """
+    arr = np.asarray(value, dtype=float)
+    arr = np.where(np.abs(arr) < NOISE, 0.0, arr)
+    biggest = float(np.max(np.abs(arr))) if arr.size else 0.0
+    spec = f".{digits - 1}e" if 0.0 < biggest < 10.0 ** -(digits - 1) else f".{digits}f"
+    arr = np.where(np.abs(arr) < 0.5 * 10.0**-digits, 0.0, arr) if spec.endswith("f") else arr
+    return _fmt(arr, spec)
+
+
+def _fmt(arr, spec):
+    if arr.ndim == 0:
+        return format(float(arr), spec)
+    if arr.ndim == 1:
+        return "[" + ", ".join(format(float(v), spec) for v in arr) + "]"
+    return "[" + ",\n ".join(_fmt(row, spec) for row in arr) + "]"
 
 
 def fmt_diff(diff):

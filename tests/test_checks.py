@@ -7,7 +7,7 @@ from robolib.checks import check, compare, fmt
 
 
 def test_fmt_is_stable_and_has_no_negative_zero():
-    assert fmt(-1e-9) == "0.0000"
+    assert fmt(-1e-13) == "0.0000"
     assert fmt([1, -0.00001, 2.5]) == "[1.0000, 0.0000, 2.5000]"
     assert fmt(np.eye(2), 1) == "[[1.0, 0.0],\n [0.0, 1.0]]"
 
@@ -46,3 +46,10 @@ def test_check_accepts_a_right_answer(capsys):
 def test_check_explains_a_wrong_answer(capsys, answer, expected, says):
     assert not check(answer, expected, tol=1e-3, hint="look at eq. 2.3")
     assert says in capsys.readouterr().out
+
+
+def test_fmt_switches_to_scientific_for_small_values_and_drops_noise():
+    assert fmt(5.93e-4) == "5.930e-04"
+    assert fmt([5.93e-4, -1e-5]) == "[5.930e-04, -1.000e-05]"
+    assert fmt([1e-17, 2e-16]) == "[0.0000, 0.0000]"
+    assert fmt([0.5, 5.93e-4]) == "[0.5000, 0.0006]"

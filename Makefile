@@ -26,7 +26,7 @@ book: $(STAMP)
 test: unit nbval book browser
 
 unit: $(STAMP)
-	$(BIN)/python -m pytest tests --ignore=tests/browser -q
+	$(BIN)/python -m pytest tests --ignore=tests/browser --doctest-modules robolib -q
 
 nbval: $(STAMP)
 	$(BIN)/python -m pytest --nbval --nbval-current-env --nbval-cell-timeout=300 \

@@ -168,9 +168,11 @@ class ArmDrawing:
     >>> from matplotlib.figure import Figure
     >>> from robolib.models import planar_3link
     >>> ax = Figure().add_subplot()
-    >>> drawing = ArmDrawing(ax, planar_3link(0.1, 0.1, 0.05), [0, 0, 0])
-    >>> drawing.update([0.1, 0.2, 0.3]).shape
-    (4, 3)
+    >>> from robolib.kinematics import fk
+    >>> arm = planar_3link(0.1, 0.1, 0.05)
+    >>> drawing = ArmDrawing(ax, arm, [0, 0, 0])
+    >>> bool(np.allclose(drawing.update([0.1, 0.2, 0.3])[-1], fk(arm, [0.1, 0.2, 0.3])[:3, 3]))
+    True
     """
 
     def __init__(self, ax, arm, q, frames="tool", frame_length=None, color="0.25", linewidth=4, label=None, trace=0, alpha=1.0):

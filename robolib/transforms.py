@@ -193,10 +193,10 @@ def inverse(T, tol=ROTATION_TOL):
     This uses the structure of ``T`` instead of a general matrix inverse:
     it is cheaper, and the result is exactly homogeneous.
 
-    >>> inverse(transform(rotz(np.pi / 2), [1, 0, 0])).round(3)
-    array([[ 0.,  1.,  0., -0.],
+    >>> inverse(transform(rotz(np.pi / 2), [1, 0, 0])).round(3) + 0.0  # + 0.0 turns -0 into 0
+    array([[ 0.,  1.,  0.,  0.],
            [-1.,  0.,  0.,  1.],
-           [ 0.,  0.,  1., -0.],
+           [ 0.,  0.,  1.,  0.],
            [ 0.,  0.,  0.,  1.]])
     """
     T = as_transform(T, "T", tol)

@@ -60,7 +60,7 @@ def scrubber(fig, update, values, label, *, fmt="{:.3g}", initial=None, alt="", 
     >>> import matplotlib; matplotlib.use("Agg")
     >>> import matplotlib.pyplot as plt
     >>> fig, ax = plt.subplots(); line, = ax.plot([0, 1], [0, 0])
-    >>> s = scrubber(fig, lambda v: line.set_ydata([0, v]), [0, 1], "slope")
+    >>> s = scrubber(fig, lambda v: line.set_ydata([0, v]), [0, 1], "slope", alt="a line of varying slope")
     >>> "type=\\"range\\"" in s.html
     True
     """

@@ -28,7 +28,8 @@ def fmt(value, digits=4):
     arr = np.asarray(value, dtype=float)
     arr = np.where(np.abs(arr) < NOISE, 0.0, arr)
     biggest = float(np.max(np.abs(arr))) if arr.size else 0.0
-    spec = f".{digits - 1}e" if 0.0 < biggest < 10.0 ** -(digits - 1) else f".{digits}f"
+    small = 10.0 ** -(digits - 1) if digits >= 2 else 0.5 * 10.0**-digits
+    spec = f".{max(digits - 1, 1)}e" if 0.0 < biggest < small else f".{digits}f"
     arr = np.where(np.abs(arr) < 0.5 * 10.0**-digits, 0.0, arr) if spec.endswith("f") else arr
     return _fmt(arr, spec)
 

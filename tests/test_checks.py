@@ -53,3 +53,9 @@ def test_fmt_switches_to_scientific_for_small_values_and_drops_noise():
     assert fmt([5.93e-4, -1e-5]) == "[5.930e-04, -1.000e-05]"
     assert fmt([1e-17, 2e-16]) == "[0.0000, 0.0000]"
     assert fmt([0.5, 5.93e-4]) == "[0.5000, 0.0006]"
+
+
+def test_fmt_with_few_digits():
+    assert fmt(12.34, 0) == "12"
+    assert fmt(0.2, 0) == "2.0e-01"
+    assert fmt([3.14159, 2.5], 1) == "[3.1, 2.5]"

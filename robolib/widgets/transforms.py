@@ -15,7 +15,6 @@ Angles are in degrees here, at the edge where people read them; robolib
 itself works in radians.
 """
 
-from contextlib import contextmanager
 
 import numpy as np
 
@@ -39,15 +38,6 @@ CONVENTIONS = {
     "zyx": ("Z-Y-X Euler (same matrix as X-Y-Z fixed)", tf.euler_zyx),
     "zyz": ("Z-Y-Z Euler", tf.euler_zyz),
 }
-
-
-@contextmanager
-def _fixed_canvas():
-    """Save whole figures (not 'tight' crops), so every frame of a slider has the same size."""
-    import matplotlib as mpl
-
-    with mpl.rc_context({"savefig.bbox": "standard"}):
-        yield
 
 
 def orientation(alpha, beta, gamma, convention="zyx"):
@@ -138,17 +128,16 @@ def _draw(ax, R, lim=1.2):
     T = np.eye(4)
     T[:3, :3] = R
     draw_frame(ax, T, length=1.0, linewidth=2.5)
+    # Plain-text labels (capitals for the reference frame {A}, lower case for {B}):
+    # mathtext would be parsed again on every frame of a scrubber, which is slow.
     for i, name in enumerate("xyz"):
-        ax.text(*(1.1 * np.eye(3)[:, i]), name + "$_A$", color=AXIS_COLORS[i], fontsize=9, alpha=0.6)
-        ax.text(*(1.12 * R[:, i]), name + "$_B$", color=AXIS_COLORS[i], fontsize=12)
-    ticks = [-1, 0, 1]  # grid lines at -1, 0, 1 without labels: quicker to render, and enough for unit axes
+        ax.text(*(1.1 * np.eye(3)[:, i]), name.upper() + "A", color=AXIS_COLORS[i], fontsize=9, alpha=0.6)
+        ax.text(*(1.12 * R[:, i]), name + "B", color=AXIS_COLORS[i], fontsize=12)
     ax.set_xlim(-lim, lim)
     ax.set_ylim(-lim, lim)
     ax.set_zlim(-lim, lim)
-    ax.set_xticks(ticks, labels=[])
-    ax.set_yticks(ticks, labels=[])
-    ax.set_zticks(ticks, labels=[])
-    ax.set_box_aspect((1, 1, 1))
+    ax.set_axis_off()  # no panes, grid or ticks: the faint frame {A} is the reference, and it draws faster
+    ax.set_box_aspect((1, 1, 1), zoom=1.4)
     ax.view_init(elev=22, azim=35)
 
 
@@ -173,7 +162,8 @@ def orientation_figure(convention="zyx", with_text=True, figsize=None):
         names = ("alpha", "beta", "gamma")
         title.set_text(
             f"{CONVENTIONS[convention][0].split(' (')[0]}: "
-            + ", ".join(f"$\\{n}$={v:g}°" for n, v in zip(names, (alpha, beta, gamma)))
+            + ", ".join(f"{_GREEK[n]} = {v:g}°" for n, v in zip(names, (alpha, beta, gamma)))
+            + "   (faint: frame {A}; bold: frame {B})"
         )
         if text is not None:
             text.set_text("Read back:\n\n" + readings_text(R))
@@ -205,8 +195,7 @@ def rotation_explorer(alpha=30.0, beta=20.0, gamma=10.0, convention="zyx"):
 
     def redraw(*_):
         R = state["update"](sa.value, sb.value, sg.value)
-        with _fixed_canvas():
-            image.value = figure_to_png(state["fig"], dpi=80)
+        image.value = figure_to_png(state["fig"], dpi=80)
         table.value = "<b>The same orientation read in every convention</b>" + readings_html(R)
 
     def change_convention(change):
@@ -244,5 +233,4 @@ def rotation_scrubber(sweep="beta", values=None, alpha=30.0, beta=45.0, gamma=20
         f"Frame B drawn over frame A as {symbol} of the {CONVENTIONS[convention][0]} angles is swept, "
         "with the orientation read back in every convention beside it."
     )
-    with _fixed_canvas():
-        return scrubber(fig, show, values, f"{symbol} (degrees)", fmt="{:g}°", initial=held[sweep], alt=alt, dpi=dpi)
+    return scrubber(fig, show, values, f"{symbol} (degrees)", fmt="{:g}°", initial=held[sweep], alt=alt, dpi=dpi)

@@ -22,20 +22,34 @@ import numpy as np
 __all__ = ["scrubber", "figure_to_png", "Scrubber"]
 
 
-def figure_to_png(fig, dpi=72):
+def figure_to_png(fig, dpi=72, bbox_inches=None):
     """The figure as PNG bytes, without the software tag that changes between versions.
 
-    The whole canvas is rendered, never a tight bounding box: a scrubber's
-    frames must all have one size (a box fitted to each frame would make the
-    picture jump), and fitting it would draw every frame twice.  Lay the
-    figure out once beforehand (``fig.tight_layout()`` or a constrained layout).
+    By default the whole canvas is rendered; ``bbox_inches`` (a matplotlib
+    ``Bbox`` in inches) crops every frame of a scrubber to one common box.
     """
     import matplotlib as mpl
 
     buf = io.BytesIO()
     with mpl.rc_context({"savefig.bbox": "standard"}):
-        fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None})
+        fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None}, bbox_inches=bbox_inches)
     return buf.getvalue()
+
+
+def _common_box(fig, update, values):
+    """One crop box for all frames: the union of the tight boxes of the first, middle and last frame.
+
+    A box fitted to each frame would make the picture jump as the slider
+    moves; the whole canvas can cut off titles that stick out of it.
+    """
+    from matplotlib.transforms import Bbox
+
+    boxes = []
+    for v in (values[0], values[len(values) // 2], values[-1]):
+        update(v)
+        fig.canvas.draw()
+        boxes.append(fig.get_tightbbox(fig.canvas.get_renderer()))
+    return Bbox.union(boxes).padded(0.08)
 
 
 class Scrubber:
@@ -71,10 +85,11 @@ def scrubber(fig, update, values, label, *, fmt="{:.3g}", initial=None, alt="", 
         raise ValueError(f"values must hold at least 2 parameter values, got {len(values)}")
     if not alt:
         raise ValueError("alt must describe the picture for readers who cannot see it, got an empty string")
+    box = _common_box(fig, update, values)
     frames = []
     for v in values:
         update(v)
-        frames.append("data:image/png;base64," + base64.b64encode(figure_to_png(fig, dpi)).decode("ascii"))
+        frames.append("data:image/png;base64," + base64.b64encode(figure_to_png(fig, dpi, box)).decode("ascii"))
     plt.close(fig)
     start = len(values) // 2 if initial is None else int(np.argmin([abs(v - initial) for v in values]))
     labels = [fmt.format(v) for v in values]

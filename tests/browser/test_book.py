@@ -121,6 +121,9 @@ def test_page_is_self_contained_and_clean(visit, path):
         "img", "imgs => imgs.filter(i => !(i.getAttribute('alt') || '').trim()).map(i => i.src.slice(0, 80))"
     )
     assert missing_alt == [], f"{path} has images without alt text: {missing_alt}"
+    if v.page.evaluate("() => !!document.querySelector('script[src*=mathjax]')"):
+        v.wait_for_math()
+        assert v.page.locator("mjx-merror").count() == 0, f"{path}: MathJax reported a TeX error"
 
 
 @pytest.mark.parametrize("path", CHAPTERS)

@@ -291,8 +291,27 @@ def _rnea_scalar(c, q, qd, qdd, g, ft, nt, kin=None):
         r0, r1, r2, r3, r4, r5, r6, r7, r8 = c.tR
         fx, fy, fz = r0 * fx + r1 * fy + r2 * fz, r3 * fx + r4 * fy + r5 * fz, r6 * fx + r7 * fy + r8 * fz
         mx, my, mz = r0 * mx + r1 * my + r2 * mz, r3 * mx + r4 * my + r5 * mz, r6 * mx + r7 * my + r8 * mz
-    tau = [0.0] * n
-    for i in range(n - 1, -1, -1):
+    return _inward_scalar(c, rot, pos, Fs, Ns, (fx, fy, fz), (mx, my, mz), c.tP)
+
+
+# ----------------------------------------------------------------------------
+# The vectorised recursion, with the per-link table
+# ----------------------------------------------------------------------------
+
+
+def _inward_scalar(c, rot, pos, Fs, Ns, f, m, p_tip, stop=0):
+    """The inward iteration on Python floats (Craig eq. 6.51-6.53), from link N down to ``stop``.
+
+    ``f`` and ``m`` are the force and moment applied to the last link, at the
+    point ``p_tip`` of its frame.  Returns the joint torques (forces for a
+    prismatic joint) as a list of length N, zero below ``stop``.
+    """
+    n = c.n
+    fx, fy, fz = f
+    mx, my, mz = m
+    px, py, pz = p_tip
+    out = [0.0] * n
+    for i in range(n - 1, stop - 1, -1):
         if i < n - 1:
             # rotate f_{i+1}, n_{i+1} into frame i with ^i_{i+1}R, and P = ^i P_{i+1}
             ct, st, ca, sa = rot[i + 1]
@@ -312,13 +331,9 @@ def _rnea_scalar(c, q, qd, qdd, g, ft, nt, kin=None):
         )
         # (6.51) f_i = R f_{i+1} + F_i
         fx, fy, fz = fx + Fx, fy + Fy, fz + Fz
-        tau[i] = mz if c.rev[i] else fz  # (6.53)
-    return tau
+        out[i] = mz if c.rev[i] else fz  # (6.53)
+    return out
 
-
-# ----------------------------------------------------------------------------
-# The vectorised recursion, with the per-link table
-# ----------------------------------------------------------------------------
 
 
 def _rnea_batch(arm, q, qd, qdd, g, ft, nt, keep=False):
@@ -660,27 +675,9 @@ def _mass_matrix_scalar(c, q, kin=None):
             Fs[i] = (mi * (ey * qz - ez * qy + ax), mi * (ez * qx - ex * qz + ay), mi * (ex * qy - ey * qx + az))
             I0, I1, I2, I3, I4, I5, I6, I7, I8 = c.I[i]
             Ns[i] = (I0 * ex + I1 * ey + I2 * ez, I3 * ex + I4 * ey + I5 * ez, I6 * ex + I7 * ey + I8 * ez)
-        fx = fy = fz = mx = my = mz = 0.0
-        for i in range(n - 1, j - 1, -1):
-            if i < n - 1:
-                ct, st, ca, sa = rot[i + 1]
-                px, py, pz = pos[i + 1]
-                t = st * fx + ct * fy
-                fx, fy, fz = ct * fx - st * fy, ca * t - sa * fz, sa * t + ca * fz
-                t = st * mx + ct * my
-                mx, my, mz = ct * mx - st * my, ca * t - sa * mz, sa * t + ca * mz
-            else:
-                px = py = pz = 0.0  # no load at the tip
-            Fx, Fy, Fz = Fs[i]
-            qx, qy, qz = c.pc[i]
-            Nx, Ny, Nz = Ns[i]
-            mx, my, mz = (
-                Nx + mx + qy * Fz - qz * Fy + py * fz - pz * fy,
-                Ny + my + qz * Fx - qx * Fz + pz * fx - px * fz,
-                Nz + mz + qx * Fy - qy * Fx + px * fy - py * fx,
-            )
-            fx, fy, fz = fx + Fx, fy + Fy, fz + Fz
-            M[i][j] = M[j][i] = mz if c.rev[i] else fz
+        column = _inward_scalar(c, rot, pos, Fs, Ns, _ZERO3, _ZERO3, _ZERO3, stop=j)  # no load at the tip
+        for i in range(j, n):
+            M[i][j] = M[j][i] = column[i]
     return M
 
 

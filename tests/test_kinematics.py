@@ -20,6 +20,7 @@ from robolib.kinematics import (
     wrist_for_goal,
 )
 from robolib.models import planar_3link, puma560
+from craig_eq_3_14 import eq_3_14
 
 angles = st.floats(-np.pi, np.pi, allow_nan=False)
 lengths = st.floats(-2.0, 2.0, allow_nan=False)
@@ -179,24 +180,7 @@ def test_puma_fk_matches_eq_3_14_numerically():
     arm = puma560()
     a2, a3, d3, d4 = 0.4318, 0.0203, 0.15005, 0.4318
     for q in np.random.default_rng(0).uniform(-np.pi, np.pi, (20, 6)):
-        c = np.cos(q)
-        s = np.sin(q)
-        c1, c2, c4, c5, c6 = c[0], c[1], c[3], c[4], c[5]
-        s1, s2, s4, s5, s6 = s[0], s[1], s[3], s[4], s[5]
-        c23, s23 = np.cos(q[1] + q[2]), np.sin(q[1] + q[2])
-        r11 = c1 * (c23 * (c4 * c5 * c6 - s4 * s6) - s23 * s5 * c6) + s1 * (s4 * c5 * c6 + c4 * s6)
-        r21 = s1 * (c23 * (c4 * c5 * c6 - s4 * s6) - s23 * s5 * c6) - c1 * (s4 * c5 * c6 + c4 * s6)
-        r31 = -s23 * (c4 * c5 * c6 - s4 * s6) - c23 * s5 * c6
-        r12 = c1 * (c23 * (-c4 * c5 * s6 - s4 * c6) + s23 * s5 * s6) + s1 * (c4 * c6 - s4 * c5 * s6)
-        r22 = s1 * (c23 * (-c4 * c5 * s6 - s4 * c6) + s23 * s5 * s6) - c1 * (c4 * c6 - s4 * c5 * s6)
-        r32 = -s23 * (-c4 * c5 * s6 - s4 * c6) + c23 * s5 * s6
-        r13 = -c1 * (c23 * c4 * s5 + s23 * c5) - s1 * s4 * s5
-        r23 = -s1 * (c23 * c4 * s5 + s23 * c5) + c1 * s4 * s5
-        r33 = s23 * c4 * s5 - c23 * c5
-        px = c1 * (a2 * c2 + a3 * c23 - d4 * s23) - d3 * s1
-        py = s1 * (a2 * c2 + a3 * c23 - d4 * s23) + d3 * c1
-        pz = -a3 * s23 - a2 * s2 - d4 * c23
-        expected = np.array([[r11, r12, r13, px], [r21, r22, r23, py], [r31, r32, r33, pz], [0, 0, 0, 1]])
+        expected = np.array(eq_3_14(q, a2, a3, d3, d4, np.cos, np.sin), dtype=float)
         np.testing.assert_allclose(fk(arm, q), expected, atol=1e-12)
 
 

@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 import sympy as sp
+from craig_eq_3_14 import eq_3_14
 
 from robolib.kinematics import fk, link_transform
 from robolib.models import planar_3link, puma560
@@ -24,24 +25,9 @@ from robolib.symbolic.kinematics import (
 (t1, t2, t3, t4, t5, t6), (a2, a3, d3, d4) = puma560_symbols()
 
 
-def eq_3_14():
-    """Eq. 3.14 exactly as the notes print it, typed independently of robolib."""
-    c1, s1, c2, s2 = sp.cos(t1), sp.sin(t1), sp.cos(t2), sp.sin(t2)
-    c4, s4, c5, s5, c6, s6 = sp.cos(t4), sp.sin(t4), sp.cos(t5), sp.sin(t5), sp.cos(t6), sp.sin(t6)
-    c23, s23 = sp.cos(t2 + t3), sp.sin(t2 + t3)
-    r11 = c1 * (c23 * (c4 * c5 * c6 - s4 * s6) - s23 * s5 * c6) + s1 * (s4 * c5 * c6 + c4 * s6)
-    r21 = s1 * (c23 * (c4 * c5 * c6 - s4 * s6) - s23 * s5 * c6) - c1 * (s4 * c5 * c6 + c4 * s6)
-    r31 = -s23 * (c4 * c5 * c6 - s4 * s6) - c23 * s5 * c6
-    r12 = c1 * (c23 * (-c4 * c5 * s6 - s4 * c6) + s23 * s5 * s6) + s1 * (c4 * c6 - s4 * c5 * s6)
-    r22 = s1 * (c23 * (-c4 * c5 * s6 - s4 * c6) + s23 * s5 * s6) - c1 * (c4 * c6 - s4 * c5 * s6)
-    r32 = -s23 * (-c4 * c5 * s6 - s4 * c6) + c23 * s5 * s6
-    r13 = -c1 * (c23 * c4 * s5 + s23 * c5) - s1 * s4 * s5
-    r23 = -s1 * (c23 * c4 * s5 + s23 * c5) + c1 * s4 * s5
-    r33 = s23 * c4 * s5 - c23 * c5
-    px = c1 * (a2 * c2 + a3 * c23 - d4 * s23) - d3 * s1
-    py = s1 * (a2 * c2 + a3 * c23 - d4 * s23) + d3 * c1
-    pz = -a3 * s23 - a2 * s2 - d4 * c23
-    return sp.Matrix([[r11, r12, r13, px], [r21, r22, r23, py], [r31, r32, r33, pz], [0, 0, 0, 1]])
+def eq_3_14_sym():
+    """Eq. 3.14 as the notes print it (tests/craig_eq_3_14.py), in sympy."""
+    return sp.Matrix(eq_3_14((t1, t2, t3, t4, t5, t6), a2, a3, d3, d4, sp.cos, sp.sin))
 
 
 def test_link_transform_is_four_elementary_motions():
@@ -87,12 +73,12 @@ def test_sym_fk_planar_arm():
 @pytest.mark.parametrize("j", range(4))
 def test_closed_form_entry_equals_eq_3_14(i, j):
     T = puma560_closed_form()
-    assert sp.simplify(T[i, j] - eq_3_14()[i, j]) == 0
+    assert sp.simplify(T[i, j] - eq_3_14_sym()[i, j]) == 0
 
 
 def test_closed_form_is_term_for_term_eq_3_14():
     # Beyond being equal, each entry expands to the same sum of products of c_i, s_i, c23, s23.
-    T, E = puma560_closed_form(), eq_3_14()
+    T, E = puma560_closed_form(), eq_3_14_sym()
     for i in range(4):
         for j in range(4):
             assert sp.expand(T[i, j] - E[i, j]) == 0, (i, j)

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from arm_strategies import angle, dh_links
 
 from robolib.dynamics import (
     box_inertia,
@@ -22,7 +23,6 @@ from robolib.dynamics import (
     parallel_axis,
     point_mass_inertia,
     potential_energy,
-    rotate_inertia,
     simulate,
     total_energy,
     velocity_products,
@@ -30,33 +30,15 @@ from robolib.dynamics import (
 )
 from robolib.kinematics import Link, SerialArm
 from robolib.models import planar_2link, planar_3link
-from robolib.transforms import rot_axis, rotx, transform
+from robolib.transforms import rotx, transform
 from robolib.velocity import jacobian, static_torques
 
-angle = st.floats(-np.pi, np.pi, allow_nan=False)
 
 
 @st.composite
 def massive_arms(draw, max_links=5):
     """Random arms with random mass properties: box-shaped links in random orientations."""
-    n = draw(st.integers(1, max_links))
-    links = []
-    for _ in range(n):
-        mass = draw(st.floats(0.1, 5.0))
-        box = box_inertia(mass, *(draw(st.floats(0.02, 0.5)) for _ in range(3)))
-        R = rot_axis(draw(st.lists(st.floats(-1, 1), min_size=3, max_size=3).filter(lambda k: np.linalg.norm(k) > 0.1)), draw(angle))
-        links.append(
-            Link(
-                draw(st.sampled_from([0.0, np.pi / 2, -np.pi / 2, draw(angle)])),
-                draw(st.floats(0.0, 0.5)),
-                draw(st.floats(-0.3, 0.3)),
-                draw(angle),
-                joint=draw(st.sampled_from(["revolute", "revolute", "prismatic"])),
-                mass=mass,
-                com=draw(st.lists(st.floats(-0.3, 0.3), min_size=3, max_size=3)),
-                inertia=rotate_inertia(box, R),
-            )
-        )
+    links = draw(dh_links(max_links, massive=True))
     tool = None
     if draw(st.booleans()):
         tool = transform(rotx(draw(angle)), draw(st.lists(st.floats(-0.2, 0.2), min_size=3, max_size=3)))

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from arm_strategies import angle, dh_links
 
 from robolib.kinematics import Link, SerialArm, fk, link_frames
 from robolib.models import planar_2link, planar_3link
@@ -19,7 +20,6 @@ from robolib.velocity import (
     velocity_ellipse,
 )
 
-angle = st.floats(-np.pi, np.pi, allow_nan=False)
 rate = st.floats(-3.0, 3.0, allow_nan=False)
 length = st.floats(0.05, 1.0, allow_nan=False)
 
@@ -27,18 +27,7 @@ length = st.floats(0.05, 1.0, allow_nan=False)
 @st.composite
 def arms(draw, max_links=6, tool=True):
     """Random serial arms: any DH parameters, revolute or prismatic joints, with or without a tool."""
-    n = draw(st.integers(1, max_links))
-    links = []
-    for _ in range(n):
-        links.append(
-            Link(
-                draw(st.sampled_from([0.0, np.pi / 2, -np.pi / 2, draw(angle)])),
-                draw(st.floats(0.0, 0.5)),
-                draw(st.floats(-0.3, 0.3)),
-                draw(angle),
-                joint=draw(st.sampled_from(["revolute", "revolute", "prismatic"])),
-            )
-        )
+    links = draw(dh_links(max_links))
     T = None
     if tool and draw(st.booleans()):
         T = transform(rotz(draw(angle)) @ np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0]]), draw(st.lists(st.floats(-0.2, 0.2), min_size=3, max_size=3)))

@@ -94,6 +94,13 @@ class _View:
     def _moving(self):
         raise NotImplementedError
 
+    def _show_solutions(self):
+        """Pose one arm drawing per IK solution in ``self.solutions``, and hide the spare ones."""
+        for k, drawing in enumerate(self.drawings):
+            if k < len(self.solutions):
+                drawing.update(self.solutions[k])
+            drawing.set_visible(k < len(self.solutions))
+
     def enable_blit(self):
         self._blit = True
         for artist in self._moving():
@@ -290,12 +297,7 @@ class PlanarIKView(_View):
     def update(self, x, y, phi):
         """Solve for the goal (x, y, phi) (metres, radians) and redraw; returns the solutions."""
         self.solutions = ik_planar3(x, y, phi, self.L1, self.L2)
-        for k, drawing in enumerate(self.drawings):
-            if k < len(self.solutions):
-                drawing.update(self.solutions[k])
-                drawing.set_visible(True)
-            else:
-                drawing.set_visible(False)
+        self._show_solutions()
         size = 0.25 * (self.L1 + self.L2)
         c, s = np.cos(phi), np.sin(phi)
         self.goal_x.set_data([x, x + size * c], [y, y + size * s])
@@ -361,12 +363,7 @@ class PumaIKView(_View):
     def update(self, T):
         """Solve for ``T`` (^0_6 T) and redraw; returns the solutions within the joint limits."""
         self.solutions = ik_puma560(self.arm, T, within_limits=True)
-        for k, drawing in enumerate(self.drawings):
-            if k < len(self.solutions):
-                drawing.update(self.solutions[k])
-                drawing.set_visible(True)
-            else:
-                drawing.set_visible(False)
+        self._show_solutions()
         o = T[:3, 3]
         for k, line in enumerate(self.goal):
             end = o + 0.12 * T[:3, k]

@@ -1,34 +1,40 @@
 # The two commands a newcomer needs are `make book` and `make test`.
 # Each creates .venv and installs the pinned requirements on first use.
+# Supported: Python 3.11, 3.12 and 3.13.  tools/setup_venv.sh picks the newest
+# of python3.13, python3.12, python3.11 and python3 that qualifies;
+# `make book PYTHON=python3.12` names one instead.
 
-PYTHON ?= $(shell command -v python3.11 || command -v python3)
+export PYTHON
 VENV := .venv
 BIN := $(VENV)/bin
-STAMP := $(VENV)/.installed
+UV_VERSION := 0.13.15
 CHROMIUM := /usr/bin/chromium
 NOTEBOOKS := $(wildcard notebooks/*.ipynb)
 
-.PHONY: book test unit nbval browser lab serve bench execute clean
+.PHONY: venv book test unit lockcheck nbval browser lab serve bench execute lock clean
 
-$(STAMP): requirements.txt pyproject.toml
-	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -r requirements.txt
-	touch $(STAMP)
+# Fast when nothing changed; rebuilds .venv when the interpreter differs from the one that made it.
+venv:
+	@sh tools/setup_venv.sh
 
 # Build the HTML book from the stored notebook outputs, warnings as errors.
-book: $(STAMP)
+book: venv
 	rm -rf _build/html _build/.doctrees
 	$(BIN)/jupyter-book build --all -W --keep-going .
 	@echo "Open _build/html/index.html (or run 'make serve')."
 
-# Everything CI runs: unit tests, strict nbval, the book build and the browser test.
-test: unit nbval book browser
+# Everything CI runs: the lock on every supported Python, unit tests, strict nbval,
+# the book build and the browser test.
+test: lockcheck unit nbval book browser
 
-unit: $(STAMP)
+# Asks the package index whether requirements.txt installs on 3.11.0, 3.12 and 3.13.
+lockcheck: venv
+	$(BIN)/python tools/check_lock.py requirements.txt
+
+unit: venv
 	$(BIN)/python -m pytest tests --ignore=tests/browser --doctest-modules robolib -q
 
-nbval: $(STAMP)
+nbval: venv
 	$(BIN)/python -m pytest --nbval --nbval-current-env --nbval-cell-timeout=300 \
 	    --nbval-sanitize-with tests/nbval_sanitize.cfg -p no:randomly -q $(NOTEBOOKS)
 
@@ -36,22 +42,31 @@ $(CHROMIUM):
 	@if [ "$$(id -u)" = 0 ]; then apt-get update -qq && apt-get install -y -qq chromium; \
 	else echo "The browser test needs Debian's chromium: run 'sudo apt-get install chromium'"; exit 1; fi
 
-browser: $(STAMP) $(CHROMIUM)
+browser: venv $(CHROMIUM)
 	$(BIN)/python -m pytest tests/browser -q
 
 # Re-execute notebooks in place in fresh kernels and store their outputs (NB=notebooks/x.ipynb for one).
-execute: $(STAMP)
+execute: venv
 	$(BIN)/python tools/execute_notebooks.py $(or $(NB),$(NOTEBOOKS))
 
-lab: $(STAMP)
-	$(BIN)/jupyter lab notebooks/
+# JupyterLab for a lecture, on this machine only, at the notebooks; works as root (a container, a lab image).
+lab: venv
+	$(BIN)/jupyter lab --ip=127.0.0.1 --allow-root --ServerApp.root_dir=notebooks
 
 serve:
 	@test -d _build/html || $(MAKE) book
 	$(BIN)/python -m http.server --bind 127.0.0.1 --directory _build/html 8000
 
-bench: $(STAMP)
+bench: venv
 	$(BIN)/python bench/run.py
+
+# Re-resolve requirements.txt from requirements.in: one version of each package for
+# every supported Python and platform, keeping today's pins where they still fit.
+lock: venv
+	$(BIN)/python -m pip install --quiet "uv==$(UV_VERSION)"
+	$(BIN)/uv pip compile --quiet requirements.in --universal --python-version 3.11 --fork-strategy fewest \
+	    --custom-compile-command "make lock" -o requirements.txt $(UPGRADE)
+	@echo "Now run 'make test': it checks the new lock on every supported Python."
 
 clean:
 	rm -rf _build

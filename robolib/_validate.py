@@ -93,3 +93,28 @@ def as_joint_array(q, n, name="q"):
     if arr.ndim == 2 and arr.shape[1] == n:
         return check_finite(arr, name), True
     raise ValueError(f"{name} must have shape ({n},) or (m, {n}), got shape {arr.shape}")
+
+
+def as_positive(x, name):
+    """A finite real number > 0."""
+    value = as_scalar(x, name)
+    if value <= 0:
+        raise ValueError(f"{name} must be > 0, got {value}")
+    return value
+
+
+def as_nonnegative(x, name):
+    """A finite real number >= 0."""
+    value = as_scalar(x, name)
+    if value < 0:
+        raise ValueError(f"{name} must be >= 0, got {value}")
+    return value
+
+
+def check_arm(arm, name="arm"):
+    """``arm`` must be a :class:`robolib.kinematics.SerialArm`; returns it."""
+    from .kinematics import SerialArm  # here, not at the top: kinematics itself imports this module
+
+    if not isinstance(arm, SerialArm):
+        raise TypeError(f"{name} must be a SerialArm, got {type(arm).__name__}")
+    return arm

@@ -10,6 +10,8 @@ import html
 
 import numpy as np
 
+from ._validate import as_nonnegative
+
 __all__ = ["Comparison", "compare", "check", "fmt", "fmt_diff"]
 
 
@@ -110,8 +112,11 @@ def check(answer, expected, tol=1e-3, hint=""):
     """Check an exercise answer against the expected value, within ``tol``.
 
     Prints a verdict rather than raising, so that a wrong answer teaches
-    instead of stopping the notebook, and returns True or False.
+    instead of stopping the notebook, and returns True or False.  A
+    ``tol`` that is negative or not finite is the author's mistake, not the
+    student's, and raises ``ValueError``.
     """
+    tol = as_nonnegative(tol, "tol")
     try:
         a = np.asarray(answer, dtype=float)
     except (TypeError, ValueError):

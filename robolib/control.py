@@ -18,7 +18,10 @@ The module follows the notes' order:
 
 Every simulation returns a :class:`Response` holding time histories.  They
 are integrated with the classic fourth-order Runge-Kutta scheme on a fixed
-grid (:func:`rk4`); the tests check it against ``scipy.integrate.solve_ivp``.
+grid, with the steps of :mod:`robolib.integrate`; the tests check them
+against ``scipy.integrate.solve_ivp``.  The arm's control laws are functions
+of one instant (:func:`computed_torque_law`, :func:`feedforward_law`), apart
+from the loop that simulates them (:func:`computed_torque`).
 
 Sign conventions.  The error is ``e = x_d - x`` (eq. 9.2).  A disturbance
 ``f_dist`` is a constant load that pushes the block back, towards -x (like
@@ -33,7 +36,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validate import as_float_array, as_scalar, check_finite
+from ._validate import as_float_array, as_nonnegative, as_positive, as_scalar, check_arm, check_finite
+from .integrate import integrate, rk4_step
 
 __all__ = [
     "DAMPING_TOL",
@@ -57,6 +61,8 @@ __all__ = [
     "time_grid",
     "pd_control",
     "servo",
+    "computed_torque_law",
+    "feedforward_law",
     "computed_torque",
 ]
 
@@ -70,22 +76,8 @@ DAMPING_TOL = 1e-9
 # --------------------------------------------------------------------------
 
 
-def _positive(value, name):
-    value = as_scalar(value, name)
-    if value <= 0:
-        raise ValueError(f"{name} must be > 0, got {value}")
-    return value
-
-
-def _nonnegative(value, name):
-    value = as_scalar(value, name)
-    if value < 0:
-        raise ValueError(f"{name} must be >= 0, got {value}")
-    return value
-
-
 def _mbk(m, b, k):
-    return _positive(m, "m"), as_scalar(b, "b"), as_scalar(k, "k")
+    return as_positive(m, "m"), as_scalar(b, "b"), as_scalar(k, "k")
 
 
 # --------------------------------------------------------------------------
@@ -122,7 +114,7 @@ def natural_frequency(m, k):
     >>> natural_frequency(1, 16)
     4.0
     """
-    m, k = _positive(m, "m"), as_scalar(k, "k")
+    m, k = as_positive(m, "m"), as_scalar(k, "k")
     if k < 0:
         raise ValueError(f"k must be >= 0 for a natural frequency, got {k}: a negative stiffness has no oscillation, only divergence")
     return math.sqrt(k / m)
@@ -215,7 +207,7 @@ def peak_overshoot(zeta):
     >>> round(peak_overshoot(0.5), 4)
     0.163
     """
-    zeta = _nonnegative(zeta, "zeta")
+    zeta = as_nonnegative(zeta, "zeta")
     if zeta >= 1:
         return 0.0
     return math.exp(-math.pi * zeta / math.sqrt(1.0 - zeta * zeta))
@@ -265,7 +257,7 @@ def critical_gains(m, b, k, stiffness):
     (15.0, 7.0)
     """
     m, b, k = _mbk(m, b, k)
-    stiffness = _positive(stiffness, "stiffness")
+    stiffness = as_positive(stiffness, "stiffness")
     return stiffness - k, 2.0 * math.sqrt(m * stiffness) - b
 
 
@@ -280,7 +272,7 @@ def gains_for(m, b, k, wn, zeta=1.0):
     (100.0, 20.0)
     """
     m, b, k = _mbk(m, b, k)
-    wn, zeta = _positive(wn, "wn"), _nonnegative(zeta, "zeta")
+    wn, zeta = as_positive(wn, "wn"), as_nonnegative(zeta, "zeta")
     return m * wn * wn - k, 2.0 * zeta * m * wn - b
 
 
@@ -294,8 +286,8 @@ def steady_state_error(kp, f_dist, m=1.0, ki=0.0):
     >>> steady_state_error(10, 2.0)
     0.2
     """
-    kp, f_dist, m = _positive(kp, "kp"), as_scalar(f_dist, "f_dist"), _positive(m, "m")
-    if _nonnegative(ki, "ki") > 0:
+    kp, f_dist, m = as_positive(kp, "kp"), as_scalar(f_dist, "f_dist"), as_positive(m, "m")
+    if as_nonnegative(ki, "ki") > 0:
         return 0.0
     return f_dist / (m * kp)
 
@@ -391,7 +383,7 @@ def _endpoints(q0, qf, tf, extra):
         return check_finite(np.array(a, dtype=float), name)
 
     qfa = vec(qf, "qf")
-    return q0a, qfa, _positive(tf, "tf"), [vec(v, name) for name, v in extra], scalar
+    return q0a, qfa, as_positive(tf, "tf"), [vec(v, name) for name, v in extra], scalar
 
 
 def cubic_trajectory(q0, qf, tf, qd0=0.0, qdf=0.0):
@@ -489,7 +481,7 @@ class Response:
 
 def time_grid(duration, dt):
     """The fixed grid 0, dt, 2 dt, ..., N dt with N = round(duration / dt)."""
-    duration, dt = _positive(duration, "duration"), _positive(dt, "dt")
+    duration, dt = as_positive(duration, "duration"), as_positive(dt, "dt")
     if dt > duration:
         raise ValueError(f"dt must be <= duration, got dt = {dt:g} and duration = {duration:g}")
     n = int(round(duration / dt))
@@ -500,45 +492,28 @@ def rk4(fun, y0, t):
     """Integrate y' = fun(t, y) with the classic fourth-order Runge-Kutta scheme on the grid ``t``.
 
     ``y0`` is the state at t[0]; returns an array (len(t),) + y0.shape.  The
-    local error is O(h^5), the global error O(h^4).
+    local error is O(h^5), the global error O(h^4).  Each step is
+    :func:`robolib.integrate.rk4_step`; the grid may be uneven.
+
+    >>> y = rk4(lambda t, y: -y, [1.0], np.linspace(0.0, 1.0, 11))
+    >>> f"{y[-1, 0]:.6f} vs exp(-1) = {np.exp(-1.0):.6f}"
+    '0.367880 vs exp(-1) = 0.367879'
     """
     y0 = check_finite(np.array(as_float_array(y0, "y0"), dtype=float), "y0")
     t = check_finite(as_float_array(t, "t"), "t")
     if t.ndim != 1 or len(t) < 2 or np.any(np.diff(t) <= 0):
         raise ValueError(f"t must be an increasing 1-D grid of at least 2 times, got shape {t.shape}")
-    y = np.empty((len(t),) + y0.shape)
+    shape = y0.shape
+    y = np.empty((len(t),) + shape)
     y[0] = y0
     for i in range(len(t) - 1):
-        h, ti, yi = t[i + 1] - t[i], t[i], y[i]
-        k1 = fun(ti, yi)
-        k2 = fun(ti + h / 2, yi + h / 2 * k1)
-        k3 = fun(ti + h / 2, yi + h / 2 * k2)
-        k4 = fun(ti + h, yi + h * k3)
-        y[i + 1] = yi + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        h, ti = t[i + 1] - t[i], t[i]
+
+        def deriv(i, stage, yi):
+            return np.ravel(fun(ti + 0.5 * h * stage, np.reshape(np.asarray(yi), shape)))
+
+        y[i + 1] = np.reshape(rk4_step(deriv, i, y[i].ravel(), h), shape)
     return y
-
-
-def _rk4_half_grid(rhs, y0, n, h):
-    """RK4 on a fixed grid with the right-hand side called as rhs(i, stage, y).
-
-    ``stage`` is 0 at the start of step i (t = i h), 1 at its middle and 2 at
-    its end (t = (i + 1) h).  Telling the start of a step from the end of the
-    previous one lets the caller use one-sided limits of a reference whose
-    acceleration jumps at a grid point (a cubic at its ends), which keeps
-    RK4 fourth-order there.  The states are plain Python lists, several
-    times faster than numpy for the two or three states of a single joint.
-    """
-    ys = [list(y0)]
-    y = list(y0)
-    m = len(y)
-    for i in range(n):
-        k1 = rhs(i, 0, y)
-        k2 = rhs(i, 1, [y[c] + 0.5 * h * k1[c] for c in range(m)])
-        k3 = rhs(i, 1, [y[c] + 0.5 * h * k2[c] for c in range(m)])
-        k4 = rhs(i, 2, [y[c] + h * k3[c] for c in range(m)])
-        y = [y[c] + h / 6.0 * (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c]) for c in range(m)]
-        ys.append(y)
-    return np.array(ys)
 
 
 def _staged_reference(reference, t):
@@ -592,7 +567,7 @@ def pd_control(m, b, k, kp, kv, x0, xd0=0.0, f_dist=0.0, duration=3.0, dt=1e-3):
         f = -kp * x - kv * v
         return [v, (f - f_dist - b * v - k * x) / m]
 
-    y = _rk4_half_grid(rhs, [x0, xd0], len(t) - 1, h)
+    y = integrate(rhs, [x0, xd0], len(t) - 1, h)
     x, v = y[:, 0], y[:, 1]
     z = np.zeros_like(t)
     return Response(t, x, v, z, z.copy(), z.copy(), -kp * x - kv * v, z.copy(), label="PD regulation")
@@ -620,7 +595,7 @@ def servo(m, b, k, kp, kv, ki=0.0, reference=None, x0=None, xd0=None, f_dist=0.0
     whose ``integral`` is the running integral of e.
     """
     m, b, k = _mbk(m, b, k)
-    kp, kv, ki = as_scalar(kp, "kp"), as_scalar(kv, "kv"), _nonnegative(ki, "ki")
+    kp, kv, ki = as_scalar(kp, "kp"), as_scalar(kv, "kv"), as_nonnegative(ki, "ki")
     closed_loop(1.0, 0.0, 0.0, kp, kv)
     f_dist = as_scalar(f_dist, "f_dist")
     if model is None:
@@ -647,7 +622,7 @@ def servo(m, b, k, kp, kv, ki=0.0, reference=None, x0=None, xd0=None, f_dist=0.0
         f = force(xd_, vs[i][stage], as_[i][stage], x, v, z)
         return [v, (f - f_dist - b * v - k * x) / m, xd_ - x]
 
-    y = _rk4_half_grid(rhs, [x0, xd0, 0.0], n, h)
+    y = integrate(rhs, [x0, xd0, 0.0], n, h)
     x, v, z = y[:, 0], y[:, 1], y[:, 2]
     f = force(xr, vr, ar, x, v, z)
     label = "PID servo" if ki > 0 else "PD servo"
@@ -669,6 +644,111 @@ def _gain_matrix(g, n, name):
             raise ValueError(f"{name} must be >= 0 on every joint (a negative gain makes b' or k' negative, Craig eq. 9.38), got {g.tolist()}")
         return np.diag(g)
     raise ValueError(f"{name} must be a number or a vector of {n} joint gains, got shape {g.shape}")
+
+
+def _computed_torque(model, q, qd, q_d, qd_d, qdd_d, Kp, Kv, g):
+    from . import dynamics
+
+    M = dynamics.mass_matrix(model, q)
+    e, ed = q_d - q, qd_d - qd
+    return M @ (qdd_d + Kv @ ed + Kp @ e) + dynamics.velocity_terms(model, q, qd) + dynamics.gravity_terms(model, q, g)
+
+
+def _feedforward(model, q, qd, q_d, qd_d, qdd_d, Kp, Kv, g):
+    from . import dynamics
+
+    M = dynamics.mass_matrix(model, q_d)
+    tau_ff = M @ qdd_d + dynamics.velocity_terms(model, q_d, qd_d) + dynamics.gravity_terms(model, q_d, g)
+    return tau_ff + Kp @ (q_d - q) + Kv @ (qd_d - qd)
+
+
+def _law_inputs(model, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity):
+
+    check_arm(model, "model")
+    n = model.n
+    vecs = []
+    for name, v in (("q", q), ("qd", qd), ("q_d", q_d), ("qd_d", qd_d), ("qdd_d", qdd_d)):
+        v = as_float_array(v, name)
+        if v.shape != (n,):
+            raise ValueError(f"{name} must have shape ({n},) for the model's {n} joints, got shape {v.shape}")
+        vecs.append(check_finite(v, name))
+    g = as_float_array(gravity, "gravity")
+    if g.shape != (3,):
+        raise ValueError(f"gravity must have shape (3,), got shape {g.shape}")
+    check_finite(g, "gravity")
+    return (model, *vecs, _gain_matrix(kp, n, "kp"), _gain_matrix(kv, n, "kv"), g)
+
+
+def computed_torque_law(model, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity=(0.0, -9.81, 0.0)):
+    """The computed-torque law at one instant: the joint torques it commands (Craig Sec. 9.5, for an arm).
+
+    tau = M^(q) (q_d'' + Kv e' + Kp e) + V^(q, q') + G^(q), with e = q_d - q,
+
+    the partitioned law f = alpha f' + beta with alpha = M^ and beta = V^ + G^
+    computed from ``model``.  With an exact model each joint's error obeys
+    e'' + kv e' + kp e = 0, decoupled from the others.
+
+    Parameters
+    ----------
+    model : SerialArm
+        The controller's model of the arm (its masses may be wrong).
+    q, qd : array_like, shape (n,)
+        The measured joint positions (rad or m) and rates.
+    q_d, qd_d, qdd_d : array_like, shape (n,)
+        The desired positions, rates and accelerations.
+    kp, kv : float or array_like, shape (n,)
+        The servo gains of the unit-mass error equation, >= 0 (Craig eq. 9.38).
+    gravity : array_like, shape (3,)
+        Gravity in the base frame, m/s^2.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
+        The joint torques (N m, or N for a prismatic joint).
+
+    Raises
+    ------
+    TypeError
+        If ``model`` is not a SerialArm.
+    ValueError
+        For a vector of the wrong shape, a non-finite value or a negative gain.
+
+    Examples
+    --------
+    On the desired path at rest the law holds the arm against gravity only:
+
+    >>> from robolib.models import planar_2link
+    >>> from robolib.dynamics import gravity_terms
+    >>> arm = planar_2link(1.0, 0.5, m1=2.0, m2=1.0)
+    >>> q = [0.3, 0.2]
+    >>> tau = computed_torque_law(arm, q, [0, 0], q, [0, 0], [0, 0], kp=100, kv=20)
+    >>> bool(np.allclose(tau, gravity_terms(arm, q, (0, -9.81, 0)), rtol=0, atol=1e-12))
+    True
+    """
+    return _computed_torque(*_law_inputs(model, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity))
+
+
+def feedforward_law(model, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity=(0.0, -9.81, 0.0)):
+    """The feedforward law at one instant: the model's torque along the desired path plus PD feedback.
+
+    tau = M^(q_d) q_d'' + V^(q_d, q_d') + G^(q_d) + Kp e + Kv e',  e = q_d - q,
+
+    the notes' eq. 9.1 evaluated on the desired path; with kp = kv = 0 it is
+    the open-loop control of the notes' Step 2.  Parameters, returns and
+    errors as for :func:`computed_torque_law`.
+
+    Examples
+    --------
+    Off the path the feedback adds Kp e + Kv e' to the model's torque, whatever the arm's state:
+
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 0.5)
+    >>> on = feedforward_law(arm, [0.1, 0.2], [0, 0], [0.1, 0.2], [1, 0], [0, 2], kp=10, kv=4)
+    >>> off = feedforward_law(arm, [0.0, 0.2], [0, 1], [0.1, 0.2], [1, 0], [0, 2], kp=10, kv=4)
+    >>> (off - on).round(12).tolist()
+    [1.0, -4.0]
+    """
+    return _feedforward(*_law_inputs(model, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity))
 
 
 def computed_torque(
@@ -704,13 +784,10 @@ def computed_torque(
     ``dt``.  Returns a :class:`Response` with arrays (N, n).
     """
     from . import dynamics
-    from .kinematics import SerialArm
 
-    if not isinstance(arm, SerialArm):
-        raise TypeError(f"arm must be a SerialArm, got {type(arm).__name__}")
+    check_arm(arm)
     model = arm if model is None else model
-    if not isinstance(model, SerialArm):
-        raise TypeError(f"model must be a SerialArm, got {type(model).__name__}")
+    check_arm(model, "model")
     if model.n != arm.n:
         raise ValueError(f"model must have the arm's {arm.n} joints, got {model.n}")
     if law not in ("computed-torque", "feedforward"):
@@ -733,29 +810,18 @@ def computed_torque(
     q0 = qr[0].copy() if q0 is None else check_finite(as_float_array(q0, "q0").reshape(n), "q0")
     qd0 = vr[0].copy() if qd0 is None else check_finite(as_float_array(qd0, "qd0").reshape(n), "qd0")
 
+    law_fn = _computed_torque if law == "computed-torque" else _feedforward
+
     def torque(q_d, qd_d, qdd_d, q, qd):
-        e, ed = q_d - q, qd_d - qd
-        if law == "computed-torque":
-            M = dynamics.mass_matrix(model, q)
-            return M @ (qdd_d + Kv @ ed + Kp @ e) + dynamics.velocity_terms(model, q, qd) + dynamics.gravity_terms(model, q, g)
-        M = dynamics.mass_matrix(model, q_d)
-        tau_ff = M @ qdd_d + dynamics.velocity_terms(model, q_d, qd_d) + dynamics.gravity_terms(model, q_d, g)
-        return tau_ff + Kp @ e + Kv @ ed
+        return law_fn(model, q, qd, q_d, qd_d, qdd_d, Kp, Kv, g)
 
     def rhs(i, stage, y):
+        y = np.asarray(y)
         q, qd = y[:n], y[n:]
         tau = torque(staged[0][i, stage], staged[1][i, stage], staged[2][i, stage], q, qd)
-        return np.concatenate([qd, dynamics.forward_dynamics(arm, q, qd, tau, g)])
+        return np.concatenate([qd, dynamics.forward_dynamics(arm, q, qd, tau, g)]).tolist()
 
-    y = np.empty((steps + 1, 2 * n))
-    y[0] = np.concatenate([q0, qd0])
-    for i in range(steps):
-        yi = y[i]
-        k1 = rhs(i, 0, yi)
-        k2 = rhs(i, 1, yi + h / 2 * k1)
-        k3 = rhs(i, 1, yi + h / 2 * k2)
-        k4 = rhs(i, 2, yi + h * k3)
-        y[i + 1] = yi + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    y = integrate(rhs, np.concatenate([q0, qd0]), steps, h)
     q, qd = y[:, :n], y[:, n:]
     tau = np.array([torque(qr[i], vr[i], ar[i], q[i], qd[i]) for i in range(steps + 1)])
     e = qr - q

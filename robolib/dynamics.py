@@ -31,8 +31,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validate import as_float_array, as_joint_array, as_matrix, as_rotation, as_scalar, as_vector, check_finite
-from .kinematics import SerialArm, link_frames
+from ._validate import as_float_array, as_joint_array, as_matrix, as_nonnegative, as_positive, as_rotation, as_scalar, as_vector, check_arm, check_finite
+from .integrate import integrate
+from .kinematics import link_frames
 from .velocity import _cross, _link_rp, _propagate, _rot, _rot_t
 
 __all__ = [
@@ -74,20 +75,6 @@ _AXES = {"x": 0, "y": 1, "z": 2}
 # ----------------------------------------------------------------------------
 
 
-def _nonneg(x, name):
-    x = as_scalar(x, name)
-    if x < 0:
-        raise ValueError(f"{name} must be >= 0, got {x}")
-    return x
-
-
-def _pos(x, name):
-    x = as_scalar(x, name)
-    if x <= 0:
-        raise ValueError(f"{name} must be > 0, got {x}")
-    return x
-
-
 def check_inertia(inertia, name="inertia"):
     """A physically possible inertia tensor: 3 x 3, finite, symmetric, positive semi-definite,
     and with principal moments that satisfy the triangle inequality (I1 + I2 >= I3).
@@ -115,7 +102,7 @@ def cylinder_mass(radius, length, density):
     >>> round(cylinder_mass(0.02, 0.3, 7865), 4)   # the notes' link 1, 1% Cr steel
     2.965
     """
-    return math.pi * _pos(radius, "radius") ** 2 * _pos(length, "length") * _pos(density, "density")
+    return math.pi * as_positive(radius, "radius") ** 2 * as_positive(length, "length") * as_positive(density, "density")
 
 
 def cylinder_inertia(mass, radius, length, axis="x"):
@@ -128,7 +115,7 @@ def cylinder_inertia(mass, radius, length, axis="x"):
     >>> cylinder_inertia(2.965, 0.02, 0.3).diagonal().round(6).tolist()
     [0.000593, 0.022534, 0.022534]
     """
-    mass, radius, length = _nonneg(mass, "mass"), _pos(radius, "radius"), _pos(length, "length")
+    mass, radius, length = as_nonnegative(mass, "mass"), as_positive(radius, "radius"), as_positive(length, "length")
     if axis not in _AXES:
         raise ValueError(f'axis must be "x", "y" or "z", got {axis!r}')
     d = np.full(3, mass * (3 * radius**2 + length**2) / 12.0)
@@ -141,8 +128,8 @@ def box_inertia(mass, x, y, z):
 
     Ixx = m (y^2 + z^2) / 12 and so on (Craig Example 6.1 gives it about a corner).
     """
-    mass = _nonneg(mass, "mass")
-    x, y, z = _pos(x, "x"), _pos(y, "y"), _pos(z, "z")
+    mass = as_nonnegative(mass, "mass")
+    x, y, z = as_positive(x, "x"), as_positive(y, "y"), as_positive(z, "z")
     return np.diag([mass * (y * y + z * z), mass * (x * x + z * z), mass * (x * x + y * y)]) / 12.0
 
 
@@ -160,7 +147,7 @@ def parallel_axis(inertia_c, mass, p):
     [0.0, 2.0, 2.0]
     """
     I = check_inertia(inertia_c, "inertia_c")
-    mass = _nonneg(mass, "mass")
+    mass = as_nonnegative(mass, "mass")
     p = as_vector(p, 3, "p")
     return I + mass * (np.dot(p, p) * np.eye(3) - np.outer(p, p))
 
@@ -475,11 +462,6 @@ class NewtonEulerTrace:
         return f'<table class="robolib-trace"><thead><tr><th>i</th>{head}</tr></thead><tbody>{body}</tbody></table>'
 
 
-def _check_arm(arm):
-    if not isinstance(arm, SerialArm):
-        raise TypeError(f"arm must be a SerialArm, got {type(arm).__name__}")
-
-
 def _states(arm, *pairs):
     """Validate joint arrays of one shape: all (n,) or all (m, n) with the same m."""
     out, batched, shape = [], None, None
@@ -551,7 +533,7 @@ def newton_euler(
     >>> newton_euler(arm, [0, 0], [0, 0], [0, 0], gravity=(0, -9.81, 0)).round(2).tolist()  # holding it level
     [29.43, 9.81]
     """
-    _check_arm(arm)
+    check_arm(arm)
     if not trace and as_float_array(q, "q").ndim == 1:
         # One state: validate straight into Python floats and use the scalar recursion.
         n = arm.n
@@ -615,7 +597,7 @@ def link_forces(omega, omegadot, vdot, com, mass, inertia):
     """
     w, e, a = (as_vector(x, 3, name) for x, name in ((omega, "omega"), (omegadot, "omegadot"), (vdot, "vdot")))
     pc = as_vector(com, 3, "com")
-    mass = _nonneg(mass, "mass")
+    mass = as_nonnegative(mass, "mass")
     I = check_inertia(inertia)
     ac = np.cross(e, pc) + np.cross(w, np.cross(w, pc)) + a
     return ac, mass * ac, I @ e + np.cross(w, I @ w)
@@ -691,7 +673,7 @@ def mass_matrix(arm, q):
     >>> mass_matrix(planar_2link(1.0, 1.0, 1.0, 1.0), [0.0, 0.0]).tolist()   # eq. 6.60 at theta2 = 0
     [[5.0, 2.0], [2.0, 1.0]]
     """
-    _check_arm(arm)
+    check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
     if not batched:
         return np.array(_mass_matrix_scalar(_data(arm), q2[0].tolist()))
@@ -704,14 +686,14 @@ def mass_matrix(arm, q):
 
 def velocity_terms(arm, q, qd):
     """V(q, qd), the Coriolis and centrifugal torques of eq. 6.59: tau with qdd = 0 and no gravity."""
-    _check_arm(arm)
+    check_arm(arm)
     (q2, qd2), batched = _states(arm, ("q", q), ("qd", qd))
     return newton_euler(arm, q2 if batched else q2[0], qd2 if batched else qd2[0], np.zeros_like(q2) if batched else np.zeros(arm.n), gravity=np.zeros(3))
 
 
 def gravity_terms(arm, q, gravity=GRAVITY):
     """G(q), the torques that hold the arm still against gravity (eq. 6.59): tau with qd = qdd = 0."""
-    _check_arm(arm)
+    check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
     z = np.zeros_like(q2) if batched else np.zeros(arm.n)
     return newton_euler(arm, q2 if batched else q2[0], z, z, gravity=gravity)
@@ -750,7 +732,7 @@ def configuration_space(arm, q, gravity=GRAVITY):
     C[:, j] = V(q, e_j) and B[:, (j, k)] = V(q, e_j + e_k) - V(q, e_j) - V(q, e_k),
     with the pairs (j, k), j < k, in the order of eq. 6.64.
     """
-    _check_arm(arm)
+    check_arm(arm)
     q = as_vector(q, arm.n, "q")
     n = arm.n
     E = np.eye(n)
@@ -831,7 +813,7 @@ def forward_dynamics(arm, q, qd, tau, gravity=GRAVITY, f_tip=(0.0, 0.0, 0.0), n_
     >>> forward_dynamics(arm, [0, 0], [0, 0], [29.43, 9.81], gravity=(0, -9.81, 0)).round(9).tolist()
     [0.0, 0.0]
     """
-    _check_arm(arm)
+    check_arm(arm)
     if friction is None and as_float_array(q, "q").ndim == 1:
         n = arm.n
         args = [_floats(x, k, name) for x, k, name in ((q, n, "q"), (qd, n, "qd"), (tau, n, "tau"),
@@ -900,19 +882,27 @@ def simulate(arm, torque, q0, qd0, dt, duration, method="rk4", gravity=GRAVITY, 
 
     ``progress``: None shows a tqdm bar for runs of 20 000 steps or more that
     take longer than 2 s, True always, False never.  ``friction(q, qd)`` adds a friction torque.
-    Returns a :class:`Simulation`.
+    Both steps come from :mod:`robolib.integrate`.  Returns a :class:`Simulation`
+    whose ``qdd`` and ``tau`` are those acting at each grid time.
+
+    Raises ``ValueError`` when ``duration`` is not a whole number of steps
+    ``dt`` (a dt longer than a non-zero duration included), rather than
+    stopping short of it.
     """
-    _check_arm(arm)
+    check_arm(arm)
     n = arm.n
     q = as_vector(q0, n, "q0").tolist()
     qd = as_vector(qd0, n, "qd0").tolist()
-    dt, duration = _pos(dt, "dt"), _nonneg(duration, "duration")
+    dt, duration = as_positive(dt, "dt"), as_nonnegative(duration, "duration")
     if method not in ("euler", "rk4"):
         raise ValueError(f'method must be "euler" or "rk4", got {method!r}')
     g = as_vector(gravity, 3, "gravity").tolist()
     c = _data(arm)
     tau_fn, _ = _torque_function(torque, n)
     steps = int(round(duration / dt))
+    if abs(steps * dt - duration) > 1e-9 * duration:  # relative slack for the rounding of duration / dt
+        raise ValueError(f"duration must be a whole number of steps dt, got duration = {duration:g} s and dt = {dt:g} s "
+                         f"({duration / dt:g} steps)")
     if friction is None:
 
         def acc(t, q, qd):
@@ -926,44 +916,31 @@ def simulate(arm, torque, q0, qd0, dt, duration, method="rk4", gravity=GRAVITY, 
             fr = as_vector(friction(np.array(q), np.array(qd)), n, "friction(q, qd)").tolist()
             return _fd_scalar(c, q, qd, [a - b for a, b in zip(tau, fr)], g), tau
 
-    Q = np.empty((steps + 1, n))
-    QD = np.empty((steps + 1, n))
     QDD = np.empty((steps + 1, n))
     TAU = np.empty((steps + 1, n))
+
+    def deriv(i, stage, y):
+        q, qd = y[:n], y[n:]
+        a, tau = acc(i * dt + 0.5 * stage * dt, q, qd)
+        if stage == 0:  # the start of step i is grid point i: record what acts there
+            QDD[i], TAU[i] = a, tau
+        return qd + a
+
     bar = None
     if progress or (progress is None and steps >= _LONG_RUN):
         from tqdm.auto import tqdm
 
         bar = tqdm(total=steps, delay=0 if progress else 2.0, desc=f"simulate ({method})", unit="step", leave=False)
-    rng = range(n)
-    half = 0.5 * dt
-    a, tau = acc(0.0, q, qd)
-    for k in range(steps):
-        Q[k], QD[k], QDD[k], TAU[k] = q, qd, a, tau
-        t = k * dt
-        if method == "euler":
-            q = [q[i] + qd[i] * dt + 0.5 * a[i] * dt * dt for i in rng]  # (6.117)
-            qd = [qd[i] + a[i] * dt for i in rng]
-        else:
-            k1q, k1v = qd, a
-            q2 = [q[i] + half * k1q[i] for i in rng]
-            v2 = [qd[i] + half * k1v[i] for i in rng]
-            k2v, _ = acc(t + half, q2, v2)
-            q3 = [q[i] + half * v2[i] for i in rng]
-            v3 = [qd[i] + half * k2v[i] for i in rng]
-            k3v, _ = acc(t + half, q3, v3)
-            q4 = [q[i] + dt * v3[i] for i in rng]
-            v4 = [qd[i] + dt * k3v[i] for i in rng]
-            k4v, _ = acc(t + dt, q4, v4)
-            q = [q[i] + dt / 6.0 * (k1q[i] + 2.0 * v2[i] + 2.0 * v3[i] + v4[i]) for i in rng]
-            qd = [qd[i] + dt / 6.0 * (k1v[i] + 2.0 * k2v[i] + 2.0 * k3v[i] + k4v[i]) for i in rng]
-        a, tau = acc(t + dt, q, qd)
-        if bar is not None and (k + 1) % 500 == 0:
-            bar.update(500)
-    Q[steps], QD[steps], QDD[steps], TAU[steps] = q, qd, a, tau
+
+    def after_step(k):
+        if (k + 1) % 500 == 0 or k + 1 == steps:
+            bar.update(k + 1 - bar.n)
+
+    y = integrate(deriv, q + qd, steps, dt, method=method, after_step=None if bar is None else after_step)
     if bar is not None:
-        bar.update(steps - bar.n)
         bar.close()
+    Q, QD = y[:, :n], y[:, n:]
+    QDD[steps], TAU[steps] = acc(steps * dt, Q[steps].tolist(), QD[steps].tolist())
     return Simulation(np.arange(steps + 1) * dt, Q, QD, QDD, TAU, method, dt)
 
 
@@ -978,7 +955,7 @@ def kinetic_energy(arm, q, qd):
     Computed from the propagated link velocities (not from M), so that
     ``qd @ M @ qd / 2`` can be checked against it.  Shapes (n,) or (m, n).
     """
-    _check_arm(arm)
+    check_arm(arm)
     (q2, qd2), batched = _states(arm, ("q", q), ("qd", qd))
     W, V, _ = _propagate(arm, q2, qd2)
     k = np.zeros(q2.shape[0])
@@ -991,7 +968,7 @@ def kinetic_energy(arm, q, qd):
 
 def potential_energy(arm, q, gravity=GRAVITY):
     """Potential energy -sum m_i g . ^0P_Ci, zero with every centre of mass at the base origin (Craig eq. 6.71)."""
-    _check_arm(arm)
+    check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
     g = as_vector(gravity, 3, "gravity")
     Ts = link_frames(arm, q2)

@@ -17,9 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validate import ROTATION_TOL, as_float_array, as_scalar, as_transform, as_vector, check_finite
+from ._validate import ROTATION_TOL, as_float_array, as_scalar, as_transform, as_vector, check_arm, check_finite
 from .kinematics import SerialArm, fk, wrap_to_limits
-from .transforms import inverse, to_angle_axis
+from .transforms import inverse_transform, to_angle_axis
 from .velocity import jacobian
 
 __all__ = [
@@ -30,7 +30,6 @@ __all__ = [
     "NumericIK",
     "is_puma560_like",
     "pose_error",
-    "geometric_jacobian",
     "nearest_solution",
 ]
 
@@ -140,8 +139,7 @@ def is_puma560_like(arm):
 
 
 def _puma_params(arm):
-    if not isinstance(arm, SerialArm):
-        raise TypeError(f"arm must be a SerialArm, got {type(arm).__name__}")
+    check_arm(arm)
     cached = arm._cache.get("puma_params")
     if cached is not None:
         return cached
@@ -300,7 +298,7 @@ def ik_puma560(arm, T, within_limits=True, tol=ROTATION_TOL, theta4_at_singulari
     a2, a3, d3, d4 = _puma_params(arm)
     T = _check_target(T, tol)
     theta4_at_singularity = as_scalar(theta4_at_singularity, "theta4_at_singularity")
-    T06 = T @ inverse(arm.tool) if arm.tool is not None else T
+    T06 = T @ inverse_transform(arm.tool) if arm.tool is not None else T
     q, reach = _puma_closed_form(T06[None, :3, :3], T06[None, :3, 3], a2, a3, d3, d4, theta4_at_singularity)
     q, reach = q[0], reach[0]
     if not reach.any():
@@ -330,7 +328,7 @@ def ik_puma560_batch(arm, T, within_limits=False, tol=ROTATION_TOL, theta4_at_si
     a2, a3, d3, d4 = _puma_params(arm)
     T = _as_transform_batch(T, as_scalar(tol, "tol"))
     if arm.tool is not None:
-        T = T @ inverse(arm.tool)
+        T = T @ inverse_transform(arm.tool)
     q, ok = _puma_closed_form(T[:, :3, :3], T[:, :3, 3], a2, a3, d3, d4, as_scalar(theta4_at_singularity, "theta4_at_singularity"))
     if within_limits:
         m = q.shape[0]
@@ -344,11 +342,10 @@ def ik_puma560_batch(arm, T, within_limits=False, tol=ROTATION_TOL, theta4_at_si
 
 
 def geometric_jacobian(arm, q):
-    """The base-frame Jacobian of the last frame (tool if any) and that frame: ``(J, T)``.
+    """Deprecated: ``(jacobian(arm, q), fk(arm, q))``; call :func:`robolib.velocity.jacobian` and :func:`fk`."""
+    import warnings
 
-    The Jacobian is :func:`robolib.velocity.jacobian` (6 x n, linear rows
-    first); the frame comes with it because the numeric solver needs both.
-    """
+    warnings.warn("geometric_jacobian only repeats robolib.velocity.jacobian and fk; call those", DeprecationWarning, stacklevel=2)
     return jacobian(arm, q), fk(arm, q)
 
 
@@ -417,16 +414,20 @@ def ik_numeric(arm, T, q0, task="full", tol=1e-10, max_iter=200, damping=1e-2, o
     iterations.  An unreachable ``T`` ends with ``converged=False`` and the
     configuration that came closest.
     """
-    if not isinstance(arm, SerialArm):
-        raise TypeError(f"arm must be a SerialArm, got {type(arm).__name__}")
+    check_arm(arm)
     if task not in _TASK_ROWS:
         raise ValueError(f"task must be one of {tuple(_TASK_ROWS)}, got {task!r}")
+    if task == "planar":
+        # x, y and the rotation about z describe the pose only if every joint axis is parallel to z_0
+        alphas = arm.dh_table()[:, 0]
+        if not np.allclose(np.sin(alphas), 0.0, rtol=0, atol=1e-12):
+            raise ValueError(f'task="planar" needs a planar arm (every alpha_(i-1) 0 or pi), got alphas (rad) {alphas.round(4).tolist()}')
     T = as_transform(T, "T", tol=as_scalar(orth_tol, "orth_tol"))
     q = as_vector(q0, arm.n, "q0").copy()
     tol, lam = as_scalar(tol, "tol"), as_scalar(damping, "damping")
     max_iter = int(as_scalar(max_iter, "max_iter"))
     rows = _TASK_ROWS[task]
-    J, T_now = geometric_jacobian(arm, q)
+    J, T_now = jacobian(arm, q), fk(arm, q)
     e = _task_error(task, T, T_now)
     err = float(np.linalg.norm(e))
     it = 0
@@ -436,7 +437,7 @@ def ik_numeric(arm, T, q0, task="full", tol=1e-10, max_iter=200, damping=1e-2, o
         A = Jt.T @ Jt + lam * lam * np.eye(arm.n)
         dq = np.linalg.solve(A, Jt.T @ e)
         q_new = q + dq
-        J_new, T_new = geometric_jacobian(arm, q_new)
+        J_new, T_new = jacobian(arm, q_new), fk(arm, q_new)
         e_new = _task_error(task, T, T_new)
         err_new = float(np.linalg.norm(e_new))
         if err_new < err:

@@ -18,8 +18,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validate import as_joint_array, as_matrix, as_scalar, as_transform, as_vector
-from .transforms import inverse
+from ._validate import as_joint_array, as_matrix, as_scalar, as_transform, as_vector, check_arm
+from .transforms import inverse_transform
 
 __all__ = [
     "link_transform",
@@ -195,11 +195,6 @@ class SerialArm:
         return theta, d
 
 
-def _check_arm(arm):
-    if not isinstance(arm, SerialArm):
-        raise TypeError(f"arm must be a SerialArm, got {type(arm).__name__}")
-
-
 def _propagate(arm, q, keep_all):
     """Propagate the frames along the chain for a batch ``q`` (m, n).
 
@@ -297,7 +292,7 @@ def link_frames(arm, q):
     Returns an array of shape (n, 4, 4) for one configuration, (m, n, 4, 4)
     for a batch ``q`` of shape (m, n); with a tool, n + 1 frames.
     """
-    _check_arm(arm)
+    check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
     if not batched:
         frames = _single_frames(arm, q2[0], keep_all=True)
@@ -321,7 +316,7 @@ def fk(arm, q):
     >>> fk(arm, np.radians([30, 40, 30]))[:2, 3].round(4)
     array([0.1121, 0.1932])
     """
-    _check_arm(arm)
+    check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
     if not batched:
         T = _single_frames(arm, q2[0], keep_all=False)
@@ -341,7 +336,7 @@ def tool_in_station(T_B_S, T_B_W, T_W_T):
     base frame (forward kinematics, ^0_N T) and ``T_W_T`` the tool in the
     wrist frame.
     """
-    return inverse(T_B_S) @ as_transform(T_B_W, "T_B_W") @ as_transform(T_W_T, "T_W_T")
+    return inverse_transform(T_B_S) @ as_transform(T_B_W, "T_B_W") @ as_transform(T_W_T, "T_W_T")
 
 
 def wrist_for_goal(T_B_S, T_S_G, T_W_T):
@@ -350,7 +345,7 @@ def wrist_for_goal(T_B_S, T_S_G, T_W_T):
     Setting the tool frame {T} equal to the goal {G} in eq. 3.18 and solving
     for the wrist gives the pose that inverse kinematics must reach.
     """
-    return as_transform(T_B_S, "T_B_S") @ as_transform(T_S_G, "T_S_G") @ inverse(T_W_T)
+    return as_transform(T_B_S, "T_B_S") @ as_transform(T_S_G, "T_S_G") @ inverse_transform(T_W_T)
 
 
 def wrap_to_limits(arm, q):
@@ -362,7 +357,7 @@ def wrap_to_limits(arm, q):
     outside is replaced by the representative theta + 2 pi k nearest the
     middle of the range.  Prismatic joints are never shifted.
     """
-    _check_arm(arm)
+    check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
     lim = arm.qlim
     lo, hi = lim[:, 0], lim[:, 1]
@@ -378,7 +373,7 @@ def wrap_to_limits(arm, q):
 
 def within_limits(arm, q):
     """True where every joint of ``q`` lies within its limits (no wrapping)."""
-    _check_arm(arm)
+    check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
     lim = arm.qlim
     ok = np.all((q2 >= lim[:, 0]) & (q2 <= lim[:, 1]), axis=1)
@@ -391,7 +386,7 @@ def random_configurations(arm, m, seed=0):
     Revolute joints without limits are drawn from [-pi, pi); a prismatic
     joint without limits is an error.  ``seed`` makes the draw reproducible.
     """
-    _check_arm(arm)
+    check_arm(arm)
     m = int(as_scalar(m, "m"))
     if m < 1:
         raise ValueError(f"m must be >= 1, got {m}")

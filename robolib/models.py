@@ -2,18 +2,11 @@
 
 import numpy as np
 
-from ._validate import as_scalar
+from ._validate import as_positive, as_scalar
 from .kinematics import Link, SerialArm, fk  # noqa: F401  (fk: used in the doctest)
 from .transforms import transform
 
 __all__ = ["planar_2link", "planar_3link", "puma560", "akb_to_craig", "PUMA560_LIMITS_DEG"]
-
-
-def _positive(value, name):
-    value = as_scalar(value, name)
-    if value <= 0:
-        raise ValueError(f"{name} must be > 0, got {value}")
-    return value
 
 
 def planar_2link(l1, l2, m1=1.0, m2=1.0):
@@ -24,7 +17,7 @@ def planar_2link(l1, l2, m1=1.0, m2=1.0):
     (l1, 0, 0); link 2's is at (l2, 0, 0) in frame {2}.  Point masses have
     zero inertia about their centres.
     """
-    l1, l2 = _positive(l1, "l1"), _positive(l2, "l2")
+    l1, l2 = as_positive(l1, "l1"), as_positive(l2, "l2")
     m1, m2 = as_scalar(m1, "m1"), as_scalar(m2, "m2")
     links = [
         Link(0.0, 0.0, 0.0, mass=m1, com=(l1, 0.0, 0.0)),
@@ -41,7 +34,7 @@ def planar_3link(L1, L2, L3, m=(0.0, 0.0, 0.0), com=None, inertia=None):
     (three 3-vectors) and ``inertia`` (three 3 x 3) give the links' mass
     properties in their own frames, for dynamics; they default to massless.
     """
-    L1, L2, L3 = _positive(L1, "L1"), _positive(L2, "L2"), _positive(L3, "L3")
+    L1, L2, L3 = as_positive(L1, "L1"), as_positive(L2, "L2"), as_positive(L3, "L3")
     com = [(0.0, 0.0, 0.0)] * 3 if com is None else com
     inertia = [np.zeros((3, 3))] * 3 if inertia is None else inertia
     if len(m) != 3 or len(com) != 3 or len(inertia) != 3:
@@ -162,7 +155,7 @@ def puma560(a2=0.4318, a3=0.0203, d3=0.15005, d4=0.4318, limits=True):
     >>> fk(arm, np.zeros(6))[:3, 3].round(4)
     array([ 0.4521,  0.15  , -0.4318])
     """
-    a2, d4 = _positive(a2, "a2"), _positive(d4, "d4")
+    a2, d4 = as_positive(a2, "a2"), as_positive(d4, "d4")
     a3, d3 = as_scalar(a3, "a3"), as_scalar(d3, "d3")
     half = np.pi / 2
     rows = ((0.0, 0.0, 0.0), (-half, 0.0, 0.0), (0.0, a2, d3), (-half, a3, d4), (half, 0.0, 0.0), (-half, 0.0, 0.0))

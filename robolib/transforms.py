@@ -27,6 +27,7 @@ __all__ = [
     "to_angle_axis_textbook",
     "transform",
     "translation",
+    "inverse_transform",
     "inverse",
     "transform_point",
     "rotate_vector",
@@ -187,13 +188,15 @@ def translation(q):
     return transform(np.eye(3), q)
 
 
-def inverse(T, tol=ROTATION_TOL):
+def inverse_transform(T, tol=ROTATION_TOL):
     """The inverse of a homogeneous transform, [[R^T, -R^T p], [0, 1]] (Craig eq. 2.45).
 
     This uses the structure of ``T`` instead of a general matrix inverse:
-    it is cheaper, and the result is exactly homogeneous.
+    it is cheaper, and the result is exactly homogeneous.  The old name
+    ``inverse`` still works; the new one does not read like the module
+    :mod:`robolib.inverse` (inverse kinematics).
 
-    >>> inverse(transform(rotz(np.pi / 2), [1, 0, 0])).round(3) + 0.0  # + 0.0 turns -0 into 0
+    >>> inverse_transform(transform(rotz(np.pi / 2), [1, 0, 0])).round(3) + 0.0  # + 0.0 turns -0 into 0
     array([[ 0.,  1.,  0.,  0.],
            [-1.,  0.,  0.,  1.],
            [ 0.,  0.,  1.,  0.],
@@ -205,6 +208,10 @@ def inverse(T, tol=ROTATION_TOL):
     Ti[:3, :3] = R.T
     Ti[:3, 3] = -R.T @ p
     return Ti
+
+
+#: The name the notebooks and GUIDE.md use; kept working.
+inverse = inverse_transform
 
 
 def transform_point(T, P, tol=ROTATION_TOL):

@@ -20,8 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validate import as_float_array, as_joint_array, as_rotation, as_scalar, as_vector, check_finite
-from .kinematics import SerialArm, link_frames
+from ._validate import as_float_array, as_joint_array, as_positive, as_rotation, as_vector, check_arm, check_finite
+from .kinematics import link_frames
 
 __all__ = [
     "LinkVelocities",
@@ -36,11 +36,6 @@ __all__ = [
     "StaticForces",
     "static_torques",
 ]
-
-
-def _check_arm(arm):
-    if not isinstance(arm, SerialArm):
-        raise TypeError(f"arm must be a SerialArm, got {type(arm).__name__}")
 
 
 def _joint_arrays(arm, q, qd, names=("q", "qd")):
@@ -183,7 +178,7 @@ def propagate_velocities(arm, q, qd):
     >>> lv.v_0.round(6).tolist()   # the tip, at (1, 1), moves along -x and +y
     [-1.0, 1.0, 0.0]
     """
-    _check_arm(arm)
+    check_arm(arm)
     q2, qd2, batched = _joint_arrays(arm, q, qd)
     if batched:
         raise ValueError(f"propagate_velocities takes one configuration, q of shape ({arm.n},); got shape {q2.shape}")
@@ -218,7 +213,7 @@ def jacobian(arm, q, frame="base"):
     >>> jacobian(planar_2link(1.0, 1.0), [0.0, np.pi / 2])[:2].round(6).tolist()
     [[-1.0, -1.0], [1.0, 0.0]]
     """
-    _check_arm(arm)
+    check_arm(arm)
     if frame not in ("base", "tool"):
         raise ValueError(f'frame must be "base" or "tool", got {frame!r}')
     q2, batched = as_joint_array(q, arm.n)
@@ -350,9 +345,9 @@ def singularity(arm, q, rows=None, tol=1e-6):
       (the workspace boundary);
     * otherwise, the dependent columns of J.
     """
-    _check_arm(arm)
+    check_arm(arm)
     q = as_vector(q, arm.n, "q")
-    tol = as_scalar(tol, "tol")
+    tol = as_positive(tol, "tol")
     J = jacobian(arm, q)
     rows = list(range(6)) if rows is None else list(rows)
     Jr = J[rows]
@@ -432,7 +427,7 @@ def static_torques(arm, q, f_tip=(0.0, 0.0, 0.0), n_tip=(0.0, 0.0, 0.0), trace=F
     The result equals ``jacobian(arm, q, "tool").T @ (f_tip, n_tip)`` (5.96).
     With ``trace=True`` a :class:`StaticForces` holds every f_i and n_i too.
     """
-    _check_arm(arm)
+    check_arm(arm)
     q = as_vector(q, arm.n, "q")
     f = as_vector(f_tip, 3, "f_tip")
     n = as_vector(n_tip, 3, "n_tip")

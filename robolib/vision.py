@@ -547,10 +547,12 @@ def median_filter(image, size=3, backend="numpy"):
     Unlike averaging, one wildly wrong pixel in a window does not move the
     median.  Borders repeat the edge pixel, as ``cv2.medianBlur`` does;
     ``backend="opencv"`` calls it (``uint8`` input for sizes above 5).
-    Returns float64.
+    Returns float64.  A window larger than the image's smaller side is a ``ValueError``.
     """
     img = as_image(image)
     size = _odd_size(size)
+    if size > min(img.shape[:2]):
+        raise ValueError(f"size must be at most the image's smaller side, {min(img.shape[:2])}, got {size}")
     if _backend(backend) == "opencv":
         src = img if img.dtype == np.uint8 else img.astype(np.float32)
         if src.dtype != np.uint8 and size > 5:

@@ -59,3 +59,11 @@ def test_fmt_with_few_digits():
     assert fmt(12.34, 0) == "12"
     assert fmt(0.2, 0) == "2.0e-01"
     assert fmt([3.14159, 2.5], 1) == "[3.1, 2.5]"
+
+
+@pytest.mark.parametrize("tol", [float("nan"), -1e-3])
+def test_check_refuses_a_tolerance_that_is_not_a_non_negative_number(tol):
+    from robolib.checks import check
+
+    with pytest.raises(ValueError, match="tol"):
+        check(1.0, 1.0, tol=tol)

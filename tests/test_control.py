@@ -479,3 +479,50 @@ def test_pd_widgets_live_and_kernel_free():
     assert image.value != before
     s = pd_scrubber(kp_values=[1, 15, 60])
     assert s.html.count("data:image/png;base64,") == 3 + 1 and 'type="range"' in s.html  # the frames, and the one shown
+
+
+@pytest.mark.parametrize("m, b, k", [(1.0, 8.0, 16.0), (2.0, 3.0, 40.0), (1.0, 10.0, 9.0)])
+def test_free_response_velocity_is_the_derivative_of_its_position(m, b, k):
+    """All three damping cases, away from t = 0: xd equals a central difference of x."""
+    t = np.linspace(0.1, 2.0, 40)
+    h = 1e-6
+    x, xd = ctl.free_response(m, b, k, 0.7, -1.3, t)
+    difference = (ctl.free_response(m, b, k, 0.7, -1.3, t + h)[0] - ctl.free_response(m, b, k, 0.7, -1.3, t - h)[0]) / (2 * h)
+    np.testing.assert_allclose(xd, difference, rtol=0, atol=1e-7)
+
+
+def test_computed_torque_law_is_newton_euler_at_the_servoed_acceleration():
+    """With q'' = q_d'' + Kv e' + Kp e, the law's torque is what Newton-Euler needs for that acceleration."""
+    from robolib.dynamics import newton_euler
+    from robolib.models import planar_2link
+
+    arm = planar_2link(1.0, 0.6, 2.0, 1.5)
+    q, qd = np.array([0.3, -0.5]), np.array([1.0, 0.4])
+    q_d, qd_d, qdd_d = np.array([0.5, -0.2]), np.array([0.2, 0.9]), np.array([-1.0, 2.0])
+    kp, kv = np.array([100.0, 64.0]), np.array([20.0, 16.0])
+    qdd = qdd_d + kv * (qd_d - qd) + kp * (q_d - q)
+    expected = newton_euler(arm, q, qd, qdd, gravity=(0, -9.81, 0))
+    tau = ctl.computed_torque_law(arm, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity=(0, -9.81, 0))
+    np.testing.assert_allclose(tau, expected, rtol=0, atol=1e-10)
+    ff = ctl.feedforward_law(arm, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity=(0, -9.81, 0))
+    ff_expected = newton_euler(arm, q_d, qd_d, qdd_d, gravity=(0, -9.81, 0)) + kp * (q_d - q) + kv * (qd_d - qd)
+    np.testing.assert_allclose(ff, ff_expected, rtol=0, atol=1e-10)
+
+
+@pytest.mark.parametrize(
+    "kw, exc, word",
+    [
+        ({"q": [0.0]}, ValueError, "q must have shape"),
+        ({"qdd_d": [0.0, np.nan]}, ValueError, "qdd_d"),
+        ({"kv": -1.0}, ValueError, "kv must be >= 0"),
+        ({"model": "arm"}, TypeError, "model must be a SerialArm"),
+    ],
+)
+def test_control_laws_reject_bad_input(kw, exc, word):
+    from robolib.models import planar_2link
+
+    args = {"model": planar_2link(1, 1), "q": [0, 0], "qd": [0, 0], "q_d": [0, 0], "qd_d": [0, 0], "qdd_d": [0, 0],
+            "kp": 10.0, "kv": 2.0, **kw}
+    for law in (ctl.computed_torque_law, ctl.feedforward_law):
+        with pytest.raises(exc, match=word):
+            law(**args)

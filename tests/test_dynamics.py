@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.integrate import solve_ivp
 from arm_strategies import angle, dh_links
 
 from robolib.dynamics import (
@@ -428,3 +429,32 @@ def test_explorers_and_their_kernel_free_counterparts():
     assert 'type="range"' in html
     with pytest.raises(ValueError, match="planar"):
         EllipseView(SerialArm([Link(np.pi / 2, 0, 0), Link(0, 1, 0)]))
+
+
+def test_simulate_applies_a_time_varying_torque_at_its_own_time():
+    """A torque that depends on t: the motion matches solve_ivp, and tau[k] is the torque at t_k."""
+    arm = planar_2link(1.0, 0.8, 1.5, 1.0)
+    g = (0, -9.81, 0)
+
+    def tau(t, q, qd):
+        return np.array([8.0 * np.sin(4.0 * t), 3.0 * np.cos(6.0 * t)]) - 0.5 * np.asarray(qd)
+
+    q0, qd0 = [0.2, -0.4], [0.0, 0.5]
+    sim = simulate(arm, tau, q0, qd0, 0.005, 1.0, gravity=g, progress=False)
+
+    def rhs(t, y):
+        return np.concatenate([y[2:], forward_dynamics(arm, y[:2], y[2:], tau(t, y[:2], y[2:]), g)])
+
+    ref = solve_ivp(rhs, (0.0, 1.0), q0 + qd0, t_eval=sim.t, rtol=1e-11, atol=1e-12)
+    np.testing.assert_allclose(sim.q, ref.y[:2].T, rtol=0, atol=1e-7)
+    np.testing.assert_allclose(sim.qd, ref.y[2:].T, rtol=0, atol=1e-6)
+    expected_tau = np.array([tau(t, q, qd) for t, q, qd in zip(sim.t, sim.q, sim.qd)])
+    np.testing.assert_allclose(sim.tau, expected_tau, rtol=0, atol=1e-12)
+    expected_qdd = np.array([forward_dynamics(arm, q, qd, u, g) for q, qd, u in zip(sim.q, sim.qd, expected_tau)])
+    np.testing.assert_allclose(sim.qdd, expected_qdd, rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("dt, duration", [(0.3, 1.0), (2.0, 1.0), (0.015, 0.1)])
+def test_simulate_refuses_a_duration_that_is_not_a_whole_number_of_steps(dt, duration):
+    with pytest.raises(ValueError, match="whole number of steps"):
+        simulate(planar_2link(1, 1), None, [0, 0], [0, 0], dt, duration)

@@ -312,3 +312,21 @@ def test_nearest_solution():
     assert nearest_solution([], q) == (None, None)
     with pytest.raises(ValueError, match="weights"):
         nearest_solution(sols, q, weights=-np.ones(6))
+
+
+def test_numeric_ik_refuses_the_planar_task_on_a_spatial_arm():
+    arm = puma560()
+    with pytest.raises(ValueError, match='task="planar" needs a planar arm'):
+        ik_numeric(arm, fk(arm, np.zeros(6)), np.zeros(6), task="planar")
+
+
+def test_geometric_jacobian_is_deprecated_but_still_answers():
+    from robolib.inverse import geometric_jacobian
+    from robolib.velocity import jacobian
+
+    arm = puma560()
+    q = np.linspace(0.1, 0.6, 6)
+    with pytest.warns(DeprecationWarning):
+        J, T = geometric_jacobian(arm, q)
+    np.testing.assert_array_equal(J, jacobian(arm, q))
+    np.testing.assert_array_equal(T, fk(arm, q))

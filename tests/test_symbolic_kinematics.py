@@ -9,6 +9,7 @@ from robolib.kinematics import fk, link_transform
 from robolib.models import planar_3link, puma560
 from robolib.symbolic.kinematics import (
     abbreviate,
+    is_trig_identity,
     puma560_closed_form,
     puma560_symbols,
     puma560_table,
@@ -108,3 +109,11 @@ def test_closed_form_is_cached_and_table_matches_numeric():
 def test_abbreviate():
     e = abbreviate(puma560_closed_form()[2, 3])
     assert e == -a2 * sp.Symbol("s_2") - a3 * sp.Symbol("s_23") - d4 * sp.Symbol("c_23")
+
+
+def test_is_trig_identity_says_no_to_what_is_not_an_identity():
+    a, b = sp.symbols("a b", real=True)
+    assert is_trig_identity(sp.sin(a + b) - sp.sin(a) * sp.cos(b) - sp.cos(a) * sp.sin(b))
+    assert not is_trig_identity(sp.sin(a + b) - sp.sin(a) * sp.cos(b))
+    assert not is_trig_identity(sp.sin(a) ** 2 + sp.cos(a) ** 2)
+    assert not is_trig_identity(sp.cos(2 * a) - 1 + sp.sin(a) ** 2)

@@ -261,3 +261,11 @@ def test_reflection_is_rejected():
 def test_bad_input_raises_a_clear_error(call, error, message):
     with pytest.raises(error, match=message):
         call()
+
+
+def test_inverse_keeps_working_as_the_old_name_of_inverse_transform():
+    from robolib import transforms
+
+    assert transforms.inverse is transforms.inverse_transform
+    T = transforms.transform(transforms.rotx(0.3) @ transforms.rotz(1.1), [0.2, -1.0, 0.5])
+    np.testing.assert_allclose(transforms.inverse_transform(T) @ T, np.eye(4), rtol=0, atol=1e-15)

@@ -217,3 +217,12 @@ def test_bad_input():
         static_torques(arm, [0, 0], [1, np.inf, 0])
     with pytest.raises(ValueError, match="no more rows than columns"):
         manipulability(np.zeros((3, 2)))
+
+
+@pytest.mark.parametrize("tol", [-1.0, 0.0, float("nan")])
+def test_singularity_refuses_a_tolerance_that_is_not_positive(tol):
+    from robolib.models import puma560
+    from robolib.velocity import singularity
+
+    with pytest.raises(ValueError, match="tol"):
+        singularity(puma560(), np.zeros(6), tol=tol)

@@ -411,3 +411,16 @@ def test_scrubbers_hold_one_frame_per_value():
         assert len(data["frames"]) == n and len(set(data["frames"])) == n
     with pytest.raises(ValueError, match="cutoff"):
         filter_scrubber(img, cutoffs=[0.1, 2.0])
+
+
+@pytest.mark.parametrize("sigma", [0.7, 1.0, 1.6, 2.5])
+def test_gaussian_filter_default_window_is_2_ceil_3_sigma_plus_1(sigma):
+    """The documented default window, checked with scipy's own Gaussian filter (mirrored borders)."""
+    img = np.random.default_rng(4).uniform(0, 255, (40, 50))
+    ref = ndimage.gaussian_filter(img, sigma, mode="mirror", radius=math.ceil(3 * sigma))
+    np.testing.assert_allclose(vis.gaussian_filter(img, sigma), ref, rtol=0, atol=1e-9)
+
+
+def test_median_filter_refuses_a_window_larger_than_the_image():
+    with pytest.raises(ValueError, match="smaller side, 4"):
+        vis.median_filter(np.zeros((4, 9)), 5)

@@ -16,8 +16,10 @@ live explorers show it as a PNG in an ``ipywidgets.Image``.
 
 import numpy as np
 
+from .._validate import check_arm
+
 from ..dynamics import simulate
-from ..kinematics import SerialArm, fk, link_frames
+from ..kinematics import fk, link_frames
 from ..plotting import ArmDrawing
 from ..velocity import force_ellipse, jacobian, manipulability, velocity_ellipse
 from . import figure_to_png, scrubber
@@ -36,8 +38,7 @@ FORCE_COLOR = "tab:orange"
 
 
 def _check_planar(arm):
-    if not isinstance(arm, SerialArm):
-        raise TypeError(f"arm must be a SerialArm, got {type(arm).__name__}")
+    check_arm(arm)
     table = arm.dh_table()
     if not (np.allclose(table[:, 0], 0.0) and all(link.is_revolute for link in arm.links)):
         raise ValueError("these explorers draw planar arms: every alpha_{i-1} = 0 and every joint revolute")

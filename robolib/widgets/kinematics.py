@@ -17,8 +17,10 @@ the benchmarks time their ``update`` and ``png`` methods.
 
 import numpy as np
 
+from .._validate import check_arm
+
 from ..inverse import ik_planar3, ik_puma560, is_puma560_like
-from ..kinematics import SerialArm, fk
+from ..kinematics import fk
 from ..plotting import ArmDrawing, set_axes_equal
 from ..transforms import euler_zyz, transform
 from . import figure_to_png, scrubber
@@ -145,8 +147,7 @@ class ArmView(_View):
     """
 
     def __init__(self, arm, q0=None, figsize=None, frames="tool", trace=0, elev=22, azim=-58, title=""):
-        if not isinstance(arm, SerialArm):
-            raise TypeError(f"arm must be a SerialArm, got {type(arm).__name__}")
+        check_arm(arm)
         self.arm = arm
         self.planar = is_planar(arm)
         self.q = _default_q(arm, q0)

@@ -13,7 +13,8 @@ from harness import Row, best_time, once
 
 from robolib.dynamics import _data, _rnea_batch, _rnea_scalar, newton_euler, simulate
 from robolib.models import planar_2link
-from robolib.velocity import _link_rp, jacobian
+from robolib.chain import link_rotations_origins
+from robolib.velocity import jacobian
 
 TOPIC = "dynamics"
 
@@ -34,7 +35,7 @@ def _puma():
 
 def _naive_numpy(arm, q, qd, qdd, g):
     """The textbook transcription: one numpy call per vector operation, per link (for comparison only)."""
-    Rs = [(R[0], P[0]) for R, P in _link_rp(arm, q[None, :])]
+    Rs = [(R[0], P[0]) for R, P in link_rotations_origins(arm, q[None, :])]
     z = np.array([0.0, 0.0, 1.0])
     w, e, a = np.zeros(3), np.zeros(3), -np.asarray(g, float)
     F, N = [], []

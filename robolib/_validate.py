@@ -4,6 +4,7 @@ Each helper converts its argument to a float array and raises a ``TypeError``
 or ``ValueError`` that names the argument, what was expected and what came.
 """
 
+import math
 import numbers
 
 import numpy as np
@@ -76,13 +77,54 @@ def as_rotation(R, name="R", tol=ROTATION_TOL):
     return R
 
 
-def as_transform(T, name="T", tol=ROTATION_TOL):
-    """A homogeneous transform: 4 x 4, last row (0, 0, 0, 1), rotation block orthonormal."""
+def as_transform(T, name="T", tol=ROTATION_TOL, batch=False):
+    """A homogeneous transform: 4 x 4, last row (0, 0, 0, 1), rotation block orthonormal.
+
+    With ``batch=True``, ``T`` may also be a stack (m, 4, 4); the result is
+    then always (m, 4, 4), and a message names the first bad one, ``T[k]``.
+    """
+    if batch:
+        return _as_transform_stack(T, name, tol)
     T = as_matrix(T, (4, 4), name)
     if np.max(np.abs(T[3] - [0.0, 0.0, 0.0, 1.0])) > tol:
         raise ValueError(f"{name} must be homogeneous with last row [0, 0, 0, 1], got {T[3].tolist()}")
     as_rotation(T[:3, :3], f"the rotation block of {name}", tol)
     return T
+
+
+def _as_transform_stack(T, name, tol):
+    T = check_finite(as_float_array(T, name), name)
+    if T.ndim == 2:
+        T = T[None]
+    if T.ndim != 3 or T.shape[1:] != (4, 4):
+        raise ValueError(f"{name} must have shape (4, 4) or (m, 4, 4), got shape {T.shape}")
+    bottom = np.max(np.abs(T[:, 3] - [0.0, 0.0, 0.0, 1.0]), axis=1)
+    if np.any(bottom > tol):
+        k = int(np.argmax(bottom))
+        raise ValueError(f"{name}[{k}] must be homogeneous with last row [0, 0, 0, 1], got {T[k, 3].tolist()}")
+    R = T[:, :3, :3]
+    err = np.max(np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)), axis=(1, 2))
+    if np.any(err > tol):
+        k = int(np.argmax(err))
+        raise ValueError(
+            f"the rotation block of {name}[{k}] must be orthonormal (max |R R^T - I| <= {tol:g}), got {err[k]:.3g}"
+        )
+    det = np.linalg.det(R)
+    if np.any(det < 0):
+        k = int(np.argmin(det))
+        raise ValueError(f"the rotation block of {name}[{k}] must be a proper rotation with det = +1, got a reflection")
+    return T
+
+
+def as_float_list(x, n, name):
+    """A finite vector of shape (n,) as a list of Python floats, for the single-state fast paths."""
+    arr = as_float_array(x, name)
+    if arr.shape != (n,):
+        raise ValueError(f"{name} must have shape ({n},), got shape {arr.shape}")
+    out = arr.tolist()
+    if not all(map(math.isfinite, out)):
+        raise ValueError(f"{name} must be finite, got a value that is NaN or infinite: {out}")
+    return out
 
 
 def as_joint_array(q, n, name="q"):

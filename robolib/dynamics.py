@@ -31,10 +31,22 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validate import as_float_array, as_joint_array, as_matrix, as_nonnegative, as_positive, as_rotation, as_scalar, as_vector, check_arm, check_finite
+from ._validate import (
+    as_float_array,
+    as_float_list,
+    as_joint_array,
+    as_matrix,
+    as_nonnegative,
+    as_positive,
+    as_rotation,
+    as_scalar,
+    as_vector,
+    check_arm,
+    check_finite,
+)
 from .integrate import integrate
 from .kinematics import link_frames
-from .velocity import _cross, _link_rp, _propagate, _rot, _rot_t
+from .chain import cross, link_rotations_origins, outward_velocities, rotate, rotate_transposed
 
 __all__ = [
     "GRAVITY",
@@ -199,8 +211,13 @@ def _data(arm):
     return d
 
 
-def _kin_scalar(c, q):
-    """Each link's rotation as (ct, st, ca, sa) and ^{i-1}P_i, for one configuration on floats (eq. 3.6)."""
+def _link_terms(c, q):
+    """Each link's rotation as (ct, st, ca, sa) and ^{i-1}P_i, for one configuration on floats (eq. 3.6).
+
+    The scalar twin of :func:`robolib.chain.link_rotations_origins` (equal on random arms,
+    ``tests/test_chain.py``), kept because the single-state Newton-Euler runs several
+    times faster on floats (``bench/bench_dynamics.py``).
+    """
     rot, pos = [], []
     for i in range(c.n):
         ca, sa = c.ca[i], c.sa[i]
@@ -218,11 +235,11 @@ def _rnea_scalar(c, q, qd, qdd, g, ft, nt, kin=None):
 
     ``c`` is an :class:`_ArmData`; q, qd, qdd sequences of floats; g the
     gravity vector; ft, nt the tip force and moment in the tool frame;
-    ``kin`` the result of :func:`_kin_scalar` if already known.
+    ``kin`` the result of :func:`_link_terms` if already known.
     The link rotation ^i_{i+1}R is [[ct, -st, 0], [st ca, ct ca, -sa],
     [st sa, ct sa, ca]] and ^i P_{i+1} = (a, -sa d, ca d) (eq. 3.6).
     """
-    rot, pos = _kin_scalar(c, q) if kin is None else kin
+    rot, pos = _link_terms(c, q) if kin is None else kin
     n = c.n
     # State of link i in frame i: angular velocity, angular acceleration, linear acceleration.
     wx = wy = wz = 0.0
@@ -326,7 +343,7 @@ def _inward_scalar(c, rot, pos, Fs, Ns, f, m, p_tip, stop=0):
 def _rnea_batch(arm, q, qd, qdd, g, ft, nt, keep=False):
     """Newton-Euler over a batch: q, qd, qdd of shape (m, n); g, ft, nt of shape (m, 3) or (3,)."""
     m, n = q.shape
-    Ts = _link_rp(arm, q)
+    Ts = link_rotations_origins(arm, q)
     w = np.zeros((m, 3))
     e = np.zeros((m, 3))
     a = np.broadcast_to(-g, (m, 3)).astype(float)
@@ -334,15 +351,15 @@ def _rnea_batch(arm, q, qd, qdd, g, ft, nt, keep=False):
     Fs, Ns = [], []
     for i, link in enumerate(arm.links):
         R, P = Ts[i]
-        u = _cross(e, P) + _cross(w, _cross(w, P)) + a
-        w_r = _rot_t(R, w)
-        e = _rot_t(R, e)
-        a = _rot_t(R, u)
+        u = cross(e, P) + cross(w, cross(w, P)) + a
+        w_r = rotate_transposed(R, w)
+        e = rotate_transposed(R, e)
+        a = rotate_transposed(R, u)
         if link.is_revolute:
             zqd = np.zeros((m, 3))
             zqd[:, 2] = qd[:, i]
             w = w_r + zqd  # (6.45)
-            e = e + _cross(w_r, zqd)  # (6.46)
+            e = e + cross(w_r, zqd)  # (6.46)
             e[:, 2] += qdd[:, i]
         else:
             w = w_r  # (6.33)
@@ -351,10 +368,10 @@ def _rnea_batch(arm, q, qd, qdd, g, ft, nt, keep=False):
             a[:, 1] -= 2.0 * w[:, 0] * qd[:, i]
             a[:, 2] += qdd[:, i]
         pc = link.com
-        ac = _cross(e, pc) + _cross(w, _cross(w, pc)) + a  # (6.48)
+        ac = cross(e, pc) + cross(w, cross(w, pc)) + a  # (6.48)
         F = link.mass * ac  # (6.49)
         Iw = w @ link.inertia.T
-        N = e @ link.inertia.T + _cross(w, Iw)  # (6.50)
+        N = e @ link.inertia.T + cross(w, Iw)  # (6.50)
         Fs.append(F)
         Ns.append(N)
         if keep:
@@ -373,11 +390,11 @@ def _rnea_batch(arm, q, qd, qdd, g, ft, nt, keep=False):
     for i in range(n - 1, -1, -1):
         if i < n - 1:
             R, P = Ts[i + 1]
-            f = _rot(R, f)
-            nn = _rot(R, nn)
+            f = rotate(R, f)
+            nn = rotate(R, nn)
         else:
             P = Pt
-        nn = Ns[i] + nn + _cross(arm.links[i].com, Fs[i]) + _cross(P, f)  # (6.52)
+        nn = Ns[i] + nn + cross(arm.links[i].com, Fs[i]) + cross(P, f)  # (6.52)
         f = f + Fs[i]  # (6.51)
         fs[i], ns[i] = f, nn
         tau[:, i] = nn[:, 2] if arm.links[i].is_revolute else f[:, 2]  # (6.53)
@@ -476,17 +493,6 @@ def _states(arm, *pairs):
     return out, batched
 
 
-def _floats(x, n, name):
-    """A finite vector of shape (n,) as a list of Python floats (the single-state fast path)."""
-    arr = as_float_array(x, name)
-    if arr.shape != (n,):
-        raise ValueError(f"{name} must have shape ({n},), got shape {arr.shape}")
-    out = arr.tolist()
-    if not all(map(math.isfinite, out)):
-        raise ValueError(f"{name} must be finite, got a value that is NaN or infinite: {out}")
-    return out
-
-
 def _load(x, name, m):
     """A 3-vector, or (m, 3) for a batch."""
     arr = as_float_array(x, name)
@@ -537,7 +543,7 @@ def newton_euler(
     if not trace and as_float_array(q, "q").ndim == 1:
         # One state: validate straight into Python floats and use the scalar recursion.
         n = arm.n
-        args = [_floats(x, k, name) for x, k, name in ((q, n, "q"), (qd, n, "qd"), (qdd, n, "qdd"),
+        args = [as_float_list(x, k, name) for x, k, name in ((q, n, "q"), (qd, n, "qd"), (qdd, n, "qdd"),
                                                        (gravity, 3, "gravity"), (f_tip, 3, "f_tip"), (n_tip, 3, "n_tip"))]
         return np.array(_rnea_scalar(_data(arm), *args))
     (q2, qd2, qdd2), batched = _states(arm, ("q", q), ("qd", qd), ("qdd", qdd))
@@ -633,7 +639,7 @@ def _mass_matrix_scalar(c, q, kin=None):
     written out: every omega is zero, links before j do not move, and M is
     symmetric, so column j needs the recursion over links j..N only.
     """
-    rot, pos = _kin_scalar(c, q) if kin is None else kin
+    rot, pos = _link_terms(c, q) if kin is None else kin
     n = c.n
     M = [[0.0] * n for _ in range(n)]
     for j in range(n):
@@ -791,7 +797,7 @@ def _solve_spd(M, b):
 
 def _fd_scalar(c, q, qd, tau, g, ft=_ZERO3, nt=_ZERO3):
     """qdd = M^-1 (tau - V - G) on floats (6.115)."""
-    kin = _kin_scalar(c, q)
+    kin = _link_terms(c, q)
     bias = _rnea_scalar(c, q, qd, [0.0] * c.n, g, ft, nt, kin)
     M = _mass_matrix_scalar(c, q, kin)
     rhs = [t - b for t, b in zip(tau, bias)]
@@ -816,7 +822,7 @@ def forward_dynamics(arm, q, qd, tau, gravity=GRAVITY, f_tip=(0.0, 0.0, 0.0), n_
     check_arm(arm)
     if friction is None and as_float_array(q, "q").ndim == 1:
         n = arm.n
-        args = [_floats(x, k, name) for x, k, name in ((q, n, "q"), (qd, n, "qd"), (tau, n, "tau"),
+        args = [as_float_list(x, k, name) for x, k, name in ((q, n, "q"), (qd, n, "qd"), (tau, n, "tau"),
                                                        (gravity, 3, "gravity"), (f_tip, 3, "f_tip"), (n_tip, 3, "n_tip"))]
         return np.array(_fd_scalar(_data(arm), *args))
     (q2, qd2, tau2), batched = _states(arm, ("q", q), ("qd", qd), ("tau", tau))
@@ -957,11 +963,11 @@ def kinetic_energy(arm, q, qd):
     """
     check_arm(arm)
     (q2, qd2), batched = _states(arm, ("q", q), ("qd", qd))
-    W, V, _ = _propagate(arm, q2, qd2)
+    W, V, _ = outward_velocities(arm, q2, qd2)
     k = np.zeros(q2.shape[0])
     for i, link in enumerate(arm.links):
         w, v = W[:, i], V[:, i]
-        vc = v + _cross(w, np.broadcast_to(link.com, w.shape))
+        vc = v + cross(w, np.broadcast_to(link.com, w.shape))
         k += 0.5 * link.mass * np.sum(vc * vc, axis=1) + 0.5 * np.sum(w * (w @ link.inertia.T), axis=1)
     return k if batched else float(k[0])
 

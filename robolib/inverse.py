@@ -140,18 +140,17 @@ def is_puma560_like(arm):
 
 def _puma_params(arm):
     check_arm(arm)
-    cached = arm._cache.get("puma_params")
-    if cached is not None:
-        return cached
+    return arm.memo("puma_params", lambda: _puma_params_of(arm))
+
+
+def _puma_params_of(arm):
     if not is_puma560_like(arm):
         raise ValueError(
             f"arm must have the PUMA 560 structure of Fig. 3.21 (twists 0, -90, 0, -90, 90, -90 deg; "
             f"only a2, a3, d3, d4 non-zero), got {arm!r} with DH table {np.round(arm.dh_table(), 6).tolist()}"
         )
     table = arm.dh_table()
-    params = (float(table[2, 1]), float(table[3, 1]), float(table[2, 2]), float(table[3, 2]))  # a2, a3, d3, d4
-    arm._cache["puma_params"] = params
-    return params
+    return float(table[2, 1]), float(table[3, 1]), float(table[2, 2]), float(table[3, 2])  # a2, a3, d3, d4
 
 
 def _puma_closed_form(R, p, a2, a3, d3, d4, theta4_singular=0.0):
@@ -238,27 +237,6 @@ def _check_target(T, tol):
     return T
 
 
-def _as_transform_batch(T, tol):
-    T = check_finite(as_float_array(T, "T"), "T")
-    if T.ndim == 2:
-        T = T[None]
-    if T.ndim != 3 or T.shape[1:] != (4, 4):
-        raise ValueError(f"T must have shape (4, 4) or (m, 4, 4), got shape {T.shape}")
-    bottom = np.max(np.abs(T[:, 3] - [0.0, 0.0, 0.0, 1.0]), axis=1)
-    if np.any(bottom > tol):
-        k = int(np.argmax(bottom))
-        raise ValueError(f"T[{k}] must be homogeneous with last row [0, 0, 0, 1], got {T[k, 3].tolist()}")
-    R = T[:, :3, :3]
-    err = np.max(np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)), axis=(1, 2))
-    if np.any(err > tol):
-        k = int(np.argmax(err))
-        raise ValueError(f"the rotation block of T[{k}] must be orthonormal (max |R R^T - I| <= {tol:g}), got {err[k]:.3g}")
-    if np.any(np.linalg.det(R) < 0):
-        k = int(np.argmin(np.linalg.det(R)))
-        raise ValueError(f"the rotation block of T[{k}] must be a proper rotation with det = +1, got a reflection")
-    return T
-
-
 def _dedupe(q, tol=1e-9):
     """The rows of ``q`` (k, n) that differ (modulo 2 pi) from every earlier row by more than ``tol``."""
     diff = np.max(np.abs(_wrap(q[:, None, :] - q[None, :, :])), axis=2)
@@ -326,7 +304,7 @@ def ik_puma560_batch(arm, T, within_limits=False, tol=ROTATION_TOL, theta4_at_si
     step is taken; otherwise the numbers equal :func:`ik_puma560`'s.
     """
     a2, a3, d3, d4 = _puma_params(arm)
-    T = _as_transform_batch(T, as_scalar(tol, "tol"))
+    T = as_transform(T, "T", tol=as_scalar(tol, "tol"), batch=True)
     if arm.tool is not None:
         T = T @ inverse_transform(arm.tool)
     q, ok = _puma_closed_form(T[:, :3, :3], T[:, :3, 3], a2, a3, d3, d4, as_scalar(theta4_at_singularity, "theta4_at_singularity"))
@@ -349,15 +327,17 @@ def geometric_jacobian(arm, q):
     return jacobian(arm, q), fk(arm, q)
 
 
-def pose_error(T_target, T):
+def pose_error(T_target, T, check=True):
     """The 6-vector (position error, orientation error) taking ``T`` to ``T_target``, in the base frame.
 
     The orientation error is k * theta of the rotation R_target R^T (Craig
     eq. 2.81-2.82 computed robustly), so its norm is the angle between the
-    two orientations.
+    two orientations.  ``check=False`` skips validating the two transforms,
+    for callers in a loop that already have.
     """
-    T_target = as_transform(T_target, "T_target", tol=1e-6)
-    T = as_transform(T, "T", tol=1e-6)
+    if check:
+        T_target = as_transform(T_target, "T_target", tol=1e-6)
+        T = as_transform(T, "T", tol=1e-6)
     k, theta = to_angle_axis(T_target[:3, :3] @ T[:3, :3].T, tol=1e-6)
     return np.concatenate([T_target[:3, 3] - T[:3, 3], k * theta])
 
@@ -371,7 +351,7 @@ def _pose_errors(Ts, T_target):
 
 def _task_error(task, T_target, T):
     if task == "full":
-        return pose_error(T_target, T)
+        return pose_error(T_target, T, check=False)
     if task == "position":
         return T_target[:3, 3] - T[:3, 3]
     # planar: x, y and the angle about z
@@ -427,7 +407,7 @@ def ik_numeric(arm, T, q0, task="full", tol=1e-10, max_iter=200, damping=1e-2, o
     tol, lam = as_scalar(tol, "tol"), as_scalar(damping, "damping")
     max_iter = int(as_scalar(max_iter, "max_iter"))
     rows = _TASK_ROWS[task]
-    J, T_now = jacobian(arm, q), fk(arm, q)
+    J, T_now = jacobian(arm, q, check=False), fk(arm, q, check=False)
     e = _task_error(task, T, T_now)
     err = float(np.linalg.norm(e))
     it = 0
@@ -437,7 +417,7 @@ def ik_numeric(arm, T, q0, task="full", tol=1e-10, max_iter=200, damping=1e-2, o
         A = Jt.T @ Jt + lam * lam * np.eye(arm.n)
         dq = np.linalg.solve(A, Jt.T @ e)
         q_new = q + dq
-        J_new, T_new = jacobian(arm, q_new), fk(arm, q_new)
+        J_new, T_new = jacobian(arm, q_new, check=False), fk(arm, q_new, check=False)
         e_new = _task_error(task, T, T_new)
         err_new = float(np.linalg.norm(e_new))
         if err_new < err:

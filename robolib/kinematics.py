@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._validate import as_joint_array, as_matrix, as_scalar, as_transform, as_vector, check_arm
+from .chain import link_transforms
 from .transforms import inverse_transform
 
 __all__ = [
@@ -38,30 +39,6 @@ __all__ = [
 JOINT_TYPES = ("revolute", "prismatic")
 
 
-def _link_transforms(alpha, a, d, theta):
-    """Vectorised eq. 3.6: ``d`` and ``theta`` are arrays of shape (m,); returns (m, 4, 4).
-
-    ``alpha`` and ``a`` may be scalars or arrays of the same shape.
-    """
-    ct, st = np.cos(theta), np.sin(theta)
-    ca, sa = np.cos(alpha), np.sin(alpha)
-    T = np.zeros(np.shape(theta) + (4, 4))
-    T[..., 0, 0] = ct
-    T[..., 0, 1] = -st
-    T[..., 0, 3] = a
-    T[..., 1, 0] = st * ca
-    T[..., 1, 1] = ct * ca
-    T[..., 1, 2] = -sa
-    T[..., 1, 3] = -sa * d
-    T[..., 2, 0] = st * sa
-    T[..., 2, 1] = ct * sa
-    T[..., 2, 2] = ca
-    T[..., 2, 3] = ca * d
-    T[..., 3, 3] = 1.0
-    T += 0.0  # no negative zeros (-sin(0) * d) in printed matrices
-    return T
-
-
 def link_transform(alpha, a, d, theta):
     """^{i-1}_i T = Rx(alpha_{i-1}) Dx(a_{i-1}) Rz(theta_i) Dz(d_i) (Craig eq. 3.6).
 
@@ -73,7 +50,7 @@ def link_transform(alpha, a, d, theta):
     """
     alpha, a = as_scalar(alpha, "alpha"), as_scalar(a, "a")
     d, theta = as_scalar(d, "d"), as_scalar(theta, "theta")
-    return _link_transforms(alpha, a, np.array([d]), np.array([theta]))[0]
+    return link_transforms(alpha, a, np.array([d]), np.array([theta]))[0]
 
 
 @dataclass(frozen=True)
@@ -162,7 +139,7 @@ class SerialArm:
         self._ca, self._sa = self._ca.tolist(), self._sa.tolist()
         self._a, self._d, self._theta = self._a.tolist(), self._d.tolist(), self._theta.tolist()
         self._revolute_list = self._revolute.tolist()
-        self._cache = {}  # derived facts that other modules compute once per arm
+        self._memo = {}
 
     @property
     def n(self):
@@ -182,6 +159,22 @@ class SerialArm:
     def __repr__(self):
         return f"SerialArm(name={self.name!r}, joints={self.joint_types!r})"
 
+    def memo(self, key, compute):
+        """A fact derived from this arm, computed by ``compute()`` on first use and kept.
+
+        Other modules keep per-arm results here (the PUMA 560 parameters of the
+        closed-form inverse kinematics, say) instead of reaching into the arm.
+        The links and tool never change after construction, so nothing goes stale.
+
+        >>> from robolib.models import planar_2link
+        >>> arm = planar_2link(1.0, 0.5)
+        >>> arm.memo("reach", lambda: 1.0 + 0.5), arm.memo("reach", lambda: 0.0)
+        (1.5, 1.5)
+        """
+        if key not in self._memo:
+            self._memo[key] = compute()
+        return self._memo[key]
+
     def dh_table(self):
         """The DH table as an (n, 4) array with columns alpha_{i-1}, a_{i-1}, d_i, theta_i (offsets)."""
         return np.array([[link.alpha, link.a, link.d, link.theta] for link in self.links])
@@ -195,7 +188,7 @@ class SerialArm:
         return theta, d
 
 
-def _propagate(arm, q, keep_all):
+def _frame_axes(arm, q, keep_all):
     """Propagate the frames along the chain for a batch ``q`` (m, n).
 
     Each frame is kept as its three unit axes X, Y, Z and origin P, every one
@@ -205,7 +198,9 @@ def _propagate(arm, q, keep_all):
     * Screw_Z(d, theta): X and Y turn by theta about Z; the origin moves by d along Z.
 
     Returns the final (X, Y, Z, P), or the list of them for every frame when
-    ``keep_all`` is true.
+    ``keep_all`` is true.  The same numbers as :func:`robolib.chain.link_transforms`
+    multiplied along the chain (``tests/test_chain.py``), without building a 4 x 4
+    matrix per link: the batch path of :func:`fk` (``bench/bench_kinematics.py``).
     """
     m = q.shape[0]
     X = np.zeros((3, m))
@@ -249,7 +244,7 @@ def _assemble(X, Y, Z, P):
 
 
 def _single_frames(arm, q, keep_all):
-    """:func:`_propagate` for one configuration ``q`` (n,), in plain Python floats.
+    """:func:`_frame_axes` for one configuration ``q`` (n,), in plain Python floats.
 
     For a single configuration, numpy's per-call overhead dominates, so the
     same two screws per link are applied to floats.  Returns the final
@@ -286,26 +281,35 @@ def _single_frames(arm, q, keep_all):
     return np.array([[xx, yx, zx, px], [xy, yy, zy, py], [xz, yz, zz, pz], [0.0, 0.0, 0.0, 1.0]])
 
 
-def link_frames(arm, q):
+def _joints(arm, q, check):
+    """``q`` as a batch (m, n) and whether it was one; validated unless the caller already has."""
+    if check:
+        check_arm(arm)
+        return as_joint_array(q, arm.n)
+    q2 = np.asarray(q, dtype=float)
+    return (q2, True) if q2.ndim == 2 else (q2[None, :], False)
+
+
+def link_frames(arm, q, check=True):
     """Every ^0_i T, i = 1..n (and ^0_T T last when the arm has a tool) (Craig eq. 3.13).
 
     Returns an array of shape (n, 4, 4) for one configuration, (m, n, 4, 4)
-    for a batch ``q`` of shape (m, n); with a tool, n + 1 frames.
+    for a batch ``q`` of shape (m, n); with a tool, n + 1 frames.  ``check=False``
+    skips validating ``arm`` and ``q``, for callers in a loop that already have.
     """
-    check_arm(arm)
-    q2, batched = as_joint_array(q, arm.n)
+    q2, batched = _joints(arm, q, check)
     if not batched:
         frames = _single_frames(arm, q2[0], keep_all=True)
         if arm.tool is not None:
             frames = np.concatenate([frames, (frames[-1] @ arm.tool)[None]])
         return frames
-    frames = [_assemble(*axes) for axes in _propagate(arm, q2, keep_all=True)]
+    frames = [_assemble(*axes) for axes in _frame_axes(arm, q2, keep_all=True)]
     if arm.tool is not None:
         frames.append(frames[-1] @ arm.tool)
     return np.stack(frames, axis=1)
 
 
-def fk(arm, q):
+def fk(arm, q, check=True):
     """Forward kinematics: ^0_N T, times the tool transform if the arm has one (Craig eq. 3.13).
 
     ``q`` has shape (n,) for one configuration, giving (4, 4), or (m, n) for a
@@ -315,13 +319,15 @@ def fk(arm, q):
     >>> arm = planar_3link(0.1, 0.1, 0.05)
     >>> fk(arm, np.radians([30, 40, 30]))[:2, 3].round(4)
     array([0.1121, 0.1932])
+
+    ``check=False`` skips validating ``arm`` and ``q``, for callers in a loop
+    that already have (the iterations of :func:`robolib.inverse.ik_numeric`).
     """
-    check_arm(arm)
-    q2, batched = as_joint_array(q, arm.n)
+    q2, batched = _joints(arm, q, check)
     if not batched:
         T = _single_frames(arm, q2[0], keep_all=False)
         return T @ arm.tool if arm.tool is not None else T
-    X, Y, Z, P = _propagate(arm, q2, keep_all=False)
+    X, Y, Z, P = _frame_axes(arm, q2, keep_all=False)
     if arm.tool is not None:
         R_tool, p_tool = arm.tool[:3, :3], arm.tool[:3, 3]
         P = P + p_tool[0] * X + p_tool[1] * Y + p_tool[2] * Z

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validate import as_float_array, as_joint_array, as_positive, as_rotation, as_vector, check_arm, check_finite
+from .chain import cross, link_rotations_origins, outward_velocities
 from .kinematics import link_frames
 
 __all__ = [
@@ -45,71 +46,6 @@ def _joint_arrays(arm, q, qd, names=("q", "qd")):
     if q2.shape != qd2.shape or batched != batched_d:
         raise ValueError(f"{names[0]} and {names[1]} must have the same shape, got {np.shape(q)} and {np.shape(qd)}")
     return q2, qd2, batched
-
-
-def _link_rp(arm, q2):
-    """Each link's ^{i-1}_i R (m, 3, 3) and ^{i-1}P_i (m, 3) for a batch q2 (m, n) (Craig eq. 3.6).
-
-    R = [[ct, -st, 0], [st ca, ct ca, -sa], [st sa, ct sa, ca]], P = (a, -sa d, ca d).
-    """
-    m = q2.shape[0]
-    out = []
-    for i, link in enumerate(arm.links):
-        if link.is_revolute:
-            theta, d = link.theta + q2[:, i], np.full(m, link.d)
-        else:
-            theta, d = np.full(m, link.theta), link.d + q2[:, i]
-        ct, st = np.cos(theta), np.sin(theta)
-        ca, sa = np.cos(link.alpha), np.sin(link.alpha)
-        R = np.zeros((m, 3, 3))
-        R[:, 0, 0], R[:, 0, 1] = ct, -st
-        R[:, 1, 0], R[:, 1, 1], R[:, 1, 2] = st * ca, ct * ca, -sa
-        R[:, 2, 0], R[:, 2, 1], R[:, 2, 2] = st * sa, ct * sa, ca
-        P = np.stack((np.full(m, link.a), -sa * d, ca * d), axis=1)
-        out.append((R, P))
-    return out
-
-
-def _cross(a, b):
-    """Row-wise cross product of (..., 3) arrays; cheaper than np.cross for small batches."""
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=-1)
-
-
-def _rot_t(R, v):
-    """R^T v for a batch: R (m, 3, 3), v (m, 3)."""
-    return np.einsum("mji,mj->mi", R, v)
-
-
-def _rot(R, v):
-    """R v for a batch."""
-    return np.einsum("mij,mj->mi", R, v)
-
-
-def _propagate(arm, q2, qd2):
-    """Outward velocity iteration for a batch (Craig eq. 5.45-5.49).
-
-    Returns omega and v of shape (m, n, 3), each link's in its own frame, and
-    the link transforms used.
-    """
-    m = q2.shape[0]
-    Ts = _link_rp(arm, q2)
-    w = np.zeros((m, 3))
-    v = np.zeros((m, 3))
-    omegas, vs = [], []
-    for i, (link, (R, P)) in enumerate(zip(arm.links, Ts)):
-        v = _rot_t(R, v + _cross(w, P))  # (5.47), (5.49) first term
-        w = _rot_t(R, w)  # (5.45), (5.48) first term
-        if link.is_revolute:
-            w = w.copy()
-            w[:, 2] += qd2[:, i]
-        else:
-            v = v.copy()
-            v[:, 2] += qd2[:, i]
-        omegas.append(w)
-        vs.append(v)
-    return np.stack(omegas, axis=1), np.stack(vs, axis=1), Ts
 
 
 def _fmt_vec(v, digits=4):
@@ -182,7 +118,7 @@ def propagate_velocities(arm, q, qd):
     q2, qd2, batched = _joint_arrays(arm, q, qd)
     if batched:
         raise ValueError(f"propagate_velocities takes one configuration, q of shape ({arm.n},); got shape {q2.shape}")
-    omega, v, _ = _propagate(arm, q2, qd2)
+    omega, v, _ = outward_velocities(arm, q2, qd2)
     omega, v = omega[0], v[0]
     T_0_last = link_frames(arm, q2[0])[-1]
     w_last, v_last = omega[-1], v[-1]
@@ -196,7 +132,7 @@ def propagate_velocities(arm, q, qd):
     return LinkVelocities(omega, v, w_tool, v_tool, R0 @ w_last, R0 @ v_last)
 
 
-def jacobian(arm, q, frame="base"):
+def jacobian(arm, q, frame="base", check=True):
     """The 6 x n Jacobian of the tool point, linear rows first (Craig eq. 5.64).
 
     Column i is, for a revolute joint, ``(z_i x (p_tool - p_i), z_i)`` and, for
@@ -207,19 +143,24 @@ def jacobian(arm, q, frame="base"):
 
     ``frame="base"`` expresses both in {0} (^0 J); ``frame="tool"`` in the tool
     frame, or in {N} when the arm has no tool (^N J, the form of eq. 5.66).
-    ``q`` of shape (m, n) gives a batch of shape (m, 6, n).
+    ``q`` of shape (m, n) gives a batch of shape (m, 6, n).  ``check=False``
+    skips validating ``arm`` and ``q``, for callers that already have.
 
     >>> from robolib.models import planar_2link
     >>> jacobian(planar_2link(1.0, 1.0), [0.0, np.pi / 2])[:2].round(6).tolist()
     [[-1.0, -1.0], [1.0, 0.0]]
     """
-    check_arm(arm)
     if frame not in ("base", "tool"):
         raise ValueError(f'frame must be "base" or "tool", got {frame!r}')
-    q2, batched = as_joint_array(q, arm.n)
+    if check:
+        check_arm(arm)
+        q2, batched = as_joint_array(q, arm.n)
+    else:  # the caller has validated arm and q (an iterative solver's inner loop)
+        q2 = np.asarray(q, dtype=float)
+        q2, batched = (q2, True) if q2.ndim == 2 else (q2[None, :], False)
     if not batched:
         # One configuration: the columns on Python floats (numpy's per-call overhead dominates here).
-        Ts = link_frames(arm, q2[0])
+        Ts = link_frames(arm, q2[0], check=False)
         F = Ts[:, :3, 2:].tolist()  # per frame: rows of (z, p)
         tx, ty, tz = (row[1] for row in F[-1])
         cols = []
@@ -235,13 +176,13 @@ def jacobian(arm, q, frame="base"):
             Rt = Ts[-1, :3, :3].T
             J = np.vstack((Rt @ J[:3], Rt @ J[3:]))
         return J
-    Ts = link_frames(arm, q2)  # (m, n[+1], 4, 4)
+    Ts = link_frames(arm, q2, check=False)  # (m, n[+1], 4, 4)
     p_tip = Ts[:, -1, :3, 3]
     z = Ts[:, : arm.n, :3, 2]
     p = Ts[:, : arm.n, :3, 3]
     J = np.zeros((q2.shape[0], 6, arm.n))
     rev = np.array([link.is_revolute for link in arm.links])
-    lin = np.where(rev[None, :, None], _cross(z, p_tip[:, None, :] - p), z)
+    lin = np.where(rev[None, :, None], cross(z, p_tip[:, None, :] - p), z)
     J[:, :3, :] = np.swapaxes(lin, 1, 2)
     J[:, 3:, :] = np.swapaxes(np.where(rev[None, :, None], z, 0.0), 1, 2)
     if frame == "tool":
@@ -431,7 +372,7 @@ def static_torques(arm, q, f_tip=(0.0, 0.0, 0.0), n_tip=(0.0, 0.0, 0.0), trace=F
     q = as_vector(q, arm.n, "q")
     f = as_vector(f_tip, 3, "f_tip")
     n = as_vector(n_tip, 3, "n_tip")
-    Ts = [(R[0], P[0]) for R, P in _link_rp(arm, q[None, :])]
+    Ts = [(R[0], P[0]) for R, P in link_rotations_origins(arm, q[None, :])]
     if arm.tool is not None:
         R, P = arm.tool[:3, :3], arm.tool[:3, 3]
         f = R @ f

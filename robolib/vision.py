@@ -18,13 +18,22 @@ with numpy (Otsu's criterion, the spatial filters, the frequency-domain
 masks); the tests check each against OpenCV or scipy.  The spatial filters
 take ``backend="opencv"`` for OpenCV's fast versions.  Nothing is
 downloaded: :func:`make_scene` draws seeded synthetic scenes.
+
+Units.  Images are measured in pixels and gray levels, not SI units:
+positions and window sizes are in pixels, brightness in gray levels on the
+0-255 scale, and frequencies (``cutoff``) as a fraction of the Nyquist
+frequency, 0.5 cycles per pixel.  The angle ``t`` of the Fourier series is
+in radians.
 """
+
+from __future__ import annotations
 
 import math
 import numbers
 
 import cv2
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._validate import as_float_array, as_scalar
 
@@ -60,7 +69,9 @@ __all__ = [
     "fourier_reconstruct",
 ]
 
+#: The implementations a spatial filter can use: robolib's own numpy code, or OpenCV's.
 BACKENDS = ("numpy", "opencv")
+#: The low-pass profiles H(r) that :func:`frequency_mask` and :func:`frequency_filter` know.
 FILTER_SHAPES = ("ideal", "gaussian", "butterworth")
 
 
@@ -69,14 +80,62 @@ FILTER_SHAPES = ("ideal", "gaussian", "butterworth")
 # --------------------------------------------------------------------------
 
 
-def as_image(image, name="image", gray=True, uint8=False, allow_color=False):
+def as_image(
+    image: ArrayLike, name: str = "image", gray: bool = True, uint8: bool = False, allow_color: bool = False
+) -> np.ndarray:
     """Check an image and return it as an ndarray (not copied).
 
     Accepts ``uint8`` or floating arrays (float images must be finite).  With
     ``uint8=True`` only ``uint8`` is accepted (histograms and Otsu count 256
     gray levels).  ``gray=True`` wants a 2-D array; ``allow_color`` also lets
-    (h, w, 3) through.  Raises ``TypeError`` for a wrong type or dtype and
-    ``ValueError`` for a wrong shape, an empty image or a NaN.
+    (h, w, 3) through.  Every function of this module checks its image with it.
+
+    Parameters
+    ----------
+    image : array_like
+        The pixels: shape (h, w), or (h, w, 3) RGB where allowed; ``uint8``
+        (gray levels 0-255) or float (same scale).  Other integer dtypes and
+        ``bool`` are refused, so that a 0/1 or 16-bit image is not mistaken
+        for 0-255 gray levels.
+    name : str, optional
+        The argument's name, used in error messages.
+    gray : bool, optional
+        True (default): want a 2-D gray image (or RGB with ``allow_color``).
+        False: accept (h, w) or (h, w, 3).
+    uint8 : bool, optional
+        Accept only ``uint8``.
+    allow_color : bool, optional
+        With ``gray=True``, also accept an (h, w, 3) colour image.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``np.asarray(image)``, same dtype and shape, not copied.
+
+    Raises
+    ------
+    TypeError
+        If ``image`` is not an array of pixels (a string, None, a scalar), is
+        ``bool``, of an integer dtype other than ``uint8``, or not numeric; or,
+        with ``uint8=True``, not ``uint8``.
+    ValueError
+        If it is empty, of the wrong shape, or a float image with NaN or
+        infinite pixels.
+
+    Examples
+    --------
+    >>> as_image(np.zeros((2, 3), np.uint8)).shape
+    (2, 3)
+    >>> as_image(np.zeros((2, 3, 3)))
+    Traceback (most recent call last):
+        ...
+    ValueError: image must have shape (h, w), a gray image, got shape (2, 3, 3)
+    >>> as_image(np.zeros((2, 3, 3)), allow_color=True).shape
+    (2, 3, 3)
+    >>> as_image(np.zeros((2, 2), np.int64))
+    Traceback (most recent call last):
+        ...
+    TypeError: image must be uint8 (0-255) or float, got dtype int64
     """
     if isinstance(image, (str, bytes)) or image is None or not hasattr(image, "__len__") and not isinstance(image, np.ndarray):
         raise TypeError(f"{name} must be an array of pixels, got {type(image).__name__}")
@@ -159,17 +218,17 @@ def _part_mask(kind, h, w, cx, cy, s, angle):
 
 
 def make_scene(
-    shape=(480, 640),
-    n_parts=6,
-    seed=0,
-    noise=8.0,
-    background=60.0,
-    foreground=190.0,
-    lighting=0.0,
-    color=False,
-    blur=0.8,
-    return_mask=False,
-):
+    shape: tuple[int, int] = (480, 640),
+    n_parts: int = 6,
+    seed: int | None = 0,
+    noise: float = 8.0,
+    background: float = 60.0,
+    foreground: float = 190.0,
+    lighting: float = 0.0,
+    color: bool = False,
+    blur: float = 0.8,
+    return_mask: bool = False,
+) -> np.ndarray | tuple[np.ndarray, np.ndarray, int]:
     """A synthetic, seeded picture of machine parts on a plain background.
 
     Discs, washers, bars, plates and L-brackets, none touching another, at
@@ -181,9 +240,60 @@ def make_scene(
     With ``return_mask`` also returns the true part mask and the number of
     parts placed (fewer than ``n_parts`` if they do not fit).
 
+    Parameters
+    ----------
+    shape : tuple of int, optional
+        (h, w), the image size in pixels; each side at least 16.
+    n_parts : int, optional
+        How many parts to try to place (>= 0); each gets 200 attempts.
+    seed : int or None, optional
+        Seed of ``np.random.default_rng``: the same seed gives the same image.
+    noise : float, optional
+        Standard deviation of the added Gaussian noise, in gray levels (>= 0).
+    background, foreground : float, optional
+        Gray levels (0-255) of the background and of the parts.
+    lighting : float, optional
+        Total rise in gray levels of a left-to-right brightness ramp (may be negative).
+    color : bool, optional
+        True: an (h, w, 3) RGB scene, each part in its own colour.
+    blur : float, optional
+        Standard deviation in pixels of the lens blur (>= 0; 0 for sharp edges).
+    return_mask : bool, optional
+        Also return the true part mask and the number of parts placed.
+
+    Returns
+    -------
+    image : numpy.ndarray
+        ``uint8``, shape (h, w), or (h, w, 3) RGB with ``color=True``.
+    mask : numpy.ndarray
+        Only with ``return_mask``: bool (h, w), True on the parts (before blur and noise).
+    n_placed : int
+        Only with ``return_mask``: the number of parts placed.
+
+    Raises
+    ------
+    TypeError
+        If a side of ``shape`` or ``n_parts`` is not an integer, or a level is not a real number.
+    ValueError
+        If ``shape`` does not have two entries, a side is below 16, ``n_parts``
+        is negative, or ``noise`` or ``blur`` is negative or a value is not finite.
+
+    Notes
+    -----
+    The blur is ``cv2.GaussianBlur(img, (0, 0), blur)`` on a float image, so
+    OpenCV picks the window itself, about 8 ``blur`` + 1 pixels wide (see
+    :func:`gaussian_filter`).
+
+    Examples
+    --------
     >>> img = make_scene((120, 160), n_parts=3, seed=1)
     >>> img.shape, img.dtype.name
     ((120, 160), 'uint8')
+    >>> bool(np.array_equal(img, make_scene((120, 160), n_parts=3, seed=1)))  # same seed, same image
+    True
+    >>> img, mask, n = make_scene((64, 64), n_parts=2, seed=0, noise=0.0, return_mask=True)
+    >>> n, mask.shape, mask.dtype.name
+    (2, (64, 64), 'bool')
     """
     if len(shape) != 2:
         raise ValueError(f"shape must be (h, w), got {shape!r}")
@@ -232,10 +342,38 @@ def make_scene(
     return img
 
 
-def to_gray(image):
+def to_gray(image: ArrayLike) -> np.ndarray:
     """A colour (h, w, 3) RGB image as gray: 0.299 R + 0.587 G + 0.114 B (ITU-R BT.601, as OpenCV).
 
     A gray image is returned unchanged.  ``uint8`` stays ``uint8``.
+
+    Parameters
+    ----------
+    image : array_like
+        RGB (h, w, 3) or gray (h, w), ``uint8`` or float gray levels (0-255).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (h, w): ``uint8`` (OpenCV's ``COLOR_RGB2GRAY``, rounded in fixed
+        point) for ``uint8`` input, float64 (the exact weighted sum) otherwise.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For an image that :func:`as_image` refuses (with ``allow_color=True``).
+
+    Warnings
+    --------
+    The channels are in RGB order, matplotlib's; an image read with
+    ``cv2.imread`` is BGR and must be converted first.
+
+    Examples
+    --------
+    >>> to_gray(np.array([[[255.0, 0.0, 0.0], [0.0, 0.0, 255.0]]])).round(3).tolist()  # pure red, pure blue
+    [[76.245, 29.07]]
+    >>> to_gray(np.array([[[255, 0, 0], [0, 0, 255]]], np.uint8)).tolist()
+    [[76, 29]]
     """
     img = as_image(image, allow_color=True)
     if img.ndim == 2:
@@ -245,8 +383,41 @@ def to_gray(image):
     return img.astype(float) @ np.array([0.299, 0.587, 0.114])
 
 
-def add_gaussian_noise(image, sigma, seed=0):
-    """``image`` plus Gaussian noise of standard deviation ``sigma`` gray levels, rounded and clipped to uint8."""
+def add_gaussian_noise(image: ArrayLike, sigma: float, seed: int | None = 0) -> np.ndarray:
+    """``image`` plus Gaussian noise of standard deviation ``sigma`` gray levels, rounded and clipped to uint8.
+
+    Parameters
+    ----------
+    image : array_like
+        Gray (h, w) or RGB (h, w, 3), ``uint8`` or float gray levels (0-255).
+    sigma : float
+        Standard deviation of the noise, in gray levels (>= 0).
+    seed : int or None, optional
+        Seed of ``np.random.default_rng``: the same seed gives the same noise.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``uint8``, the shape of ``image``.
+
+    Raises
+    ------
+    TypeError
+        If ``image`` is not a valid image, or ``sigma`` is not a real number.
+    ValueError
+        If ``sigma`` is negative or not finite, or ``image`` is empty, of a wrong shape or not finite.
+
+    Examples
+    --------
+    >>> img = np.full((4, 4), 250, np.uint8)
+    >>> noisy = add_gaussian_noise(img, 20.0, seed=1)
+    >>> noisy.dtype.name, int(noisy.max())  # clipped at 255
+    ('uint8', 255)
+    >>> bool(np.array_equal(noisy, add_gaussian_noise(img, 20.0, seed=1)))
+    True
+    >>> bool(np.array_equal(add_gaussian_noise(img, 0.0), img))  # no noise, no change
+    True
+    """
     img = as_image(image, allow_color=True)
     sigma = as_scalar(sigma, "sigma")
     if sigma < 0:
@@ -255,8 +426,41 @@ def add_gaussian_noise(image, sigma, seed=0):
     return np.clip(np.rint(noisy), 0, 255).astype(np.uint8)
 
 
-def add_salt_pepper(image, amount, seed=0):
-    """``image`` with a fraction ``amount`` of its pixels set to 0 or 255 at random (impulse noise)."""
+def add_salt_pepper(image: ArrayLike, amount: float, seed: int | None = 0) -> np.ndarray:
+    """``image`` with a fraction ``amount`` of its pixels set to 0 or 255 at random (impulse noise).
+
+    Each pixel is hit with probability ``amount``; a hit pixel turns black or
+    white with equal chance.  The input is not modified.
+
+    Parameters
+    ----------
+    image : array_like
+        A ``uint8`` gray (h, w) image.
+    amount : float
+        The probability in [0, 1] that a pixel is hit.
+    seed : int or None, optional
+        Seed of ``np.random.default_rng``.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``uint8``, shape (h, w): a noisy copy.
+
+    Raises
+    ------
+    TypeError
+        If ``image`` is not ``uint8``, or ``amount`` is not a real number.
+    ValueError
+        If ``amount`` is outside [0, 1], or ``image`` has a wrong shape or is empty.
+
+    Examples
+    --------
+    >>> img = np.full((8, 8), 128, np.uint8)
+    >>> sorted(np.unique(add_salt_pepper(img, 1.0)).tolist()) in ([0], [0, 255], [255])  # every pixel hit
+    True
+    >>> bool(np.array_equal(add_salt_pepper(img, 0.0), img))
+    True
+    """
     img = np.array(as_image(image, uint8=True), copy=True)
     amount = as_scalar(amount, "amount")
     if not 0 <= amount <= 1:
@@ -267,14 +471,42 @@ def add_salt_pepper(image, amount, seed=0):
     return img
 
 
-def halftone(image, cell=8):
+def halftone(image: ArrayLike, cell: int = 8) -> np.ndarray:
     """Print-style halftone of a gray image: one dot per ``cell`` x ``cell`` block (Niku Fig. 8.1).
 
     The ink covers the block's darkness (1 - mean / 255) times its area, so
     gray is made by the ratio of black to white, as in print: a black dot on
     white up to half dark, a white dot on black beyond.
-    Returns a binary image (1 = white paper, 0 = ink) of the same shape,
-    cropped to whole cells.
+
+    Parameters
+    ----------
+    image : array_like
+        A gray (h, w) image, ``uint8`` or float gray levels (0-255).
+    cell : int, optional
+        The side of a block in pixels (>= 2).
+
+    Returns
+    -------
+    numpy.ndarray
+        A binary ``uint8`` image (1 = white paper, 0 = ink), shape
+        (cell * (h // cell), cell * (w // cell)): cropped to whole cells.
+
+    Raises
+    ------
+    TypeError
+        If ``cell`` is not an integer, or ``image`` is not a valid image.
+    ValueError
+        If ``cell`` < 2, or the image is smaller than one cell on a side.
+
+    Examples
+    --------
+    >>> halftone(np.full((10, 9), 255.0), cell=4).shape  # cropped to whole 4 x 4 cells
+    (8, 8)
+    >>> int(halftone(np.full((8, 8), 255.0), cell=4).min()), int(halftone(np.zeros((8, 8)), cell=4).max())
+    (1, 0)
+    >>> ink = 1 - halftone(np.full((16, 16), 191.25), cell=16).mean()  # a quarter dark
+    >>> round(float(ink), 3)  # a dot of a quarter of the cell, drawn in whole pixels
+    0.234
     """
     img = as_image(image).astype(float)
     cell = _int(cell, "cell", lo=2)
@@ -298,22 +530,75 @@ def halftone(image, cell=8):
 # --------------------------------------------------------------------------
 
 
-def histogram(image):
-    """The number of pixels at each gray level 0..255 of a ``uint8`` gray image: an int array (256,).
+def histogram(image: ArrayLike) -> np.ndarray:
+    """The number of pixels at each gray level 0..255 of a ``uint8`` gray image (Niku Sec. 8.6).
 
+    The same counts as ``cv2.calcHist([image], [0], None, [256], [0, 256])``.
+
+    Parameters
+    ----------
+    image : array_like
+        A ``uint8`` gray (h, w) image.
+
+    Returns
+    -------
+    numpy.ndarray
+        Integer counts, shape (256,); they sum to h w.
+
+    Raises
+    ------
+    TypeError
+        If ``image`` is not ``uint8``.
+    ValueError
+        If it is not 2-D or is empty.
+
+    Examples
+    --------
     >>> histogram(np.array([[0, 0], [3, 255]], np.uint8))[[0, 3, 255]].tolist()
     [2, 1, 1]
+    >>> int(histogram(np.zeros((3, 5), np.uint8)).sum())
+    15
     """
     img = as_image(image, uint8=True)
     return np.bincount(img.ravel(), minlength=256)
 
 
-def threshold(image, t, invert=False):
+def threshold(image: ArrayLike, t: float, invert: bool = False) -> np.ndarray:
     """A binary image: 1 where the gray level is above ``t``, 0 elsewhere (Niku Sec. 8.6).
 
     Pixels equal to ``t`` go to 0, as with OpenCV's ``THRESH_BINARY``.
     ``invert=True`` marks the dark pixels instead (dark parts on a light
-    background).  Returns ``uint8`` 0/1.
+    background), as ``THRESH_BINARY_INV``.
+
+    Parameters
+    ----------
+    image : array_like
+        A gray (h, w) image, ``uint8`` or float gray levels.
+    t : float
+        The threshold, in gray levels.
+    invert : bool, optional
+        True: 1 where the gray level is at most ``t``.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``uint8`` 0/1, shape (h, w).
+
+    Raises
+    ------
+    TypeError
+        If ``t`` is not a real number, or ``image`` is not a valid image.
+    ValueError
+        If ``t`` is not finite, or ``image`` is not 2-D, empty or not finite.
+
+    Examples
+    --------
+    >>> img = np.array([[10, 100, 101, 200]], np.uint8)
+    >>> threshold(img, 100).tolist(), threshold(img, 100, invert=True).tolist()
+    ([[0, 0, 1, 1]], [[1, 1, 0, 0]])
+    >>> import cv2
+    >>> bool(np.array_equal(threshold(img, 100), cv2.threshold(img, 100, 1, cv2.THRESH_BINARY)[1]))
+    True
     """
     img = as_image(image)
     t = as_scalar(t, "t")
@@ -321,7 +606,7 @@ def threshold(image, t, invert=False):
     return on.astype(np.uint8)
 
 
-def between_class_variance(hist):
+def between_class_variance(hist: ArrayLike) -> np.ndarray:
     """Otsu's criterion sigma_B^2(t) for every threshold t = 0..len(hist)-1 (Otsu 1979).
 
     Class 0 holds the levels <= t and class 1 the rest.  With the level
@@ -335,6 +620,33 @@ def between_class_variance(hist):
     difference mu_T omega - mu is formed exactly in integers, as
     (M_T W - N M) / N^2 with W and M the running counts and moments, so that
     thresholds that tie exactly also tie to rounding.
+
+    Parameters
+    ----------
+    hist : array_like
+        Counts (or weights) of the gray levels, shape (L,), L >= 2, non-negative
+        with a positive sum; usually :func:`histogram`'s 256 counts.
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape (L,): sigma_B^2(t) in gray levels squared.
+
+    Raises
+    ------
+    ValueError
+        If ``hist`` is not 1-D, has fewer than 2 entries, is not numeric (this
+        check raises ``ValueError`` too), has a negative or non-finite entry, or
+        sums to 0.
+
+    Examples
+    --------
+    Two pixels at level 0 and two at level 3: every cut between them gives
+    omega0 = omega1 = 1/2 and mu0 - mu1 = -3, so sigma_B^2 = 9/4; with t = 3
+    class 1 is empty.
+
+    >>> between_class_variance([2, 0, 0, 2]).tolist()
+    [2.25, 2.25, 2.25, 0.0]
     """
     h = np.asarray(hist)
     if h.ndim != 1 or h.size < 2 or h.dtype.kind not in "uif" or not np.all(np.isfinite(h)) or np.any(h < 0) or h.sum() <= 0:
@@ -360,7 +672,7 @@ def between_class_variance(hist):
     return out
 
 
-def otsu_threshold(image):
+def otsu_threshold(image: ArrayLike) -> int:
     """Otsu's threshold of a ``uint8`` gray image: the t that maximises :func:`between_class_variance`.
 
     The first t of the largest value (to rounding, 1e-12 relative), as
@@ -369,8 +681,36 @@ def otsu_threshold(image):
     two thresholds tie exactly, OpenCV's own rounding may pick the later one.)
     A constant image gives 0.
 
+    Parameters
+    ----------
+    image : array_like
+        A ``uint8`` gray (h, w) image.
+
+    Returns
+    -------
+    int
+        The threshold t in 0..255: pixels above t are foreground.
+
+    Raises
+    ------
+    TypeError
+        If ``image`` is not ``uint8``.
+    ValueError
+        If it is not 2-D or is empty.
+
+    Examples
+    --------
     >>> otsu_threshold(np.array([[10, 10, 200, 200]], np.uint8))
     10
+    >>> otsu_threshold(np.full((2, 2), 7, np.uint8))  # constant image: one class is empty at every t
+    0
+
+    The same threshold as OpenCV on a small two-level image with ripples:
+
+    >>> import cv2
+    >>> img = (np.add.outer(np.arange(8), np.arange(16)) % 5 * 6 + np.r_[[40] * 8, [170] * 8]).astype(np.uint8)
+    >>> otsu_threshold(img), int(cv2.threshold(img, 0, 1, cv2.THRESH_BINARY + cv2.THRESH_OTSU)[0])
+    (64, 64)
     """
     s = between_class_variance(histogram(image))
     top = s.max()
@@ -379,12 +719,43 @@ def otsu_threshold(image):
     return int(np.argmax(s >= top * (1.0 - 1e-12)))
 
 
-def find_parts(binary, min_area=20):
+def find_parts(binary: ArrayLike, min_area: int = 20) -> list[dict]:
     """Image analysis: the connected regions (8-connected) of a binary image, largest first.
 
     Each is a dict with ``area`` (pixels), ``centroid`` (x, y) and ``bbox``
     (x, y, w, h).  Regions smaller than ``min_area`` pixels (specks of
     noise) are dropped.  Built on ``cv2.connectedComponentsWithStats``.
+
+    Parameters
+    ----------
+    binary : array_like
+        A ``uint8`` (h, w) image; every non-zero pixel is foreground.
+    min_area : int, optional
+        The smallest area kept, in pixels (>= 0).
+
+    Returns
+    -------
+    list of dict
+        One dict per region, by decreasing area: ``"area"`` (int, pixels),
+        ``"centroid"`` ((x, y) floats, pixels: x along columns, y down the
+        rows) and ``"bbox"`` ((x, y, w, h) ints, pixels).
+
+    Raises
+    ------
+    TypeError
+        If ``binary`` is not ``uint8``, or ``min_area`` is not an integer.
+    ValueError
+        If ``min_area`` is negative, or ``binary`` is not 2-D or is empty.
+
+    Examples
+    --------
+    >>> b = np.zeros((8, 8), np.uint8)
+    >>> b[1:3, 1:3] = 1                       # a 2 x 2 square
+    >>> b[5:8, 4:8] = 1                       # a 3 x 4 block
+    >>> [(p["area"], p["bbox"]) for p in find_parts(b, min_area=1)]
+    [(12, (4, 5, 4, 3)), (4, (1, 1, 2, 2))]
+    >>> [p["centroid"] for p in find_parts(b, min_area=5)]  # the square is dropped as a speck
+    [(5.5, 6.0)]
     """
     img = as_image(binary, uint8=True)
     min_area = _int(min_area, "min_area", lo=0)
@@ -547,12 +918,11 @@ def median_filter(image, size=3, backend="numpy"):
     Unlike averaging, one wildly wrong pixel in a window does not move the
     median.  Borders repeat the edge pixel, as ``cv2.medianBlur`` does;
     ``backend="opencv"`` calls it (``uint8`` input for sizes above 5).
-    Returns float64.  A window larger than the image's smaller side is a ``ValueError``.
+    Returns float64.  A window larger than the image is allowed: the edge pixels are repeated
+    as far as it needs, as in OpenCV and in scipy's ``mode="nearest"``.
     """
     img = as_image(image)
     size = _odd_size(size)
-    if size > min(img.shape[:2]):
-        raise ValueError(f"size must be at most the image's smaller side, {min(img.shape[:2])}, got {size}")
     if _backend(backend) == "opencv":
         src = img if img.dtype == np.uint8 else img.astype(np.float32)
         if src.dtype != np.uint8 and size > 5:

@@ -178,7 +178,7 @@ def test_batch_equals_single_and_trace_equals_steps(data):
     # the trace of state 0, against one step at a time
     tau, tr = newton_euler(arm, Q[0], QD[0], QDD[0], f_tip=ft, n_tip=nt, trace=True)
     np.testing.assert_allclose(tau, tau_b[0], atol=1e-10)
-    from robolib.velocity import _link_rp
+    from robolib.chain import link_rotations_origins as _link_rp
 
     Rs = [(R[0], P[0]) for R, P in _link_rp(arm, Q[:1])]
     w, e, a = np.zeros(3), np.zeros(3), np.array([0.0, 0.0, 9.81])

@@ -421,6 +421,7 @@ def test_gaussian_filter_default_window_is_2_ceil_3_sigma_plus_1(sigma):
     np.testing.assert_allclose(vis.gaussian_filter(img, sigma), ref, rtol=0, atol=1e-9)
 
 
-def test_median_filter_refuses_a_window_larger_than_the_image():
-    with pytest.raises(ValueError, match="smaller side, 4"):
-        vis.median_filter(np.zeros((4, 9)), 5)
+def test_median_filter_with_a_window_larger_than_the_image_repeats_the_edges():
+    """The documented behaviour, against scipy's median filter with repeated edges."""
+    img = np.random.default_rng(7).uniform(0, 255, (3, 9))
+    np.testing.assert_array_equal(vis.median_filter(img, 7), ndimage.median_filter(img, 7, mode="nearest"))

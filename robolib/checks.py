@@ -6,9 +6,12 @@ difference, and a verdict.  :func:`check` is the helper a student calls on an
 exercise answer.
 """
 
+from __future__ import annotations
+
 import html
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._validate import as_nonnegative
 
@@ -20,12 +23,40 @@ __all__ = ["Comparison", "compare", "check", "fmt", "fmt_diff"]
 NOISE = 1e-12
 
 
-def fmt(value, digits=4):
+def fmt(value: ArrayLike, digits: int = 4) -> str:
     """Format a number or array for a table: ``digits`` decimals, no ``-0``.
 
     Entries below 1e-12 are rounding noise and print as 0.  An array whose
     largest entry is below 10^-(digits-1) (say 5.93e-4) would print as
     0.0006 with fixed decimals, so it is shown in scientific notation.
+
+    Parameters
+    ----------
+    value : array_like
+        A number or an array of numbers (any units; printed as they are).
+    digits : int, optional
+        Decimals in fixed notation (or ``digits - 1`` significant decimals in
+        scientific notation, at least 1).
+
+    Returns
+    -------
+    str
+        The number, or a bracketed list (one row a line for 2-D arrays).
+
+    Raises
+    ------
+    TypeError, ValueError
+        numpy's own errors when ``value`` is not numeric.
+
+    Examples
+    --------
+    >>> fmt(1 / 3), fmt(-1e-13), fmt([1.0, -0.00001])  # noise and tiny entries print as 0, never -0
+    ('0.3333', '0.0000', '[1.0000, 0.0000]')
+    >>> fmt([5.93e-4, 1e-5])  # all small: scientific, so that the digits are not lost
+    '[5.930e-04, 1.000e-05]'
+    >>> print(fmt(np.eye(2)))
+    [[1.0000, 0.0000],
+     [0.0000, 1.0000]]
     """
     arr = np.asarray(value, dtype=float)
     arr = np.where(np.abs(arr) < NOISE, 0.0, arr)
@@ -44,8 +75,24 @@ def _fmt(arr, spec):
     return "[" + ",\n ".join(_fmt(row, spec) for row in arr) + "]"
 
 
-def fmt_diff(diff):
-    """A difference with two significant digits, or ``< 1e-12`` for rounding noise."""
+def fmt_diff(diff: float) -> str:
+    """A difference with two significant digits, or ``< 1e-12`` for rounding noise.
+
+    Parameters
+    ----------
+    diff : float
+        A non-negative difference, such as a largest absolute error.
+
+    Returns
+    -------
+    str
+        ``"< 1e-12"`` below :data:`NOISE`, else scientific notation with two decimals.
+
+    Examples
+    --------
+    >>> fmt_diff(3e-13), fmt_diff(0.00123)
+    ('< 1e-12', '1.23e-03')
+    """
     return f"< {NOISE:g}" if diff < NOISE else f"{diff:.2e}"
 
 
@@ -53,14 +100,81 @@ class Comparison:
     """Rows of (quantity, the notes' value, ours, max |difference|, verdict).
 
     Renders as an HTML table in a notebook and as aligned text elsewhere.
-    ``all_agree`` says whether every row is within its tolerance.
+    ``all_agree`` says whether every row is within its tolerance.  A worked
+    example ends with one (see :func:`compare`).
+
+    Parameters
+    ----------
+    title : str, optional
+        A caption for the table.
+
+    Attributes
+    ----------
+    title : str
+    rows : list of tuple
+        (quantity, printed array, our array, max |difference|, agrees, verdict), one per :meth:`add`.
+
+    Examples
+    --------
+    >>> table = Comparison("Example 2.1")
+    >>> table = table.add("x", 1.2346, 1.23456789, tol=5e-4)
+    >>> table = table.add("y", [0.5, 0.5], [0.5, 0.52], tol=5e-4, note="a misprint")
+    >>> table.all_agree, table.disagreements()
+    (False, ['y'])
+    >>> print(table)
+    Example 2.1
+    x: max |diff| = 3.21e-05, agrees (within 0.0005)
+      notes:   1.2346
+      robolib: 1.2346
+    y: max |diff| = 2.00e-02, differs (beyond 0.0005): a misprint
+      notes:   [0.5000, 0.5000]
+      robolib: [0.5000, 0.5200]
+    >>> table._repr_html_().startswith('<table class="robolib-comparison"><caption>Example 2.1</caption>')
+    True
     """
 
-    def __init__(self, title=""):
+    def __init__(self, title: str = ""):
         self.title = title
         self.rows = []
 
-    def add(self, quantity, printed, ours, tol, note=""):
+    def add(self, quantity: str, printed: ArrayLike, ours: ArrayLike, tol: float, note: str = "") -> Comparison:
+        """Add a row: the notes' value against ours, agreeing when max |printed - ours| <= ``tol``.
+
+        Parameters
+        ----------
+        quantity : str
+            What is compared, e.g. ``"^0_3 T, Fig. 3.8 arm"``.
+        printed : array_like
+            The value the notes print (any shape, in robolib's units).
+        ours : array_like
+            robolib's value, the same shape.
+        tol : float
+            The tolerance: the rounding of the printed digits (5e-4 for four
+            decimals).  It is not checked; a NaN difference never agrees.
+        note : str, optional
+            Appended to the verdict, e.g. the cause of a disagreement.
+
+        Returns
+        -------
+        Comparison
+            ``self``, so that calls chain.
+
+        Raises
+        ------
+        ValueError
+            If ``printed`` and ``ours`` have different shapes (or are empty).
+        TypeError, ValueError
+            numpy's own errors when a value is not numeric.
+
+        Examples
+        --------
+        >>> Comparison().add("pi", 3.1416, np.pi, tol=5e-5).all_agree
+        True
+        >>> Comparison().add("v", [1.0, 2.0], [1.0, 2.0, 3.0], tol=1e-3)
+        Traceback (most recent call last):
+            ...
+        ValueError: v: the notes' value has shape (2,), ours (3,)
+        """
         printed_arr = np.asarray(printed, dtype=float)
         ours_arr = np.asarray(ours, dtype=float)
         if printed_arr.shape != ours_arr.shape:
@@ -74,11 +188,28 @@ class Comparison:
         return self
 
     @property
-    def all_agree(self):
+    def all_agree(self) -> bool:
+        """True when every row is within its tolerance (also when there are no rows).
+
+        Examples
+        --------
+        >>> Comparison().add("a", 1.0, 1.0001, tol=1e-3).all_agree
+        True
+        """
         return all(row[4] for row in self.rows)
 
-    def disagreements(self):
-        """The quantities whose difference is beyond tolerance."""
+    def disagreements(self) -> list[str]:
+        """The quantities whose difference is beyond tolerance, in the order they were added.
+
+        Returns
+        -------
+        list of str
+
+        Examples
+        --------
+        >>> compare("a", 1.0, 1.0, 1e-3).add("b", 2.0, 2.5, 1e-3).disagreements()
+        ['b']
+        """
         return [row[0] for row in self.rows if not row[4]]
 
     def __repr__(self):
@@ -103,18 +234,99 @@ class Comparison:
         return f'<table class="robolib-comparison">{caption}<thead>{head}</thead><tbody>{body}</tbody></table>'
 
 
-def compare(quantity, printed, ours, tol, note="", title=""):
-    """A one-row :class:`Comparison`; call ``.add`` on it for more rows."""
+def compare(
+    quantity: str, printed: ArrayLike, ours: ArrayLike, tol: float, note: str = "", title: str = ""
+) -> Comparison:
+    """A one-row :class:`Comparison`; call ``.add`` on it for more rows.
+
+    Parameters
+    ----------
+    quantity, printed, ours, tol, note
+        As :meth:`Comparison.add`.
+    title : str, optional
+        The table's caption.
+
+    Returns
+    -------
+    Comparison
+
+    Raises
+    ------
+    ValueError
+        If ``printed`` and ``ours`` have different shapes.
+
+    Examples
+    --------
+    A rotation printed to four decimals, against the exact one:
+
+    >>> c = np.cos(np.radians(30))
+    >>> printed = [[0.866, -0.5], [0.5, 0.866]]
+    >>> table = compare("R(30 deg)", printed, [[c, -0.5], [0.5, c]], tol=5e-4)
+    >>> table.all_agree
+    True
+    >>> print(table)
+    R(30 deg): max |diff| = 2.54e-05, agrees (within 0.0005)
+      notes:   [[0.8660, -0.5000],
+                [0.5000, 0.8660]]
+      robolib: [[0.8660, -0.5000],
+                [0.5000, 0.8660]]
+    """
     return Comparison(title).add(quantity, printed, ours, tol, note)
 
 
-def check(answer, expected, tol=1e-3, hint=""):
+def check(answer: object, expected: ArrayLike, tol: float = 1e-3, hint: str = "") -> bool:
     """Check an exercise answer against the expected value, within ``tol``.
 
     Prints a verdict rather than raising, so that a wrong answer teaches
     instead of stopping the notebook, and returns True or False.  A
     ``tol`` that is negative or not finite is the author's mistake, not the
     student's, and raises ``ValueError``.
+
+    The answer is correct when it has the expected shape, is finite, and
+    max |answer - expected| <= ``tol``.  For a wrong scalar answer the
+    verdict also points at two common slips: degrees for radians (or the
+    reverse), when the ratio is 180/pi or pi/180, and a flipped sign.
+
+    Parameters
+    ----------
+    answer : object
+        The student's answer: a number or array_like; anything else prints "Not a number".
+    expected : array_like
+        The right answer.
+    tol : float, optional
+        The largest absolute error accepted (>= 0), in the answer's units.
+    hint : str, optional
+        Printed after a wrong answer's verdict.
+
+    Returns
+    -------
+    bool
+        True for a correct answer.
+
+    Raises
+    ------
+    TypeError
+        If ``tol`` is not a real number.
+    ValueError
+        If ``tol`` is negative or not finite.
+
+    Examples
+    --------
+    >>> check(0.5236, np.pi / 6)
+    Correct (largest error 1.22e-06, tolerance 0.001).
+    True
+    >>> check(30, np.pi / 6, hint="see Sec. 2.8")
+    Not yet: the largest error is 29.5, above the tolerance 0.001. Check degrees against radians. Hint: see Sec. 2.8
+    False
+    >>> check(-0.5, 0.5)
+    Not yet: the largest error is 1, above the tolerance 0.001. Check the sign.
+    False
+    >>> check([1, 2], [1, 2, 3])
+    Not yet: your answer has shape (2,), the expected one (3,).
+    False
+    >>> check("abc", 1.0)
+    Not a number: your answer is str 'abc'.
+    False
     """
     tol = as_nonnegative(tol, "tol")
     try:

@@ -24,12 +24,17 @@ one on floats for a single state (numpy's per-call overhead dominates
 is vectorised over a batch of states ``(m, n)``.
 """
 
+from __future__ import annotations
+
 import html
 import math
 import weakref
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._validate import (
     as_float_array,
@@ -47,6 +52,9 @@ from ._validate import (
 from .integrate import integrate
 from .kinematics import link_frames
 from .chain import cross, link_rotations_origins, outward_velocities, rotate, rotate_transposed
+
+if TYPE_CHECKING:
+    from .kinematics import SerialArm
 
 __all__ = [
     "GRAVITY",
@@ -87,13 +95,86 @@ _AXES = {"x": 0, "y": 1, "z": 2}
 # ----------------------------------------------------------------------------
 
 
-def check_inertia(inertia, name="inertia"):
-    """A physically possible inertia tensor: 3 x 3, finite, symmetric, positive semi-definite,
-    and with principal moments that satisfy the triangle inequality (I1 + I2 >= I3).
+def check_inertia(inertia: ArrayLike, name: str = "inertia") -> np.ndarray:
+    """Check that a matrix is a physically possible inertia tensor (Craig Sec. 6.3).
 
-    Returns it as a float array; raises ``ValueError`` saying what is wrong.
+    It must be 3 x 3, finite, symmetric and positive semi-definite, and its
+    principal moments I1 <= I2 <= I3 must satisfy the triangle inequality
+    I1 + I2 >= I3 (equivalently Ixx + Iyy >= Izz and its permutations, about
+    principal axes): each moment is a sum of m (y^2 + z^2)-type terms, so no
+    moment can exceed the sum of the other two.  A flat plate meets it with
+    equality (the perpendicular-axis theorem), so equality passes.
+
+    Parameters
+    ----------
+    inertia : array_like, shape (3, 3)
+        The inertia tensor, kg m^2, about any point and in any frame.
+    name : str, optional
+        The argument's name, used in error messages.
+
+    Returns
+    -------
+    numpy.ndarray, shape (3, 3)
+        ``inertia`` as a float array, kg m^2, unchanged.
+
+    Raises
+    ------
+    TypeError
+        If ``inertia`` is not numeric.
+    ValueError
+        If it is not of shape (3, 3), not finite, not symmetric, has a negative
+        principal moment, or breaks the triangle inequality.
+
+    Notes
+    -----
+    Physically inconsistent inertias are treated in two ways.  This check,
+    and with it :func:`parallel_axis`, :func:`rotate_inertia` and
+    :func:`link_forces`, rejects a tensor that breaks the triangle inequality.
+    A :class:`robolib.kinematics.Link`, on the other hand, accepts any
+    symmetric positive semi-definite inertia, and the whole-arm functions
+    (:func:`newton_euler`, :func:`mass_matrix`, :func:`forward_dynamics`,
+    :func:`simulate`, ...) use it as given.  The reason is the published PUMA
+    560 data (:func:`robolib.models.puma560`): they give link 1 no mass and
+    only its moment about the joint axis, 0.35 kg m^2, so its tensor is
+    diag(0, 0, 0.35), which no body has but which is all the dynamics of
+    joint 1 need.  Passing that link's inertia to this function raises.
+
+    The tolerances are multiples of ``scale = max(1, max |I_jk|)``, so they
+    are absolute (kg m^2) for the tensors of the book's arms, whose entries
+    are below 1 kg m^2, and relative for larger ones.  1e-9 on the asymmetry
+    and on the triangle inequality absorbs the rounding of a tensor computed
+    in floating point (R I R^T, a parallel-axis shift: about 1e-16 of its
+    entries, a plate's exact equality included), while a typing error or a
+    wrong formula is off by far more; -1e-12 on the smallest principal moment
+    lets through the noise (about -1e-17) that ``eigvalsh`` returns for an
+    exactly singular tensor, such as a point mass or a thin rod.
+
+    Examples
+    --------
+    A box passes, and the triangle inequality holds (Izz = 2.5 <= 6.5 + 5):
+
+    >>> check_inertia(box_inertia(6.0, 1.0, 2.0, 3.0)).diagonal().tolist()
+    [6.5, 5.0, 2.5]
+
+    Principal moments (1, 1, 3) belong to no body:
+
+    >>> check_inertia(np.diag([1.0, 1.0, 3.0]))  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+        ...
+    ValueError: inertia is not the inertia of any body: its principal moments ... break the triangle inequality ...
+
+    yet a link accepts such a tensor, as the PUMA 560's link 1 shows:
+
+    >>> from robolib.models import puma560
+    >>> puma560().links[0].inertia.diagonal().tolist()
+    [0.0, 0.0, 0.35]
+    >>> check_inertia(puma560().links[0].inertia)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+        ...
+    ValueError: inertia is not the inertia of any body: ...
     """
     I = as_matrix(inertia, (3, 3), name)
+    # Tolerances relative to the largest entry (at least 1 kg m^2); why 1e-9 and 1e-12: see Notes above.
     scale = max(1.0, float(np.max(np.abs(I))))
     if np.max(np.abs(I - I.T)) > 1e-9 * scale:
         raise ValueError(f"{name} must be symmetric, got {I.tolist()}")
@@ -108,26 +189,86 @@ def check_inertia(inertia, name="inertia"):
     return I
 
 
-def cylinder_mass(radius, length, density):
-    """Mass of a solid cylinder, m = pi r^2 L rho (kg).
+def cylinder_mass(radius: float, length: float, density: float) -> float:
+    """Mass of a solid cylinder, m = pi r^2 L rho (Craig Sec. 6.3).
 
+    Parameters
+    ----------
+    radius : float
+        Radius r, m, > 0.
+    length : float
+        Length L, m, > 0.
+    density : float
+        Density rho, kg/m^3, > 0.
+
+    Returns
+    -------
+    float
+        The mass, kg.
+
+    Raises
+    ------
+    TypeError
+        If an argument is not a real number.
+    ValueError
+        If an argument is not > 0 or not finite.
+
+    Examples
+    --------
     >>> round(cylinder_mass(0.02, 0.3, 7865), 4)   # the notes' link 1, 1% Cr steel
     2.965
     """
-    return math.pi * as_positive(radius, "radius") ** 2 * as_positive(length, "length") * as_positive(density, "density")
+    return (
+        math.pi
+        * as_positive(radius, "radius") ** 2
+        * as_positive(length, "length")
+        * as_positive(density, "density")
+    )
 
 
-def cylinder_inertia(mass, radius, length, axis="x"):
-    """Inertia tensor of a solid cylinder about its centre of mass, in a frame aligned with it.
+def cylinder_inertia(mass: float, radius: float, length: float, axis: Literal["x", "y", "z"] = "x") -> np.ndarray:
+    """Inertia tensor of a solid cylinder about its centre of mass, in a frame aligned with it (Craig Sec. 6.3).
 
     About its own axis m r^2 / 2; about any perpendicular axis through the
     centre m (3 r^2 + L^2) / 12.  ``axis`` names the frame axis along which
     the cylinder lies ("x" for a link along x_i, as in the notes).
 
+    Parameters
+    ----------
+    mass : float
+        Mass m, kg, >= 0 (:func:`cylinder_mass` gives it from the density).
+    radius : float
+        Radius r, m, > 0.
+    length : float
+        Length L, m, > 0.
+    axis : {"x", "y", "z"}, optional
+        The frame axis along the cylinder.
+
+    Returns
+    -------
+    numpy.ndarray, shape (3, 3)
+        The diagonal inertia tensor about the centre of mass, kg m^2.
+
+    Raises
+    ------
+    TypeError
+        If ``mass``, ``radius`` or ``length`` is not a real number.
+    ValueError
+        If ``mass`` is negative, ``radius`` or ``length`` not > 0, a value not
+        finite, or ``axis`` not one of "x", "y", "z".
+
+    Examples
+    --------
     >>> cylinder_inertia(2.965, 0.02, 0.3).diagonal().round(6).tolist()
     [0.000593, 0.022534, 0.022534]
+    >>> cylinder_inertia(2.965, 0.02, 0.3, axis="z").diagonal().round(6).tolist()
+    [0.022534, 0.022534, 0.000593]
     """
-    mass, radius, length = as_nonnegative(mass, "mass"), as_positive(radius, "radius"), as_positive(length, "length")
+    mass, radius, length = (
+        as_nonnegative(mass, "mass"),
+        as_positive(radius, "radius"),
+        as_positive(length, "length"),
+    )
     if axis not in _AXES:
         raise ValueError(f'axis must be "x", "y" or "z", got {axis!r}')
     d = np.full(3, mass * (3 * radius**2 + length**2) / 12.0)
@@ -135,25 +276,96 @@ def cylinder_inertia(mass, radius, length, axis="x"):
     return np.diag(d)
 
 
-def box_inertia(mass, x, y, z):
+def box_inertia(mass: float, x: float, y: float, z: float) -> np.ndarray:
     """Inertia tensor of a solid box with sides x, y, z (along the frame's axes) about its centre.
 
     Ixx = m (y^2 + z^2) / 12 and so on (Craig Example 6.1 gives it about a corner).
+
+    Parameters
+    ----------
+    mass : float
+        Mass m, kg, >= 0.
+    x, y, z : float
+        Side lengths along the frame's x, y and z axes, m, each > 0.
+
+    Returns
+    -------
+    numpy.ndarray, shape (3, 3)
+        The diagonal inertia tensor about the centre of mass, kg m^2.
+
+    Raises
+    ------
+    TypeError
+        If an argument is not a real number.
+    ValueError
+        If ``mass`` is negative, a side not > 0, or a value not finite.
+
+    Examples
+    --------
+    Ixx = 6 (2^2 + 3^2) / 12 = 6.5; moved to a corner with :func:`parallel_axis`,
+    Izz becomes m (x^2 + y^2) / 3 = 10 as in Craig Example 6.1:
+
+    >>> I = box_inertia(6.0, 1.0, 2.0, 3.0)
+    >>> I.diagonal().tolist()
+    [6.5, 5.0, 2.5]
+    >>> float(parallel_axis(I, 6.0, [0.5, 1.0, 1.5])[2, 2])
+    10.0
     """
     mass = as_nonnegative(mass, "mass")
     x, y, z = as_positive(x, "x"), as_positive(y, "y"), as_positive(z, "z")
     return np.diag([mass * (y * y + z * z), mass * (x * x + z * z), mass * (x * x + y * y)]) / 12.0
 
 
-def point_mass_inertia():
-    """A point mass has zero inertia about its own centre (Craig Fig. 6.6)."""
+def point_mass_inertia() -> np.ndarray:
+    """The inertia tensor of a point mass about its own centre: zero (Craig Fig. 6.6).
+
+    Returns
+    -------
+    numpy.ndarray, shape (3, 3)
+        Zeros, kg m^2.
+
+    Examples
+    --------
+    About a frame 2 m away along y, a 1 kg point mass has the moment
+    m r^2 = 4 kg m^2 about x and z, and none about y (:func:`parallel_axis`):
+
+    >>> parallel_axis(point_mass_inertia(), 1.0, [0.0, 2.0, 0.0]).diagonal().tolist()
+    [4.0, 0.0, 4.0]
+    """
     return np.zeros((3, 3))
 
 
-def parallel_axis(inertia_c, mass, p):
+def parallel_axis(inertia_c: ArrayLike, mass: float, p: ArrayLike) -> np.ndarray:
     """Move an inertia tensor from the centre of mass to a parallel frame {A} (Craig eq. 6.25-6.26).
 
     ``p`` is the centre of mass in {A}:  ^A I = ^C I + m (p^T p I_3 - p p^T).
+
+    Parameters
+    ----------
+    inertia_c : array_like, shape (3, 3)
+        ^C I, the inertia tensor about the centre of mass, kg m^2, in a frame
+        {C} parallel to {A}; it must pass :func:`check_inertia`.
+    mass : float
+        Mass m, kg, >= 0.
+    p : array_like, shape (3,)
+        ^A P_C, the centre of mass in {A}, m.
+
+    Returns
+    -------
+    numpy.ndarray, shape (3, 3)
+        ^A I, the inertia tensor about the origin of {A}, kg m^2.
+
+    Raises
+    ------
+    TypeError
+        If an argument is not numeric.
+    ValueError
+        If ``inertia_c`` fails :func:`check_inertia`, ``mass`` is negative,
+        ``p`` is not of shape (3,), or a value is not finite.
+
+    Examples
+    --------
+    A 2 kg point mass 1 m along x: m d^2 = 2 about y and z, nothing about x:
 
     >>> parallel_axis(np.zeros((3, 3)), 2.0, [1.0, 0.0, 0.0]).diagonal().tolist()
     [0.0, 2.0, 2.0]
@@ -164,8 +376,40 @@ def parallel_axis(inertia_c, mass, p):
     return I + mass * (np.dot(p, p) * np.eye(3) - np.outer(p, p))
 
 
-def rotate_inertia(inertia, R_A_C):
-    """The same inertia tensor described in a rotated frame {A}: ^A I = ^A_C R ^C I ^A_C R^T."""
+def rotate_inertia(inertia: ArrayLike, R_A_C: ArrayLike) -> np.ndarray:
+    """The same inertia tensor described in a rotated frame {A}: ^A I = ^A_C R ^C I ^A_C R^T (Craig Sec. 6.3).
+
+    Parameters
+    ----------
+    inertia : array_like, shape (3, 3)
+        ^C I, kg m^2; it must pass :func:`check_inertia`.
+    R_A_C : array_like, shape (3, 3)
+        ^A_C R, the orientation of {C} in {A}, orthonormal within
+        ``ROTATION_TOL`` (1e-6) with det = +1.
+
+    Returns
+    -------
+    numpy.ndarray, shape (3, 3)
+        ^A I, kg m^2, about the same point.
+
+    Raises
+    ------
+    TypeError
+        If an argument is not numeric.
+    ValueError
+        If ``inertia`` fails :func:`check_inertia`, or ``R_A_C`` is not a
+        3 x 3 finite proper rotation matrix.
+
+    Examples
+    --------
+    A cylinder along x, described in a frame turned 90 degrees about z, lies
+    along y: the small moment moves from Ixx to Iyy.
+
+    >>> from robolib.transforms import rotz
+    >>> I = cylinder_inertia(2.965, 0.02, 0.3)
+    >>> (rotate_inertia(I, rotz(np.pi / 2)).diagonal().round(6) + 0.0).tolist()
+    [0.022534, 0.000593, 0.022534]
+    """
     I = check_inertia(inertia, "inertia")
     R = as_rotation(R_A_C, "R_A_C")
     return R @ I @ R.T
@@ -429,6 +673,33 @@ class NewtonEulerTrace:
     i-1, 6.51-6.52); ``tau`` the joint torques.  ``vdot_0`` is the base's
     fictitious acceleration, -gravity.  ``link(i)`` gives one row; the HTML
     form is the notes' table.
+
+    Attributes
+    ----------
+    omega, omegadot : numpy.ndarray, shape (n, 3) or (m, n, 3)
+        Angular velocity (rad/s) and acceleration (rad/s^2), eq. 6.45-6.46.
+    vdot, vdot_c : numpy.ndarray, shape (n, 3) or (m, n, 3)
+        Linear acceleration of the frame's origin and of the centre of mass,
+        m/s^2, eq. 6.47-6.48, the fictitious upward acceleration of gravity included.
+    F, N : numpy.ndarray, shape (n, 3) or (m, n, 3)
+        Inertial force (N) and moment (N m) of each link, eq. 6.49-6.50.
+    f, n : numpy.ndarray, shape (n, 3) or (m, n, 3)
+        Force (N) and moment (N m) exerted on link i by link i-1, eq. 6.51-6.52.
+    tau : numpy.ndarray, shape (n,) or (m, n)
+        Joint torques, N m (forces, N, for a prismatic joint), eq. 6.53.
+    vdot_0 : numpy.ndarray, shape (3,) or (m, 3)
+        The base's acceleration, -gravity, m/s^2.
+
+    Examples
+    --------
+    The two-link arm held level: the base accelerates up at g, and link 1
+    carries the weight of both links, 2 x 9.81 N:
+
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    >>> tau, tr = newton_euler(arm, [0, 0], [0, 0], [0, 0], gravity=(0, -9.81, 0), trace=True)
+    >>> (tr.vdot_0 + 0.0).tolist(), (tr.link(1)["f"].round(2) + 0.0).tolist()
+    ([0.0, 9.81, 0.0], [0.0, 19.62, 0.0])
     """
 
     omega: np.ndarray
@@ -442,8 +713,34 @@ class NewtonEulerTrace:
     tau: np.ndarray
     vdot_0: np.ndarray
 
-    def link(self, i):
-        """The row of link i (1-based), as a dict of the eight vectors."""
+    def link(self, i: int) -> dict[str, np.ndarray]:
+        """The row of link i (1-based), as a dict of the eight vectors.
+
+        Parameters
+        ----------
+        i : int
+            The link number, 1..n.
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+            ``omega``, ``omegadot``, ``vdot``, ``vdot_c``, ``F``, ``N``, ``f``
+            and ``n`` of link i, each of shape (3,), in frame {i}.
+
+        Raises
+        ------
+        ValueError
+            For the trace of a batch, or an ``i`` outside 1..n.
+
+        Examples
+        --------
+        >>> from robolib.models import planar_2link
+        >>> arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+        >>> _, tr = newton_euler(arm, [0, 0], [0, 0], [0, 0], gravity=(0, -9.81, 0), trace=True)
+        >>> row = tr.link(2)
+        >>> list(row), (row["n"].round(2) + 0.0).tolist()
+        (['omega', 'omegadot', 'vdot', 'vdot_c', 'F', 'N', 'f', 'n'], [0.0, 0.0, 9.81])
+        """
         if self.omega.ndim != 2:
             raise ValueError("link(i) needs the trace of one state, not of a batch")
         if not 1 <= i <= len(self.tau):
@@ -502,15 +799,15 @@ def _load(x, name, m):
 
 
 def newton_euler(
-    arm,
-    q,
-    qd,
-    qdd,
-    gravity=GRAVITY,
-    f_tip=(0.0, 0.0, 0.0),
-    n_tip=(0.0, 0.0, 0.0),
-    trace=False,
-):
+    arm: SerialArm,
+    q: ArrayLike,
+    qd: ArrayLike,
+    qdd: ArrayLike,
+    gravity: ArrayLike = GRAVITY,
+    f_tip: ArrayLike = (0.0, 0.0, 0.0),
+    n_tip: ArrayLike = (0.0, 0.0, 0.0),
+    trace: bool = False,
+) -> np.ndarray | tuple[np.ndarray, NewtonEulerTrace]:
     """Joint torques for a given motion: the iterative Newton-Euler formulation (Craig eq. 6.45-6.53).
 
     Outward, i = 0..N-1 (revolute joint i+1; prismatic in 6.33-6.35):
@@ -534,17 +831,97 @@ def newton_euler(
     for a batch, giving (m, n), computed without a Python loop over the batch.
     With ``trace=True`` the result is ``(tau, NewtonEulerTrace)``.
 
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, with each link's ``mass`` (kg), ``com`` (m) and ``inertia``
+        (kg m^2 about the centre of mass), both in the link's own frame.
+    q : array_like, shape (n,) or (m, n)
+        Joint positions, rad (revolute) or m (prismatic); a 2-D array is a
+        batch of m states.
+    qd : array_like, shape of ``q``
+        Joint rates, rad/s or m/s.
+    qdd : array_like, shape of ``q``
+        Joint accelerations, rad/s^2 or m/s^2.
+    gravity : array_like, shape (3,), optional
+        The gravity vector in the base frame, m/s^2, pointing down; for a batch
+        of m > 1 states also (m, 3), one per state.  Zero leaves it out.
+    f_tip : array_like, shape (3,), optional
+        The force the hand exerts on the environment, N, in the tool frame
+        (frame {N} when the arm has no tool); (m, 3) is allowed as for ``gravity``.
+    n_tip : array_like, shape (3,), optional
+        The moment the hand exerts on the environment, N m, in the same frame.
+    trace : bool, optional
+        Also return every intermediate vector as a :class:`NewtonEulerTrace`.
+
+    Returns
+    -------
+    tau : numpy.ndarray, shape (n,) or (m, n)
+        Joint torques, N m (revolute), or forces, N (prismatic).
+    trace : NewtonEulerTrace
+        Only with ``trace=True``, as the second item of a tuple ``(tau, trace)``.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a SerialArm, or an argument is not numeric.
+    ValueError
+        If ``q``, ``qd`` and ``qdd`` do not all have shape (n,) or all the same
+        shape (m, n), ``gravity``, ``f_tip`` or ``n_tip`` has the wrong shape,
+        or a value is not finite.
+
+    Notes
+    -----
+    Gravity is not a force added to each link: it enters as a base
+    acceleration ^0 vdot_0 = -gravity (Craig's trick), so with
+    ``gravity=(0, -9.81, 0)`` the base accelerates upward at 9.81 m/s^2 and
+    every link's inertial force F_i includes its weight.  The trace's
+    ``vdot`` and ``vdot_c`` therefore include that fictitious acceleration.
+
+    ``f_tip`` and ``n_tip`` are what the hand exerts ON the environment
+    (Craig's f_{N+1}, n_{N+1}), expressed in the tool frame and applied at
+    its origin, as in Craig eq. 5.80-5.83 and :func:`robolib.velocity.static_torques`.
+    A force that the environment exerts on the hand (a contact force, a
+    payload's weight) enters with the opposite sign.
+
+    Examples
+    --------
+    The notes' two-link arm (point masses of 1 kg, links of 1 m) held level
+    against gravity: joint 2 carries one weight at 1 m, joint 1 two weights,
+    at 1 m and 2 m.
+
     >>> from robolib.models import planar_2link
     >>> arm = planar_2link(1.0, 1.0, 1.0, 1.0)
     >>> newton_euler(arm, [0, 0], [0, 0], [0, 0], gravity=(0, -9.81, 0)).round(2).tolist()  # holding it level
     [29.43, 9.81]
+
+    To press down on the environment with 10 N (``f_tip`` along -y), weightless,
+    the joints turn clockwise, with the static torques J^T F (Craig eq. 5.96):
+
+    >>> (newton_euler(arm, [0, 0], [0, 0], [0, 0], gravity=(0, 0, 0), f_tip=(0, -10, 0)) + 0.0).tolist()
+    [-20.0, -10.0]
+
+    A batch of two states at once, the second with the forearm pointing up:
+
+    >>> (newton_euler(arm, [[0, 0], [0, np.pi / 2]], np.zeros((2, 2)), np.zeros((2, 2)),
+    ...               gravity=(0, -9.81, 0)).round(2) + 0.0).tolist()
+    [[29.43, 9.81], [19.62, 0.0]]
     """
     check_arm(arm)
     if not trace and as_float_array(q, "q").ndim == 1:
         # One state: validate straight into Python floats and use the scalar recursion.
         n = arm.n
-        args = [as_float_list(x, k, name) for x, k, name in ((q, n, "q"), (qd, n, "qd"), (qdd, n, "qdd"),
-                                                       (gravity, 3, "gravity"), (f_tip, 3, "f_tip"), (n_tip, 3, "n_tip"))]
+        args = [
+            as_float_list(x, k, name)
+            for x, k, name in (
+                (q, n, "q"),
+                (qd, n, "qd"),
+                (qdd, n, "qdd"),
+                (gravity, 3, "gravity"),
+                (f_tip, 3, "f_tip"),
+                (n_tip, 3, "n_tip"),
+            )
+        ]
         return np.array(_rnea_scalar(_data(arm), *args))
     (q2, qd2, qdd2), batched = _states(arm, ("q", q), ("qd", qd), ("qdd", qdd))
     m = q2.shape[0]
@@ -554,7 +931,11 @@ def newton_euler(
     tau, table = _rnea_batch(arm, q2, qd2, qdd2, g, ft, nt, keep=trace)
     if not trace:
         return tau
-    tr = NewtonEulerTrace(tau=tau if batched else tau[0], vdot_0=-g, **{k: v if batched else v[0] for k, v in table.items()})
+    tr = NewtonEulerTrace(
+        tau=tau if batched else tau[0],
+        vdot_0=-g,
+        **{k: v if batched else v[0] for k, v in table.items()},
+    )
     return (tau if batched else tau[0]), tr
 
 
@@ -565,10 +946,20 @@ def newton_euler(
 
 def _step_rotation(R):
     # Matrices typed from a printout with four decimals are off by ~1e-4.
+    # 1e-3, ten times that, accepts them; a wrong sign or a swapped entry usually shows as far more.
     return as_rotation(R, "R", tol=1e-3)
 
 
-def outward_step(R, omega, omegadot, vdot, P, qd, qdd, joint="revolute"):
+def outward_step(
+    R: ArrayLike,
+    omega: ArrayLike,
+    omegadot: ArrayLike,
+    vdot: ArrayLike,
+    P: ArrayLike,
+    qd: float,
+    qdd: float,
+    joint: Literal["revolute", "prismatic"] = "revolute",
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """One outward step of Newton-Euler, from link i to link i+1 (Craig eq. 6.45-6.47; prismatic 6.33-6.35).
 
     ``R`` is ^i_{i+1}R (not its transpose), ``P`` is ^iP_{i+1}; ``omega``,
@@ -576,6 +967,59 @@ def outward_step(R, omega, omegadot, vdot, P, qd, qdd, joint="revolute"):
     i+1's rate and acceleration.  Returns link i+1's (omega, omegadot, vdot)
     in frame {i+1}.  :func:`newton_euler` is this, link after link.
     Rotation matrices typed with four decimals are accepted (tolerance 1e-3).
+
+    Parameters
+    ----------
+    R : array_like, shape (3, 3)
+        ^i_{i+1}R, orthonormal within 1e-3, det = +1.
+    omega : array_like, shape (3,)
+        ^i omega_i, rad/s.
+    omegadot : array_like, shape (3,)
+        ^i omegadot_i, rad/s^2.
+    vdot : array_like, shape (3,)
+        ^i vdot_i, the acceleration of frame {i}'s origin, m/s^2 (for the base,
+        -gravity).
+    P : array_like, shape (3,)
+        ^i P_{i+1}, the origin of frame {i+1} in {i}, m.
+    qd : float
+        Joint i+1's rate, rad/s (revolute) or m/s (prismatic).
+    qdd : float
+        Joint i+1's acceleration, rad/s^2 or m/s^2.
+    joint : {"revolute", "prismatic"}, optional
+        Joint i+1's type.
+
+    Returns
+    -------
+    omega, omegadot, vdot : numpy.ndarray, shape (3,)
+        Link i+1's, in frame {i+1}: rad/s, rad/s^2, m/s^2.
+
+    Raises
+    ------
+    TypeError
+        If an argument is not numeric.
+    ValueError
+        If a vector is not of shape (3,), ``R`` is not a proper rotation within
+        1e-3, a value is not finite, or ``joint`` is not "revolute" or "prismatic".
+
+    Examples
+    --------
+    The two-link arm's first step from the base, which accelerates up at g,
+    with joint 1 turning at 2 rad/s; then the step to link 2, 1 m out, whose
+    origin also has the centripetal acceleration omega^2 r = 4 m/s^2 towards
+    joint 1:
+
+    >>> w1, e1, a1 = outward_step(np.eye(3), [0, 0, 0], [0, 0, 0], [0, 9.81, 0], [0, 0, 0], 2.0, 0.0)
+    >>> (w1 + 0.0).tolist(), (a1 + 0.0).tolist()
+    ([0.0, 0.0, 2.0], [0.0, 9.81, 0.0])
+    >>> w2, e2, a2 = outward_step(np.eye(3), w1, e1, a1, [1, 0, 0], 0.0, 0.0)
+    >>> (a2 + 0.0).tolist()
+    [-4.0, 9.81, 0.0]
+
+    A prismatic joint adds the Coriolis term 2 omega x d' Z (Craig eq. 6.35):
+
+    >>> (outward_step(np.eye(3), [1, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0], 0.5, 0.0,
+    ...               joint="prismatic")[2] + 0.0).tolist()
+    [0.0, -1.0, 0.0]
     """
     R = _step_rotation(R)
     w, e, a = (as_vector(x, 3, name) for x, name in ((omega, "omega"), (omegadot, "omegadot"), (vdot, "vdot")))
@@ -595,11 +1039,53 @@ def outward_step(R, omega, omegadot, vdot, P, qd, qdd, joint="revolute"):
     return w_next, e_next, a_next
 
 
-def link_forces(omega, omegadot, vdot, com, mass, inertia):
+def link_forces(
+    omega: ArrayLike, omegadot: ArrayLike, vdot: ArrayLike, com: ArrayLike, mass: float, inertia: ArrayLike
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The centre-of-mass acceleration and the inertial force and moment of one link (Craig eq. 6.48-6.50).
 
     All in the link's frame {i}; ``com`` is ^iP_Ci and ``inertia`` ^{Ci}I.
     Returns (vdot_c, F, N).
+
+    Parameters
+    ----------
+    omega, omegadot : array_like, shape (3,)
+        The link's angular velocity (rad/s) and acceleration (rad/s^2).
+    vdot : array_like, shape (3,)
+        The acceleration of the origin of {i}, m/s^2.
+    com : array_like, shape (3,)
+        ^iP_Ci, the centre of mass, m.
+    mass : float
+        The link's mass, kg, >= 0.
+    inertia : array_like, shape (3, 3)
+        ^{Ci}I, the inertia about the centre of mass, kg m^2; it must pass
+        :func:`check_inertia` (unlike a :class:`robolib.kinematics.Link`'s).
+
+    Returns
+    -------
+    vdot_c : numpy.ndarray, shape (3,)
+        The acceleration of the centre of mass, m/s^2 (eq. 6.48).
+    F : numpy.ndarray, shape (3,)
+        The inertial force m vdot_c, N (eq. 6.49).
+    N : numpy.ndarray, shape (3,)
+        The inertial moment I omegadot + omega x I omega, N m (eq. 6.50).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not numeric.
+    ValueError
+        If a vector is not of shape (3,), ``mass`` is negative, ``inertia``
+        fails :func:`check_inertia`, or a value is not finite.
+
+    Examples
+    --------
+    Link 1 of the two-link arm (1 kg at 1 m) turning at 2 rad/s, its base
+    accelerating up at g: F is the weight plus the centripetal m omega^2 r:
+
+    >>> ac, F, N = link_forces([0, 0, 2], [0, 0, 0], [0, 9.81, 0], [1, 0, 0], 1.0, np.zeros((3, 3)))
+    >>> (F + 0.0).tolist(), (N + 0.0).tolist()
+    ([-4.0, 9.81, 0.0], [0.0, 0.0, 0.0])
     """
     w, e, a = (as_vector(x, 3, name) for x, name in ((omega, "omega"), (omegadot, "omegadot"), (vdot, "vdot")))
     pc = as_vector(com, 3, "com")
@@ -609,13 +1095,54 @@ def link_forces(omega, omegadot, vdot, com, mass, inertia):
     return ac, mass * ac, I @ e + np.cross(w, I @ w)
 
 
-def inward_step(R, f_next, n_next, F, N, P, com):
+def inward_step(
+    R: ArrayLike, f_next: ArrayLike, n_next: ArrayLike, F: ArrayLike, N: ArrayLike, P: ArrayLike, com: ArrayLike
+) -> tuple[np.ndarray, np.ndarray]:
     """One inward step, from link i+1 to link i (Craig eq. 6.51-6.52).
 
     ``R`` is ^i_{i+1}R, ``P`` is ^iP_{i+1}, ``f_next``, ``n_next`` the force and
     moment on link i+1 in frame {i+1} (for the last link, the load the hand
     exerts), ``F``, ``N`` link i's inertial force and moment and ``com``
     ^iP_Ci.  Returns (f_i, n_i) in frame {i}; the joint torque is n_i[2].
+
+    Parameters
+    ----------
+    R : array_like, shape (3, 3)
+        ^i_{i+1}R, orthonormal within 1e-3, det = +1 (for the last link, the
+        tool's rotation).
+    f_next, n_next : array_like, shape (3,)
+        f_{i+1} (N) and n_{i+1} (N m), in frame {i+1}.
+    F, N : array_like, shape (3,)
+        Link i's inertial force (N) and moment (N m), from :func:`link_forces`.
+    P : array_like, shape (3,)
+        ^iP_{i+1}, m (for the last link, the tool frame's origin).
+    com : array_like, shape (3,)
+        ^iP_Ci, m.
+
+    Returns
+    -------
+    f, n : numpy.ndarray, shape (3,)
+        f_i (N) and n_i (N m), exerted on link i by link i-1, in frame {i}.
+        The joint torque is n[2] (revolute) or the force f[2] (prismatic), eq. 6.53.
+
+    Raises
+    ------
+    TypeError
+        If an argument is not numeric.
+    ValueError
+        If a vector is not of shape (3,), ``R`` is not a proper rotation within
+        1e-3, or a value is not finite.
+
+    Examples
+    --------
+    The two-link arm held level, from the unloaded tip inwards: each link's
+    inertial force is its weight, 9.81 N up (gravity as a base acceleration).
+
+    >>> F = [0, 9.81, 0]
+    >>> f2, n2 = inward_step(np.eye(3), [0, 0, 0], [0, 0, 0], F, [0, 0, 0], [1, 0, 0], [1, 0, 0])
+    >>> f1, n1 = inward_step(np.eye(3), f2, n2, F, [0, 0, 0], [1, 0, 0], [1, 0, 0])
+    >>> round(float(n2[2]), 2), round(float(n1[2]), 2)   # as newton_euler gives
+    (9.81, 29.43)
     """
     R = _step_rotation(R)
     fn, nn = as_vector(f_next, 3, "f_next"), as_vector(n_next, 3, "n_next")
@@ -669,15 +1196,43 @@ def _mass_matrix_scalar(c, q, kin=None):
     return M
 
 
-def mass_matrix(arm, q):
+def mass_matrix(arm: SerialArm, q: ArrayLike) -> np.ndarray:
     """The n x n mass matrix M(q) of tau = M qdd + V + G (Craig eq. 6.59).
 
     Column j is the torque that a unit acceleration of joint j alone needs,
     with the arm at rest and no gravity.  ``q`` of shape (m, n) gives (m, n, n).
 
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, with its links' mass properties.
+    q : array_like, shape (n,) or (m, n)
+        Joint positions, rad (revolute) or m (prismatic), or a batch of them.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, n) or (m, n, n)
+        M(q), symmetric: kg m^2 between revolute joints, kg between prismatic
+        ones, kg m where they mix.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a SerialArm, or ``q`` is not numeric.
+    ValueError
+        If ``q`` is not of shape (n,) or (m, n), or not finite.
+
+    Examples
+    --------
     >>> from robolib.models import planar_2link
     >>> mass_matrix(planar_2link(1.0, 1.0, 1.0, 1.0), [0.0, 0.0]).tolist()   # eq. 6.60 at theta2 = 0
     [[5.0, 2.0], [2.0, 1.0]]
+
+    A batch, the second state with theta2 = 90 degrees, where the coupling
+    m2 l1 l2 c2 of eq. 6.60 vanishes:
+
+    >>> mass_matrix(planar_2link(1.0, 1.0, 1.0, 1.0), [[0.0, 0.0], [0.0, np.pi / 2]]).round(12).tolist()
+    [[[5.0, 2.0], [2.0, 1.0]], [[3.0, 1.0], [1.0, 1.0]]]
     """
     check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
@@ -690,23 +1245,124 @@ def mass_matrix(arm, q):
     return np.swapaxes(tau.reshape(m, n, n), 1, 2)
 
 
-def velocity_terms(arm, q, qd):
-    """V(q, qd), the Coriolis and centrifugal torques of eq. 6.59: tau with qdd = 0 and no gravity."""
+def velocity_terms(arm: SerialArm, q: ArrayLike, qd: ArrayLike) -> np.ndarray:
+    """V(q, qd), the Coriolis and centrifugal torques of eq. 6.59: tau with qdd = 0 and no gravity.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, with its links' mass properties.
+    q : array_like, shape (n,) or (m, n)
+        Joint positions, rad or m.
+    qd : array_like, shape of ``q``
+        Joint rates, rad/s or m/s.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,) or (m, n)
+        V, N m (revolute) or N (prismatic), quadratic in ``qd``.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a SerialArm, or an argument is not numeric.
+    ValueError
+        If ``q`` and ``qd`` are not both (n,) or both the same (m, n), or a
+        value is not finite.
+
+    Examples
+    --------
+    Craig eq. 6.61 for the two-link arm at theta2 = 90 degrees with both rates
+    1 rad/s: V = (-m2 l1 l2 s2 qd2^2 - 2 m2 l1 l2 s2 qd1 qd2, m2 l1 l2 s2 qd1^2) = (-3, 1):
+
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    >>> velocity_terms(arm, [0.0, np.pi / 2], [1.0, 1.0]).round(12).tolist()
+    [-3.0, 1.0]
+    """
     check_arm(arm)
     (q2, qd2), batched = _states(arm, ("q", q), ("qd", qd))
-    return newton_euler(arm, q2 if batched else q2[0], qd2 if batched else qd2[0], np.zeros_like(q2) if batched else np.zeros(arm.n), gravity=np.zeros(3))
+    return newton_euler(
+        arm,
+        q2 if batched else q2[0],
+        qd2 if batched else qd2[0],
+        np.zeros_like(q2) if batched else np.zeros(arm.n),
+        gravity=np.zeros(3),
+    )
 
 
-def gravity_terms(arm, q, gravity=GRAVITY):
-    """G(q), the torques that hold the arm still against gravity (eq. 6.59): tau with qd = qdd = 0."""
+def gravity_terms(arm: SerialArm, q: ArrayLike, gravity: ArrayLike = GRAVITY) -> np.ndarray:
+    """G(q), the torques that hold the arm still against gravity (eq. 6.59): tau with qd = qdd = 0.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, with its links' mass properties.
+    q : array_like, shape (n,) or (m, n)
+        Joint positions, rad or m.
+    gravity : array_like, shape (3,), optional
+        The gravity vector in the base frame, m/s^2, pointing down (for a
+        batch of m > 1 states also (m, 3)); it enters Newton-Euler as a base
+        acceleration of -gravity.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,) or (m, n)
+        G, N m (revolute) or N (prismatic).
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a SerialArm, or an argument is not numeric.
+    ValueError
+        If ``q`` is not of shape (n,) or (m, n), ``gravity`` has the wrong
+        shape, or a value is not finite.
+
+    Examples
+    --------
+    Craig eq. 6.62 for the two-link arm with the forearm pointing up:
+    G = ((m1 + m2) l1 g c1 + m2 l2 g c12, m2 l2 g c12) = (2 g, 0):
+
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    >>> (gravity_terms(arm, [0.0, np.pi / 2], gravity=(0, -9.81, 0)).round(12) + 0.0).tolist()
+    [19.62, 0.0]
+    """
     check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
     z = np.zeros_like(q2) if batched else np.zeros(arm.n)
     return newton_euler(arm, q2 if batched else q2[0], z, z, gravity=gravity)
 
 
-def velocity_products(qd):
-    """The vectors of eq. 6.64 and 6.65: ([qd1 qd2, qd1 qd3, ..., qd_{n-1} qd_n], [qd1^2, ..., qdn^2])."""
+def velocity_products(qd: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    """The vectors of eq. 6.64 and 6.65: ([qd1 qd2, qd1 qd3, ..., qd_{n-1} qd_n], [qd1^2, ..., qdn^2]).
+
+    Parameters
+    ----------
+    qd : array_like, shape (n,)
+        Joint rates, rad/s or m/s.
+
+    Returns
+    -------
+    pairs : numpy.ndarray, shape (n (n - 1) / 2,)
+        [qd qd], the products qd_j qd_k for j < k, in the order (1, 2), (1, 3),
+        ..., (n-1, n) (eq. 6.64), (rad/s)^2.
+    squares : numpy.ndarray, shape (n,)
+        [qd^2], the squares qd_j^2 (eq. 6.65), (rad/s)^2.
+
+    Raises
+    ------
+    TypeError
+        If ``qd`` is not numeric.
+    ValueError
+        If ``qd`` is not 1-D, or not finite.
+
+    Examples
+    --------
+    >>> pairs, squares = velocity_products([1.0, 2.0, 3.0])
+    >>> pairs.tolist(), squares.tolist()
+    ([2.0, 3.0, 6.0], [1.0, 4.0, 9.0])
+    """
     qd = as_float_array(qd, "qd")
     if qd.ndim != 1:
         raise ValueError(f"qd must have shape (n,), got shape {qd.shape}")
@@ -718,25 +1374,125 @@ def velocity_products(qd):
 
 @dataclass
 class ConfigurationSpace:
-    """tau = M qdd + B [qd qd] + C [qd^2] + G (Craig eq. 6.63): each a function of q only."""
+    """tau = M qdd + B [qd qd] + C [qd^2] + G (Craig eq. 6.63): each a function of q only.
+
+    Made by :func:`configuration_space` at one configuration q.
+
+    Attributes
+    ----------
+    M : numpy.ndarray, shape (n, n)
+        The mass matrix M(q) (eq. 6.59), kg m^2 for revolute joints.
+    B : numpy.ndarray, shape (n, n (n - 1) / 2)
+        The Coriolis matrix B(q), multiplying the products of :func:`velocity_products`, kg m^2.
+    C : numpy.ndarray, shape (n, n)
+        The centrifugal matrix C(q), multiplying the squared rates, kg m^2.
+    G : numpy.ndarray, shape (n,)
+        The gravity torques G(q), N m.
+
+    Examples
+    --------
+    For a three-joint arm B has one column per pair of joints, (1, 2), (1, 3)
+    and (2, 3) (more in :func:`configuration_space`):
+
+    >>> from robolib.models import planar_3link
+    >>> arm = planar_3link(0.3, 0.2, 0.1, m=(1.0, 1.0, 1.0), com=[(0.15, 0, 0), (0.1, 0, 0), (0.05, 0, 0)])
+    >>> cs = configuration_space(arm, [0.1, 0.2, 0.3])
+    >>> cs.M.shape, cs.B.shape, cs.C.shape, cs.G.shape
+    ((3, 3), (3, 3), (3, 3), (3,))
+    """
 
     M: np.ndarray
     B: np.ndarray
     C: np.ndarray
     G: np.ndarray
 
-    def torque(self, qd, qdd):
-        """tau from the configuration-space form, for comparison with :func:`newton_euler`."""
+    def torque(self, qd: ArrayLike, qdd: ArrayLike) -> np.ndarray:
+        """tau from the configuration-space form, for comparison with :func:`newton_euler`.
+
+        Parameters
+        ----------
+        qd : array_like, shape (n,)
+            Joint rates, rad/s or m/s.
+        qdd : array_like, shape (n,)
+            Joint accelerations, rad/s^2 or m/s^2 (not validated beyond numpy's
+            conversion and the matrix product's shape check).
+
+        Returns
+        -------
+        numpy.ndarray, shape (n,)
+            M qdd + B [qd qd] + C [qd^2] + G, N m (revolute) or N (prismatic).
+
+        Raises
+        ------
+        TypeError
+            If ``qd`` is not numeric.
+        ValueError
+            If ``qd`` is not 1-D or not finite, or a shape does not match n.
+
+        Examples
+        --------
+        At any state it gives Newton-Euler's torques:
+
+        >>> from robolib.models import planar_2link
+        >>> arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+        >>> cs = configuration_space(arm, [0.3, 0.7], gravity=(0, -9.81, 0))
+        >>> tau = newton_euler(arm, [0.3, 0.7], [0.5, -1.0], [2.0, 1.0], gravity=(0, -9.81, 0))
+        >>> bool(np.allclose(cs.torque([0.5, -1.0], [2.0, 1.0]), tau, rtol=0, atol=1e-12))
+        True
+        """
         pairs, squares = velocity_products(qd)
         return self.M @ np.asarray(qdd, float) + self.B @ pairs + self.C @ squares + self.G
 
 
-def configuration_space(arm, q, gravity=GRAVITY):
+def configuration_space(arm: SerialArm, q: ArrayLike, gravity: ArrayLike = GRAVITY) -> ConfigurationSpace:
     """M(q), the Coriolis matrix B(q) (n x n(n-1)/2), the centrifugal matrix C(q) (n x n) and G(q) (eq. 6.63).
 
     V is quadratic in qd, so its coefficients are read off from V at unit rates:
     C[:, j] = V(q, e_j) and B[:, (j, k)] = V(q, e_j + e_k) - V(q, e_j) - V(q, e_k),
     with the pairs (j, k), j < k, in the order of eq. 6.64.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, with its links' mass properties.
+    q : array_like, shape (n,)
+        One configuration, rad or m (no batch).
+    gravity : array_like, shape (3,), optional
+        The gravity vector in the base frame, m/s^2, pointing down.
+
+    Returns
+    -------
+    ConfigurationSpace
+        M (n, n), B (n, n (n - 1) / 2), C (n, n) and G (n,) at ``q``, with
+        ``torque(qd, qdd)`` to evaluate eq. 6.63.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a SerialArm, or an argument is not numeric.
+    ValueError
+        If ``q`` is not of shape (n,), ``gravity`` not of shape (3,), or a
+        value is not finite.
+
+    Examples
+    --------
+    The two-link arm of Craig Fig. 6.6 (l1 = l2 = m1 = m2 = 1) at theta2 = 90
+    degrees, where Craig gives B = (-2 m2 l1 l2 s2, 0)^T and
+    C = [[0, -m2 l1 l2 s2], [m2 l1 l2 s2, 0]]:
+
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    >>> q = [0.0, np.pi / 2]
+    >>> cs = configuration_space(arm, q, gravity=(0, -9.81, 0))
+    >>> (cs.B.round(12) + 0.0).tolist(), (cs.C.round(12) + 0.0).tolist()
+    ([[-2.0], [0.0]], [[0.0, -1.0], [1.0, 0.0]])
+
+    B [qd qd] + C [qd^2] reproduces V(q, qd) of :func:`velocity_terms` (eq. 6.63):
+
+    >>> qd = [0.5, -1.5]
+    >>> pairs, squares = velocity_products(qd)
+    >>> (cs.B @ pairs + cs.C @ squares).round(12).tolist(), velocity_terms(arm, q, qd).round(12).tolist()
+    ([-0.75, 0.25], [-0.75, 0.25])
     """
     check_arm(arm)
     q = as_vector(q, arm.n, "q")
@@ -807,33 +1563,107 @@ def _fd_scalar(c, q, qd, tau, g, ft=_ZERO3, nt=_ZERO3):
     return x
 
 
-def forward_dynamics(arm, q, qd, tau, gravity=GRAVITY, f_tip=(0.0, 0.0, 0.0), n_tip=(0.0, 0.0, 0.0), friction=None):
+def forward_dynamics(
+    arm: SerialArm,
+    q: ArrayLike,
+    qd: ArrayLike,
+    tau: ArrayLike,
+    gravity: ArrayLike = GRAVITY,
+    f_tip: ArrayLike = (0.0, 0.0, 0.0),
+    n_tip: ArrayLike = (0.0, 0.0, 0.0),
+    friction: Callable[[np.ndarray, np.ndarray], ArrayLike] | None = None,
+) -> np.ndarray:
     """Joint accelerations caused by joint torques: qdd = M^-1 (tau - V - G - F) (Craig eq. 6.115).
 
     V + G (and the load at the hand, if any) come from one Newton-Euler pass
     with qdd = 0; M from :func:`mass_matrix`.  ``friction(q, qd)``, if given,
     returns the friction torques F.  Shapes (n,) or a batch (m, n).
 
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, with its links' mass properties.
+    q : array_like, shape (n,) or (m, n)
+        Joint positions, rad (revolute) or m (prismatic).
+    qd : array_like, shape of ``q``
+        Joint rates, rad/s or m/s.
+    tau : array_like, shape of ``q``
+        Joint torques, N m (forces, N, for prismatic joints).
+    gravity : array_like, shape (3,), optional
+        The gravity vector in the base frame, m/s^2, pointing down (for a batch
+        of m > 1 states also (m, 3)).
+    f_tip, n_tip : array_like, shape (3,), optional
+        The force (N) and moment (N m) the hand exerts on the environment, in
+        the tool frame, as for :func:`newton_euler`.
+    friction : callable, optional
+        ``friction(q, qd)`` returning the friction torques F, N m, of ``q``'s
+        shape (it is called with the arrays as given, (n,) or (m, n)).
+
+    Returns
+    -------
+    numpy.ndarray, shape of ``q``
+        Joint accelerations, rad/s^2 (m/s^2 for prismatic joints).
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a SerialArm, or an argument is not numeric.
+    ValueError
+        If the shapes do not match, a value is not finite, ``friction``
+        returns the wrong number of values, or (for one state) the mass matrix
+        is singular because a moving link has neither mass nor inertia.
+    numpy.linalg.LinAlgError
+        For a batch whose mass matrix is singular.
+
+    Examples
+    --------
+    The torques that hold the two-link arm level (:func:`newton_euler`) give no
+    acceleration:
+
     >>> from robolib.models import planar_2link
     >>> arm = planar_2link(1.0, 1.0, 1.0, 1.0)
-    >>> forward_dynamics(arm, [0, 0], [0, 0], [29.43, 9.81], gravity=(0, -9.81, 0)).round(9).tolist()
+    >>> (forward_dynamics(arm, [0, 0], [0, 0], [29.43, 9.81], gravity=(0, -9.81, 0)).round(9) + 0.0).tolist()
     [0.0, 0.0]
+
+    Released without torque it falls: M^-1 (-G) = [[1, -2], [-2, 5]] (-29.43, -9.81)
+    = (-9.81, 9.81) rad/s^2.  A friction torque equal to the holding torque
+    cancels it, with the same result:
+
+    >>> forward_dynamics(arm, [0, 0], [0, 0], [0, 0], gravity=(0, -9.81, 0)).round(9).tolist()
+    [-9.81, 9.81]
+    >>> hold = np.array([29.43, 9.81])
+    >>> forward_dynamics(arm, [0, 0], [0, 0], hold, gravity=(0, -9.81, 0),
+    ...                  friction=lambda q, qd: hold).round(9).tolist()
+    [-9.81, 9.81]
     """
     check_arm(arm)
     if friction is None and as_float_array(q, "q").ndim == 1:
         n = arm.n
-        args = [as_float_list(x, k, name) for x, k, name in ((q, n, "q"), (qd, n, "qd"), (tau, n, "tau"),
-                                                       (gravity, 3, "gravity"), (f_tip, 3, "f_tip"), (n_tip, 3, "n_tip"))]
+        args = [
+            as_float_list(x, k, name)
+            for x, k, name in (
+                (q, n, "q"),
+                (qd, n, "qd"),
+                (tau, n, "tau"),
+                (gravity, 3, "gravity"),
+                (f_tip, 3, "f_tip"),
+                (n_tip, 3, "n_tip"),
+            )
+        ]
         return np.array(_fd_scalar(_data(arm), *args))
     (q2, qd2, tau2), batched = _states(arm, ("q", q), ("qd", qd), ("tau", tau))
     m = q2.shape[0]
     g = _load(gravity, "gravity", m)
     ft, nt = _load(f_tip, "f_tip", m), _load(n_tip, "n_tip", m)
     if friction is not None:
-        tau2 = tau2 - np.asarray(friction(q2 if batched else q2[0], qd2 if batched else qd2[0]), dtype=float).reshape(m, arm.n)
+        tau2 = tau2 - np.asarray(
+            friction(q2 if batched else q2[0], qd2 if batched else qd2[0]), dtype=float
+        ).reshape(m, arm.n)
     if not batched:
         c = _data(arm)
-        return np.array(_fd_scalar(c, q2[0].tolist(), qd2[0].tolist(), tau2[0].tolist(), g.tolist(), ft.tolist(), nt.tolist()))
+        return np.array(
+            _fd_scalar(c, q2[0].tolist(), qd2[0].tolist(), tau2[0].tolist(), g.tolist(), ft.tolist(), nt.tolist())
+        )
     bias, _ = _rnea_batch(arm, q2, qd2, np.zeros_like(q2), g, ft, nt)
     M = mass_matrix(arm, q2)
     return np.linalg.solve(M, (tau2 - bias)[..., None])[..., 0]
@@ -842,7 +1672,32 @@ def forward_dynamics(arm, q, qd, tau, gravity=GRAVITY, f_tip=(0.0, 0.0, 0.0), n_
 @dataclass
 class Simulation:
     """A simulated motion: times ``t`` (k+1,), joint positions ``q``, rates ``qd``,
-    accelerations ``qdd`` and torques ``tau``, each (k+1, n)."""
+    accelerations ``qdd`` and torques ``tau``, each (k+1, n).
+
+    Made by :func:`simulate`; row i is the state at t[i] = i dt.
+
+    Attributes
+    ----------
+    t : numpy.ndarray, shape (k + 1,)
+        Times, s.
+    q, qd, qdd : numpy.ndarray, shape (k + 1, n)
+        Joint positions (rad or m), rates (rad/s or m/s) and the accelerations
+        acting at each time (rad/s^2 or m/s^2).
+    tau : numpy.ndarray, shape (k + 1, n)
+        The commanded joint torques at each time, N m (N for prismatic joints),
+        friction not subtracted.
+    method : str
+        "euler" or "rk4".
+    dt : float
+        The step, s.
+
+    Examples
+    --------
+    >>> from robolib.models import planar_2link
+    >>> sim = simulate(planar_2link(1.0, 1.0), None, [0, 0], [0, 0], dt=0.01, duration=0.1)
+    >>> sim.method, sim.t.shape, sim.q.shape, sim.tau.shape
+    ('rk4', (11,), (11, 2), (11, 2))
+    """
 
     t: np.ndarray
     q: np.ndarray
@@ -874,7 +1729,18 @@ def _torque_function(torque, n):
 _LONG_RUN = 20_000
 
 
-def simulate(arm, torque, q0, qd0, dt, duration, method="rk4", gravity=GRAVITY, friction=None, progress=None):
+def simulate(
+    arm: SerialArm,
+    torque: ArrayLike | Callable[[float, np.ndarray, np.ndarray], ArrayLike] | None,
+    q0: ArrayLike,
+    qd0: ArrayLike,
+    dt: float,
+    duration: float,
+    method: Literal["euler", "rk4"] = "rk4",
+    gravity: ArrayLike = GRAVITY,
+    friction: Callable[[np.ndarray, np.ndarray], ArrayLike] | None = None,
+    progress: bool | None = None,
+) -> Simulation:
     """Integrate the arm's motion under a joint torque (Craig section 6.12).
 
     ``torque`` is None (no torque), a constant vector, or ``torque(t, q, qd)``
@@ -894,6 +1760,67 @@ def simulate(arm, torque, q0, qd0, dt, duration, method="rk4", gravity=GRAVITY, 
     Raises ``ValueError`` when ``duration`` is not a whole number of steps
     ``dt`` (a dt longer than a non-zero duration included), rather than
     stopping short of it.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, with its links' mass properties.
+    torque : None, array_like of shape (n,), or callable
+        The joint torques, N m (N for prismatic joints): none, constant, or
+        ``torque(t, q, qd)`` with t in s and q, qd arrays of shape (n,),
+        returning shape (n,).  RK4 calls it at the start, middle and end of
+        each step.
+    q0 : array_like, shape (n,)
+        Initial joint positions, rad or m.
+    qd0 : array_like, shape (n,)
+        Initial joint rates, rad/s or m/s.
+    dt : float
+        The step, s, > 0.
+    duration : float
+        The simulated time, s, >= 0, a whole number of steps ``dt``.
+    method : {"rk4", "euler"}, optional
+        The integration scheme.
+    gravity : array_like, shape (3,), optional
+        The gravity vector in the base frame, m/s^2, pointing down.
+    friction : callable, optional
+        ``friction(q, qd)`` returning the friction torques F (n,), N m, which
+        are subtracted from the torque, as in :func:`forward_dynamics`.
+    progress : bool or None, optional
+        Whether to show a tqdm progress bar (None: only on long runs).
+
+    Returns
+    -------
+    Simulation
+        Times (k+1,) with k = duration / dt, and q, qd, qdd, tau, each (k+1, n).
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a SerialArm, or an argument (or what ``torque`` or
+        ``friction`` returns) is not numeric.
+    ValueError
+        If ``q0``, ``qd0``, ``gravity`` or the torques have the wrong shape or
+        are not finite, ``dt`` is not > 0, ``duration`` negative or not a
+        whole number of steps, ``method`` unknown, or the mass matrix singular.
+
+    Examples
+    --------
+    The two-link arm released from level: the notes' Euler scheme's first
+    step gives qd = qdd dt and q = qdd dt^2 / 2, with qdd = (-9.81, 9.81) rad/s^2
+    (:func:`forward_dynamics`):
+
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    >>> sim = simulate(arm, None, [0, 0], [0, 0], dt=0.01, duration=0.02, method="euler", gravity=(0, -9.81, 0))
+    >>> sim.t.tolist(), sim.q[1].round(9).tolist(), sim.qd[1].round(9).tolist()
+    ([0.0, 0.01, 0.02], [-0.0004905, 0.0004905], [-0.0981, 0.0981])
+
+    A duration that is not a whole number of steps is refused:
+
+    >>> simulate(arm, None, [0, 0], [0, 0], dt=0.3, duration=1.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: duration must be a whole number of steps dt, got duration = 1 s and dt = 0.3 s (3.33333 steps)
     """
     check_arm(arm)
     n = arm.n
@@ -906,9 +1833,14 @@ def simulate(arm, torque, q0, qd0, dt, duration, method="rk4", gravity=GRAVITY, 
     c = _data(arm)
     tau_fn, _ = _torque_function(torque, n)
     steps = int(round(duration / dt))
-    if abs(steps * dt - duration) > 1e-9 * duration:  # relative slack for the rounding of duration / dt
-        raise ValueError(f"duration must be a whole number of steps dt, got duration = {duration:g} s and dt = {dt:g} s "
-                         f"({duration / dt:g} steps)")
+    # Relative slack for the rounding of duration / dt: 0.3 / 0.1 is off by about 1e-16 of the
+    # duration.  A duration that really ends a fraction f of a step past the grid is off by
+    # f / steps; 1e-9 lets that through only when f < 1e-9 steps, a negligible part of a step.
+    if abs(steps * dt - duration) > 1e-9 * duration:
+        raise ValueError(
+            f"duration must be a whole number of steps dt, got duration = {duration:g} s and dt = {dt:g} s "
+            f"({duration / dt:g} steps)"
+        )
     if friction is None:
 
         def acc(t, q, qd):
@@ -955,11 +1887,45 @@ def simulate(arm, torque, q0, qd0, dt, duration, method="rk4", gravity=GRAVITY, 
 # ----------------------------------------------------------------------------
 
 
-def kinetic_energy(arm, q, qd):
+def kinetic_energy(arm: SerialArm, q: ArrayLike, qd: ArrayLike) -> float | np.ndarray:
     """Kinetic energy, the sum over links of m v_C.v_C / 2 + w.I_C w / 2 (Craig eq. 6.69-6.70).
 
     Computed from the propagated link velocities (not from M), so that
     ``qd @ M @ qd / 2`` can be checked against it.  Shapes (n,) or (m, n).
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, with its links' mass properties.
+    q : array_like, shape (n,) or (m, n)
+        Joint positions, rad or m.
+    qd : array_like, shape of ``q``
+        Joint rates, rad/s or m/s.
+
+    Returns
+    -------
+    float or numpy.ndarray of shape (m,)
+        The kinetic energy, J; an array for a batch.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a SerialArm, or an argument is not numeric.
+    ValueError
+        If ``q`` and ``qd`` are not both (n,) or both the same (m, n), or a
+        value is not finite.
+
+    Examples
+    --------
+    The two-link arm stretched out with joint 1 turning at 1 rad/s: masses of
+    1 kg moving at 1 and 2 m/s, so 0.5 + 2 = 2.5 J, which is qd^T M qd / 2:
+
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    >>> kinetic_energy(arm, [0.0, 0.0], [1.0, 0.0])
+    2.5
+    >>> float(np.array([1.0, 0.0]) @ mass_matrix(arm, [0.0, 0.0]) @ [1.0, 0.0] / 2)
+    2.5
     """
     check_arm(arm)
     (q2, qd2), batched = _states(arm, ("q", q), ("qd", qd))
@@ -972,8 +1938,41 @@ def kinetic_energy(arm, q, qd):
     return k if batched else float(k[0])
 
 
-def potential_energy(arm, q, gravity=GRAVITY):
-    """Potential energy -sum m_i g . ^0P_Ci, zero with every centre of mass at the base origin (Craig eq. 6.71)."""
+def potential_energy(arm: SerialArm, q: ArrayLike, gravity: ArrayLike = GRAVITY) -> float | np.ndarray:
+    """Potential energy -sum m_i g . ^0P_Ci, zero with every centre of mass at the base origin (Craig eq. 6.71).
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, with its links' mass properties.
+    q : array_like, shape (n,) or (m, n)
+        Joint positions, rad or m.
+    gravity : array_like, shape (3,), optional
+        The gravity vector in the base frame, m/s^2, pointing down.
+
+    Returns
+    -------
+    float or numpy.ndarray of shape (m,)
+        The potential energy, J; an array for a batch.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a SerialArm, or an argument is not numeric.
+    ValueError
+        If ``q`` is not of shape (n,) or (m, n), ``gravity`` not of shape (3,),
+        or a value is not finite.
+
+    Examples
+    --------
+    The two-link arm pointing straight up lifts its 1 kg masses by 1 m and
+    2 m: 9.81 (1 + 2) = 29.43 J; level, it has none:
+
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    >>> (potential_energy(arm, [[np.pi / 2, 0.0], [0.0, 0.0]], gravity=(0, -9.81, 0)).round(12) + 0.0).tolist()
+    [29.43, 0.0]
+    """
     check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
     g = as_vector(gravity, 3, "gravity")
@@ -985,6 +1984,42 @@ def potential_energy(arm, q, gravity=GRAVITY):
     return u if batched else float(u[0])
 
 
-def total_energy(arm, q, qd, gravity=GRAVITY):
-    """Kinetic plus potential energy; constant along an unforced, frictionless motion."""
+def total_energy(arm: SerialArm, q: ArrayLike, qd: ArrayLike, gravity: ArrayLike = GRAVITY) -> float | np.ndarray:
+    """Kinetic plus potential energy; constant along an unforced, frictionless motion (Craig eq. 6.69-6.71).
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, with its links' mass properties.
+    q : array_like, shape (n,) or (m, n)
+        Joint positions, rad or m.
+    qd : array_like, shape of ``q``
+        Joint rates, rad/s or m/s.
+    gravity : array_like, shape (3,), optional
+        The gravity vector in the base frame, m/s^2, pointing down.
+
+    Returns
+    -------
+    float or numpy.ndarray of shape (m,)
+        The total energy, J; an array for a batch.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a SerialArm, or an argument is not numeric.
+    ValueError
+        As for :func:`kinetic_energy` and :func:`potential_energy`.
+
+    Examples
+    --------
+    Half a second of the two-link arm falling from level, simulated with RK4,
+    keeps its energy to within 1e-8 J:
+
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    >>> sim = simulate(arm, None, [0, 0], [0, 0], dt=0.001, duration=0.5, gravity=(0, -9.81, 0))
+    >>> E = total_energy(arm, sim.q, sim.qd, gravity=(0, -9.81, 0))
+    >>> E.shape, bool(np.ptp(E) < 1e-8)
+    ((501,), True)
+    """
     return kinetic_energy(arm, q, qd) + potential_energy(arm, q, gravity)

@@ -20,7 +20,13 @@ these, and ``tests/test_integrate.py`` checks them against
 ``scipy.integrate.solve_ivp`` and an analytic solution.
 """
 
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Literal
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 __all__ = ["euler_step", "rk4_step", "integrate"]
 
@@ -29,8 +35,16 @@ def _shifted(y, s, k):
     return [a + s * b for a, b in zip(y, k)]
 
 
-def rk4_step(deriv, i, y, h):
+def rk4_step(
+    deriv: Callable[[int, int, Sequence[float]], Sequence[float]], i: int, y: Sequence[float], h: float
+) -> list[float]:
     """One classical Runge-Kutta step of y' = deriv(i, stage, y) from the start of step ``i``.
+
+    k1 = f(y), k2 = f(y + h k1 / 2), k3 = f(y + h k2 / 2), k4 = f(y + h k3),
+    y(t+h) = y + h (k1 + 2 k2 + 2 k3 + k4) / 6, with k2 and k3 at stage 1 and
+    k4 at stage 2.  The step validates nothing and raises only what
+    ``deriv`` raises: its callers have checked the state, and
+    :func:`integrate` the step length.
 
     Parameters
     ----------
@@ -64,13 +78,17 @@ def rk4_step(deriv, i, y, h):
     return [c + h / 6.0 * (a + 2.0 * b + 2.0 * e + d) for c, a, b, e, d in zip(y, k1, k2, k3, k4)]
 
 
-def euler_step(deriv, i, y, h):
+def euler_step(
+    deriv: Callable[[int, int, Sequence[float]], Sequence[float]], i: int, y: Sequence[float], h: float
+) -> list[float]:
     """One step of the notes' Euler scheme for a second-order system (Craig eq. 6.117).
 
     The state is ``y = (q_1 .. q_n, q'_1 .. q'_n)``, positions first, and
     ``deriv`` returns ``(q', q'')`` in the same order; only its accelerations
     are used, evaluated once at the start of the step:
     q(t+h) = q + q' h + q'' h^2 / 2 and q'(t+h) = q' + q'' h.
+    Like :func:`rk4_step` it validates nothing (not even that ``y`` has an
+    even length) and raises only what ``deriv`` raises.
 
     Parameters
     ----------
@@ -104,7 +122,14 @@ def euler_step(deriv, i, y, h):
 _STEPS = {"euler": euler_step, "rk4": rk4_step}
 
 
-def integrate(deriv, y0, steps, h, method="rk4", after_step=None):
+def integrate(
+    deriv: Callable[[int, int, Sequence[float]], Sequence[float]],
+    y0: ArrayLike,
+    steps: int,
+    h: float,
+    method: Literal["rk4", "euler"] = "rk4",
+    after_step: Callable[[int], object] | None = None,
+) -> np.ndarray:
     """The states on the grid 0, h, ..., steps h from ``y0``, with Euler (6.117) or RK4.
 
     Parameters
@@ -130,7 +155,11 @@ def integrate(deriv, y0, steps, h, method="rk4", after_step=None):
     Raises
     ------
     ValueError
-        For an unknown method, a step that is not positive, or a negative count.
+        For an unknown method, a step that is not positive, or a negative count
+        (and, from ``float()``, for an entry of ``y0`` that is not a number).
+    TypeError
+        For a ``y0`` that is not a sequence of numbers, or an ``h`` or ``steps``
+        that cannot be compared with 0.
 
     Examples
     --------

@@ -10,12 +10,21 @@
 An unreachable target gives an empty list (or a result with
 ``converged=False``), never an exception.  A target that is not a
 homogeneous transform with an orthonormal rotation block raises ``ValueError``.
+
+Angles are in rad, lengths in m.  The arms are :class:`~robolib.kinematics.SerialArm`
+objects in Craig's modified (proximal) DH convention, so the joint angles are
+Craig's; a PUMA 560 solver written for standard DH (Corke's ``p560``, say)
+gives angles measured from other zeros.
 """
 
+from __future__ import annotations
+
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._validate import ROTATION_TOL, as_float_array, as_scalar, as_transform, as_vector, check_arm, check_finite
 from .kinematics import SerialArm, fk, wrap_to_limits
@@ -35,9 +44,22 @@ __all__ = [
 
 #: Relative tolerance under which the argument of a square root in the
 #: closed forms counts as zero (a target on the boundary of the workspace).
+#: Why 1e-12: the arguments are differences of squared lengths, so a target
+#: computed by fk from a configuration on the boundary (an arm stretched out)
+#: gives about -1e-16 times the squared reach from rounding alone, and must
+#: count as reachable; 1e-12 is well above that noise, and a target that
+#: little outside (picometres, for an arm about 1 m long) is on the boundary
+#: for any physical purpose.  It is relative to the squared sum of
+#: the PUMA's lengths, and (times 4) an absolute bound on |c2| - 1 for the
+#: planar arm, where c2 is already dimensionless.
 REACH_TOL = 1e-12
 
 #: Below this |sin(theta5)| the PUMA wrist is singular: axes 4 and 6 line up.
+#: Why 1e-12: theta4 comes from Atan2(s4 s5, c4 s5) (Craig eq. 4.76), whose two
+#: arguments are sums of rotation-matrix entries with rounding errors of about
+#: 1e-16.  Below 1e-12 their angle is rounding noise, so theta4 is set instead;
+#: above it the computed theta4 and theta6 still reproduce the pose, since
+#: theta6 is solved from the theta4 actually used.
 WRIST_SINGULAR_TOL = 1e-12
 
 
@@ -49,7 +71,7 @@ def _wrap(angle):
 # --- the three-link planar arm -------------------------------------------------------------
 
 
-def ik_planar3(x, y, phi, L1, L2, method="algebraic"):
+def ik_planar3(x: float, y: float, phi: float, L1: float, L2: float, method: str = "algebraic") -> list[np.ndarray]:
     """Every (theta1, theta2, theta3) that puts the planar arm's frame {3} at (x, y, phi).
 
     The goal is ^B_W T of Craig eq. 4.7: frame {3} (the wrist, before the
@@ -71,8 +93,47 @@ def ik_planar3(x, y, phi, L1, L2, method="algebraic"):
     At x = y = 0 with L1 = L2 the shoulder angle is not determined (every
     theta1 works); the solution returned has theta1 = 0.
 
+    Parameters
+    ----------
+    x, y : float
+        Position of the origin of frame {3} in the base frame, m.
+    phi : float
+        Orientation of frame {3} about z_0, rad (theta1 + theta2 + theta3).
+    L1, L2 : float
+        Link lengths, m, both > 0 (the a_1 and a_2 of the DH table).
+    method : {"algebraic", "geometric"}, optional
+        Craig's algebraic solution (eq. 4.14-4.28) or the law of cosines.
+        Both give the same solutions in the same order.
+
+    Returns
+    -------
+    list of numpy.ndarray, each shape (3,)
+        (theta1, theta2, theta3), rad, each in (-pi, pi]: two solutions, one on
+        the workspace boundary, or none when (x, y) is out of reach.
+
+    Raises
+    ------
+    TypeError
+        If ``x``, ``y``, ``phi``, ``L1`` or ``L2`` is not a real number.
+    ValueError
+        If ``L1`` or ``L2`` is not > 0, ``method`` is unknown, or a value is
+        not finite.
+
+    Examples
+    --------
+    Two solutions, elbow with sin(theta2) > 0 first:
+
     >>> [np.degrees(q).round(6) + 0 for q in ik_planar3(0.1, 0.1, np.radians(90), 0.1, 0.1)]
     [array([ 0., 90.,  0.]), array([ 90., -90.,  90.])]
+
+    The geometric route gives the same; a target at full reach L1 + L2 has one
+    solution, one beyond it none:
+
+    >>> geo = ik_planar3(0.1, 0.1, np.radians(90), 0.1, 0.1, method="geometric")
+    >>> [np.degrees(q).round(6).tolist() for q in geo]
+    [[0.0, 90.0, 0.0], [90.0, -90.0, 90.0]]
+    >>> [q.tolist() for q in ik_planar3(0.2, 0.0, 0.0, 0.1, 0.1)], ik_planar3(0.3, 0.0, 0.0, 0.1, 0.1)
+    ([[0.0, 0.0, 0.0]], [])
     """
     x, y, phi = as_scalar(x, "x"), as_scalar(y, "y"), as_scalar(phi, "phi")
     L1, L2 = as_scalar(L1, "L1"), as_scalar(L2, "L2")
@@ -118,12 +179,29 @@ def ik_planar3(x, y, phi, L1, L2, method="algebraic"):
 _PUMA_ALPHA = np.array([0.0, -np.pi / 2, 0.0, -np.pi / 2, np.pi / 2, -np.pi / 2])
 
 
-def is_puma560_like(arm):
+def is_puma560_like(arm: SerialArm) -> bool:
     """True when ``arm`` has the structure of Craig's Fig. 3.21, for which :func:`ik_puma560` holds.
 
     Six revolute joints with zero offsets, twists (0, -90, 0, -90, 90, -90)
     degrees, a0 = a1 = a4 = a5 = 0 and d1 = d2 = d5 = d6 = 0; a2 > 0, a3, d3
     and d4 free.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm to test; anything else gives False.
+
+    Returns
+    -------
+    bool
+        Whether the DH table matches, within 1e-12 (rad and m).  A tool
+        transform is allowed.
+
+    Examples
+    --------
+    >>> from robolib.models import planar_2link, puma560
+    >>> is_puma560_like(puma560(d3=0.0)), is_puma560_like(planar_2link(1.0, 1.0)), is_puma560_like("PUMA")
+    (True, False, False)
     """
     if not isinstance(arm, SerialArm) or arm.n != 6 or arm.joint_types != "RRRRRR":
         return False
@@ -219,21 +297,23 @@ def _puma_closed_form(R, p, a2, a3, d3, d4, theta4_singular=0.0):
     return q, np.repeat(reach, 2, axis=1)
 
 
-def _check_target(T, tol):
-    """A validated copy of ``T`` whose rotation block is made exactly orthonormal.
+def _check_target(T, tol, name="tol", batch=False):
+    """A validated copy of ``T`` (or of a stack (m, 4, 4)) whose rotation blocks are made exactly orthonormal.
 
     A ``T`` accepted within a loose ``tol`` (say, typed with four decimals)
     is not quite a rotation, and no joint vector reproduces it; its rotation
     block is replaced by the nearest rotation matrix (in the Frobenius norm,
     from the singular value decomposition R = U S V^T, as U V^T).
     """
-    tol = as_scalar(tol, "tol")
-    T = as_transform(T, "T", tol=tol).copy()
-    R = T[:3, :3]
-    if np.max(np.abs(R @ R.T - np.eye(3))) > 1e-14:
-        U, _, Vt = np.linalg.svd(R)
-        T[:3, :3] = U @ Vt
-    T[3] = (0.0, 0.0, 0.0, 1.0)
+    tol = as_scalar(tol, name)
+    T = as_transform(T, "T", tol=tol, batch=batch).copy()
+    stack = T.reshape(-1, 4, 4)
+    R = stack[:, :3, :3]
+    off = np.max(np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)), axis=(1, 2)) > 1e-14
+    if np.any(off):
+        U, _, Vt = np.linalg.svd(R[off])
+        stack[off, :3, :3] = U @ Vt
+    stack[:, 3] = (0.0, 0.0, 0.0, 1.0)
     return T
 
 
@@ -244,7 +324,13 @@ def _dedupe(q, tol=1e-9):
     return q[~same_as_earlier]
 
 
-def ik_puma560(arm, T, within_limits=True, tol=ROTATION_TOL, theta4_at_singularity=0.0):
+def ik_puma560(
+    arm: SerialArm,
+    T: ArrayLike,
+    within_limits: bool = True,
+    tol: float = ROTATION_TOL,
+    theta4_at_singularity: float = 0.0,
+) -> list[np.ndarray]:
     """Every joint solution of the PUMA 560 for the pose ``T`` (Craig eq. 4.64-4.83), up to eight.
 
     ``T`` is ^0_6 T, or ^0_T T when ``arm`` has a tool (the tool is taken off
@@ -272,6 +358,78 @@ def ik_puma560(arm, T, within_limits=True, tol=ROTATION_TOL, theta4_at_singulari
     ``tol`` is the orthonormality tolerance on ``T``'s rotation block; a
     non-homogeneous or non-orthonormal ``T`` raises ``ValueError``.  A ``T``
     within a loose ``tol`` is solved for the nearest exact rotation.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        An arm with the PUMA 560 structure (:func:`is_puma560_like`), such as
+        :func:`robolib.models.puma560`; it may have a tool.
+    T : array_like, shape (4, 4)
+        The goal ^0_6 T (or ^0_T T), translation in m.
+    within_limits : bool, optional
+        Shift the angles into the joint limits and drop the solutions that do
+        not fit (True), or return every solution in (-pi, pi] (False).
+    tol : float, optional
+        Tolerance on the last row of ``T`` and on max |R R^T - I| of its
+        rotation block.
+    theta4_at_singularity : float, optional
+        theta4, rad, to use where sin(theta5) = 0 (below ``WRIST_SINGULAR_TOL``).
+
+    Returns
+    -------
+    list of numpy.ndarray, each shape (6,)
+        The distinct solutions (theta1, ..., theta6), rad, in the order
+        shoulder sign, elbow sign, wrist flip; at most eight, ``[]`` when the
+        pose is out of reach (or, with ``within_limits=True``, when no
+        solution fits the limits).
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a :class:`~robolib.kinematics.SerialArm`, ``T`` is not
+        numeric, or ``tol`` or ``theta4_at_singularity`` is not a real number.
+    ValueError
+        If ``arm`` does not have the PUMA 560 structure, or ``T`` is not a
+        finite 4 x 4 homogeneous transform with an orthonormal rotation block
+        within ``tol``.
+
+    See Also
+    --------
+    ik_puma560_batch : the same for many poses at once.
+    nearest_solution : pick the solution closest to the current configuration.
+
+    Examples
+    --------
+    A generic reachable pose has eight solutions, and every one reproduces it:
+
+    >>> from robolib.models import puma560
+    >>> arm = puma560()
+    >>> q = np.radians([10, -30, 20, 40, 50, 60])
+    >>> T = fk(arm, q)
+    >>> every = ik_puma560(arm, T, within_limits=False)
+    >>> len(every), all(np.abs(fk(arm, s) - T).max() < 1e-9 for s in every)
+    (8, True)
+
+    Within the PUMA's joint limits two are left, one of them ``q`` itself:
+
+    >>> kept = ik_puma560(arm, T)
+    >>> len(kept), np.degrees(kept[0]).round(6).tolist()
+    (2, [10.0, -30.0, 20.0, 40.0, 50.0, 60.0])
+
+    A pose out of reach (2 m from the shoulder; the arm reaches about 0.87 m):
+
+    >>> T_far = T.copy()
+    >>> T_far[:3, 3] = [2.0, 0.0, 0.0]
+    >>> ik_puma560(arm, T_far)
+    []
+
+    At the wrist singularity (theta5 = 0) theta4 takes the value given and
+    theta6 the rest of theta4 + theta6 = 100 degrees:
+
+    >>> T_sing = fk(arm, np.radians([10, -30, 20, 40, 0, 60]))
+    >>> s = ik_puma560(arm, T_sing, within_limits=False, theta4_at_singularity=np.radians(30))[0]
+    >>> (np.degrees(s[3:]).round(6) + 0.0).tolist(), bool(np.abs(fk(arm, s) - T_sing).max() < 1e-9)
+    ([30.0, 0.0, 70.0], True)
     """
     a2, a3, d3, d4 = _puma_params(arm)
     T = _check_target(T, tol)
@@ -292,7 +450,13 @@ def ik_puma560(arm, T, within_limits=True, tol=ROTATION_TOL, theta4_at_singulari
     return list(q)
 
 
-def ik_puma560_batch(arm, T, within_limits=False, tol=ROTATION_TOL, theta4_at_singularity=0.0):
+def ik_puma560_batch(
+    arm: SerialArm,
+    T: ArrayLike,
+    within_limits: bool = False,
+    tol: float = ROTATION_TOL,
+    theta4_at_singularity: float = 0.0,
+) -> tuple[np.ndarray, np.ndarray]:
     """:func:`ik_puma560` vectorised over many poses ``T`` of shape (m, 4, 4).
 
     Returns ``(q, ok)``: ``q`` of shape (m, 8, 6) holds the eight candidate
@@ -302,9 +466,66 @@ def ik_puma560_batch(arm, T, within_limits=False, tol=ROTATION_TOL, theta4_at_si
     cannot be brought within the joint limits (those in ``q`` are then
     shifted into the limits).  Duplicates are not removed and no polishing
     step is taken; otherwise the numbers equal :func:`ik_puma560`'s.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        An arm with the PUMA 560 structure (:func:`is_puma560_like`); it may
+        have a tool.
+    T : array_like, shape (m, 4, 4) or (4, 4)
+        The goals ^0_6 T (or ^0_T T), translations in m; a single (4, 4) is
+        taken as m = 1.
+    within_limits : bool, optional
+        Shift the angles into the joint limits and mark the solutions that do
+        not fit as not ok (True), or leave every angle in (-pi, pi] (False,
+        the default, unlike :func:`ik_puma560`).
+    tol : float, optional
+        Tolerance on the last row of each ``T`` and on max |R R^T - I| of its
+        rotation block.
+    theta4_at_singularity : float, optional
+        theta4, rad, to use where sin(theta5) = 0.
+
+    Returns
+    -------
+    q : numpy.ndarray, shape (m, 8, 6)
+        Eight candidate solutions per pose, rad; k = 4 * shoulder + 2 * elbow + flip.
+    ok : numpy.ndarray of bool, shape (m, 8)
+        Which candidates are solutions (reachable, and within the limits when asked).
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a :class:`~robolib.kinematics.SerialArm`, ``T`` is not
+        numeric, or ``tol`` or ``theta4_at_singularity`` is not a real number.
+    ValueError
+        If ``arm`` does not have the PUMA 560 structure, or ``T`` is not shape
+        (m, 4, 4) or (4, 4), or a ``T[k]`` is not a finite homogeneous
+        transform with an orthonormal rotation block within ``tol``.
+
+    Notes
+    -----
+    Like :func:`ik_puma560`, it first replaces a rotation block that is
+    orthonormal only within a loose ``tol`` by the nearest rotation, so the
+    two give the same numbers for such a ``T`` too.
+
+    Examples
+    --------
+    Two poses, the second out of reach; the eight candidates of the first
+    are :func:`ik_puma560`'s:
+
+    >>> from robolib.models import puma560
+    >>> arm = puma560()
+    >>> T = fk(arm, np.radians([10, -30, 20, 40, 50, 60]))
+    >>> T_far = T.copy()
+    >>> T_far[:3, 3] = [2.0, 0.0, 0.0]
+    >>> q, ok = ik_puma560_batch(arm, np.stack([T, T_far]))
+    >>> q.shape, ok.sum(axis=1).tolist()
+    ((2, 8, 6), [8, 0])
+    >>> bool(np.allclose(q[0], ik_puma560(arm, T, within_limits=False), rtol=0, atol=1e-12))
+    True
     """
     a2, a3, d3, d4 = _puma_params(arm)
-    T = as_transform(T, "T", tol=as_scalar(tol, "tol"), batch=True)
+    T = _check_target(T, tol, batch=True)
     if arm.tool is not None:
         T = T @ inverse_transform(arm.tool)
     q, ok = _puma_closed_form(T[:, :3, :3], T[:, :3, 3], a2, a3, d3, d4, as_scalar(theta4_at_singularity, "theta4_at_singularity"))
@@ -327,13 +548,49 @@ def geometric_jacobian(arm, q):
     return jacobian(arm, q), fk(arm, q)
 
 
-def pose_error(T_target, T, check=True):
+def pose_error(T_target: ArrayLike, T: ArrayLike, check: bool = True) -> np.ndarray:
     """The 6-vector (position error, orientation error) taking ``T`` to ``T_target``, in the base frame.
 
     The orientation error is k * theta of the rotation R_target R^T (Craig
     eq. 2.81-2.82 computed robustly), so its norm is the angle between the
     two orientations.  ``check=False`` skips validating the two transforms,
     for callers in a loop that already have.
+
+    Parameters
+    ----------
+    T_target : array_like, shape (4, 4)
+        The goal pose, translation in m.
+    T : array_like, shape (4, 4)
+        The current pose, translation in m.
+    check : bool, optional
+        True (the default) validates both transforms (homogeneous, finite,
+        rotation blocks orthonormal within 1e-6).  False skips that, for
+        callers that have already validated them (:func:`ik_numeric`'s loop);
+        they must then be float arrays of shape (4, 4).
+
+    Returns
+    -------
+    numpy.ndarray, shape (6,)
+        (p_target - p, k theta): the position error, m, then the rotation
+        vector, rad, both in the base frame; linear part first, like the rows
+        of :func:`robolib.velocity.jacobian`.
+
+    Raises
+    ------
+    TypeError
+        With ``check=True``: if a transform is not numeric.
+    ValueError
+        If a transform is not a finite 4 x 4 homogeneous transform with an
+        orthonormal rotation block within 1e-6 (with ``check=False`` the
+        orthonormality of R_target R^T is still checked).
+
+    Examples
+    --------
+    A goal 0.1 m along x and turned 0.1 rad about z:
+
+    >>> from robolib.transforms import rotz, transform
+    >>> pose_error(transform(rotz(0.1), [0.1, 0.0, 0.0]), np.eye(4)).round(12).tolist()
+    [0.1, 0.0, 0.0, 0.0, 0.0, 0.1]
     """
     if check:
         T_target = as_transform(T_target, "T_target", tol=1e-6)
@@ -364,21 +621,48 @@ _TASK_ROWS = {"full": slice(0, 6), "position": slice(0, 3), "planar": [0, 1, 5]}
 
 @dataclass
 class NumericIK:
-    """The outcome of :func:`ik_numeric`."""
+    """The outcome of :func:`ik_numeric`.
+
+    Attributes
+    ----------
+    q : numpy.ndarray, shape (n,)
+        The joint values reached, rad (revolute, wrapped into (-pi, pi]) or m
+        (prismatic).
+    converged : bool
+        Whether the residual fell to ``tol`` or below.
+    residual : float
+        The norm of the final task-space error, metres and radians combined.
+    iterations : int
+        The number of steps taken.
+
+    Examples
+    --------
+    >>> NumericIK(q=np.array([0.5, -0.25]), converged=True, residual=0.0, iterations=3)
+    NumericIK(q=[ 0.5  -0.25], converged=True, residual=0.0e+00, iterations=3)
+    """
 
     q: np.ndarray
     converged: bool
     residual: float
     iterations: int
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return (
             f"NumericIK(q={np.array2string(self.q, precision=6, suppress_small=True)}, "
             f"converged={self.converged}, residual={self.residual:.1e}, iterations={self.iterations})"
         )
 
 
-def ik_numeric(arm, T, q0, task="full", tol=1e-10, max_iter=200, damping=1e-2, orth_tol=ROTATION_TOL):
+def ik_numeric(
+    arm: SerialArm,
+    T: ArrayLike,
+    q0: ArrayLike,
+    task: str = "full",
+    tol: float = 1e-10,
+    max_iter: int = 200,
+    damping: float = 1e-2,
+    orth_tol: float = ROTATION_TOL,
+) -> NumericIK:
     """Damped least squares (Levenberg-Marquardt) inverse kinematics from the start ``q0``.
 
     Each step solves (J^T J + lambda^2 I) dq = J^T e for the task-space
@@ -393,6 +677,66 @@ def ik_numeric(arm, T, q0, task="full", tol=1e-10, max_iter=200, damping=1e-2, o
     ``tol``, the residual |e| (metres and radians combined) and the number of
     iterations.  An unreachable ``T`` ends with ``converged=False`` and the
     configuration that came closest.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, n joints; ``T`` is the pose of its tool frame (of {N} without a tool).
+    T : array_like, shape (4, 4)
+        The goal ^0_T T, translation in m.
+    q0 : array_like, shape (n,)
+        The starting configuration, rad or m.  The solution found is usually
+        the one nearest ``q0``.
+    task : {"full", "position", "planar"}, optional
+        Which components of the pose to match.  ``"planar"`` needs every
+        alpha_{i-1} to be 0 or pi.
+    tol : float, optional
+        Stop when |e| <= ``tol`` (m and rad combined).
+    max_iter : int, optional
+        The most steps to take.
+    damping : float, optional
+        The initial damping lambda (dimensionless, as J^T J mixes m and rad).
+        It is kept within [1e-9, 1e6]; reaching 1e6 ends the search.
+    orth_tol : float, optional
+        Tolerance on the last row of ``T`` and on max |R R^T - I| of its
+        rotation block.
+
+    Returns
+    -------
+    NumericIK
+        ``q`` (n,), rad (revolute, wrapped into (-pi, pi]) or m, ``converged``,
+        ``residual`` and ``iterations``.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a :class:`~robolib.kinematics.SerialArm`, ``T`` or
+        ``q0`` is not numeric, or ``tol``, ``max_iter``, ``damping`` or
+        ``orth_tol`` is not a real number.
+    ValueError
+        If ``task`` is unknown, ``task="planar"`` is asked of a non-planar arm,
+        ``T`` is not a finite homogeneous transform with an orthonormal rotation
+        block within ``orth_tol``, ``q0`` does not have shape (n,), or a value
+        is not finite.  A rotation block accepted within a loose ``orth_tol`` is
+        replaced by the nearest rotation before solving.
+
+    Examples
+    --------
+    The three-link planar arm reaches a pose it was at, from another start:
+
+    >>> from robolib.models import planar_3link
+    >>> arm = planar_3link(0.3, 0.2, 0.1)
+    >>> result = ik_numeric(arm, fk(arm, [0.2, 0.3, 0.4]), [0.0, 0.1, 0.0], task="planar")
+    >>> result.converged, result.q.round(9).tolist()
+    (True, [0.2, 0.3, 0.4])
+
+    A point 2 m away is out of reach (0.6 m): the arm stretches towards it
+    and stops 1.4 m short:
+
+    >>> from robolib.transforms import transform
+    >>> far = ik_numeric(arm, transform(np.eye(3), [2.0, 0.0, 0.0]), [0.0, 0.1, 0.0], task="position")
+    >>> far.converged, round(far.residual, 6)
+    (False, 1.4)
     """
     check_arm(arm)
     if task not in _TASK_ROWS:
@@ -402,7 +746,7 @@ def ik_numeric(arm, T, q0, task="full", tol=1e-10, max_iter=200, damping=1e-2, o
         alphas = arm.dh_table()[:, 0]
         if not np.allclose(np.sin(alphas), 0.0, rtol=0, atol=1e-12):
             raise ValueError(f'task="planar" needs a planar arm (every alpha_(i-1) 0 or pi), got alphas (rad) {alphas.round(4).tolist()}')
-    T = as_transform(T, "T", tol=as_scalar(orth_tol, "orth_tol"))
+    T = _check_target(T, orth_tol, "orth_tol")
     q = as_vector(q0, arm.n, "q0").copy()
     tol, lam = as_scalar(tol, "tol"), as_scalar(damping, "damping")
     max_iter = int(as_scalar(max_iter, "max_iter"))
@@ -438,13 +782,57 @@ def _polish(arm, q, T):
     return result.q if result.residual < float(np.linalg.norm(pose_error(T, fk(arm, q)))) else q
 
 
-def nearest_solution(solutions, q_current, weights=None):
+def nearest_solution(
+    solutions: Sequence[ArrayLike] | ArrayLike, q_current: ArrayLike, weights: ArrayLike | None = None
+) -> tuple[np.ndarray, int] | tuple[None, None]:
     """The solution closest to ``q_current``, and its index (Craig Section 4.2, "multiple solutions").
 
     Distance is sum_i w_i |wrap(q_i - q_current_i)| with angles compared
     modulo 2 pi; ``weights`` default to 1.  Craig suggests weighting the big
     proximal joints more than the wrist, since moving them costs more.
     Returns ``(q, index)``, or ``(None, None)`` when ``solutions`` is empty.
+
+    Parameters
+    ----------
+    solutions : sequence of array_like, each shape (n,), or array_like of shape (k, n)
+        Candidate joint vectors, rad, as :func:`ik_puma560` or :func:`ik_planar3` return them.
+    q_current : array_like, shape (n,)
+        The current configuration, rad.
+    weights : array_like, shape (n,), optional
+        Non-negative weight per joint, dimensionless; default all 1.
+
+    Returns
+    -------
+    q : numpy.ndarray, shape (n,), or None
+        The nearest solution, rad, as given (not wrapped).
+    index : int or None
+        Its position in ``solutions``; the first one on a tie.
+
+    Raises
+    ------
+    TypeError
+        If ``solutions``, ``q_current`` or ``weights`` is not numeric.
+    ValueError
+        If ``q_current`` or ``weights`` does not have shape (n,), a weight is
+        negative, or a value is not finite.
+
+    Warnings
+    --------
+    Every joint is compared modulo 2 pi, so use it for revolute joints only.
+
+    Examples
+    --------
+    The planar arm's two solutions: near (80, -80, 80) degrees the second
+    wins; with the shoulder weighted alone, too:
+
+    >>> sols = ik_planar3(0.1, 0.1, np.radians(90), 0.1, 0.1)
+    >>> q, k = nearest_solution(sols, np.radians([80, -80, 80]))
+    >>> np.degrees(q).round(6).tolist(), k
+    ([90.0, -90.0, 90.0], 1)
+    >>> nearest_solution(sols, np.radians([10, 80, 0]), weights=[1, 0, 0])[1]
+    0
+    >>> nearest_solution([], [0.0, 0.0, 0.0])
+    (None, None)
     """
     if len(solutions) == 0:
         return None, None

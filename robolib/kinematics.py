@@ -1,7 +1,8 @@
 """Forward kinematics with Craig's modified (proximal) Denavit-Hartenberg convention (Chapter 3).
 
 A table row is ``(alpha_{i-1}, a_{i-1}, d_i, theta_i)`` in that order, as in
-the notes' Fig. 3.8 and Fig. 3.21.  Angles in radians, lengths in metres.
+the notes' Fig. 3.8 and Fig. 3.21.  Angles in radians (rad), lengths in
+metres (m).
 
 The link transform (Craig eq. 3.6) is the product of two screw motions,
 
@@ -11,12 +12,31 @@ and forward kinematics is their product along the chain (eq. 3.13).  The
 constant first factor depends only on the link, so :class:`SerialArm` keeps
 it; a batch of configurations is then propagated column by column, with one
 numpy operation per axis and link, and no Python loop over the batch.
+
+**Modified and standard DH.**  This is Craig's *modified (proximal)* DH
+convention: frame {i} sits on joint axis i, at the proximal end of link i,
+and the link transform is Rx(alpha_{i-1}) Dx(a_{i-1}) Rz(theta_i) Dz(d_i),
+with the twist and length indexed by the link before the joint.  The
+*standard (distal)* DH convention of Denavit and Hartenberg, used by Spong,
+Hutchinson and Vidyasagar, by Paul, by Corke's Robotics Toolbox
+``DHRobot`` built from ``RevoluteDH`` links, and by many other texts, puts
+frame {i} at the distal end of link i, on joint axis i + 1, and multiplies
+in the other order: Rz(theta_i) Dz(d_i) Dx(a_i) Rx(alpha_i).  The same four
+numbers give a different matrix, and a table in one convention is not a
+table in the other (the a and alpha columns move by one row, and the frames
+are elsewhere): convert the frames, not just the columns.  Corke's
+``RevoluteMDH`` links use Craig's convention.
 """
 
+from __future__ import annotations
+
 import math
+from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._validate import as_joint_array, as_matrix, as_scalar, as_transform, as_vector, check_arm
 from .chain import link_transforms
@@ -36,17 +56,65 @@ __all__ = [
     "common_normal",
 ]
 
+#: The values ``Link.joint`` may take.
 JOINT_TYPES = ("revolute", "prismatic")
 
 
-def link_transform(alpha, a, d, theta):
+def link_transform(alpha: float, a: float, d: float, theta: float) -> np.ndarray:
     """^{i-1}_i T = Rx(alpha_{i-1}) Dx(a_{i-1}) Rz(theta_i) Dz(d_i) (Craig eq. 3.6).
 
+    The transform of frame {i} described in frame {i-1} for one row of a
+    modified DH table: a screw along and about X_{i-1} (length a_{i-1}, twist
+    alpha_{i-1}), then a screw along and about Z_i (offset d_i, angle theta_i).
+
+    Parameters
+    ----------
+    alpha : float
+        Link twist alpha_{i-1}, rad: the angle from Z_{i-1} to Z_i about X_{i-1}.
+    a : float
+        Link length a_{i-1}, m: the distance from Z_{i-1} to Z_i along X_{i-1}.
+    d : float
+        Link offset d_i, m: the distance from X_{i-1} to X_i along Z_i.
+    theta : float
+        Joint angle theta_i, rad: the angle from X_{i-1} to X_i about Z_i.
+
+    Returns
+    -------
+    numpy.ndarray, shape (4, 4)
+        ^{i-1}_i T, translation in m.
+
+    Raises
+    ------
+    TypeError
+        If an argument is not a real number.
+    ValueError
+        If an argument is not finite.
+
+    Warnings
+    --------
+    This is Craig's modified (proximal) DH.  The standard (distal) DH of
+    Spong, Paul and Corke's ``DHRobot`` with ``RevoluteDH`` links is
+    Rz(theta_i) Dz(d_i) Dx(a_i) Rx(alpha_i), with frame {i} at the distal end
+    of link i; the same four numbers give a different matrix (below).
+
+    Examples
+    --------
     >>> link_transform(0, 0.1, 0, np.pi / 2).round(3)
     array([[ 0. , -1. ,  0. ,  0.1],
            [ 1. ,  0. ,  0. ,  0. ],
            [ 0. ,  0. ,  1. ,  0. ],
            [ 0. ,  0. ,  0. ,  1. ]])
+
+    It is the product of the two screws, in Craig's order, and not the
+    standard-DH product:
+
+    >>> from robolib.transforms import rotx, rotz, transform
+    >>> screw_x = transform(rotx(0.3), [0.2, 0.0, 0.0])   # Rx(alpha) Dx(a)
+    >>> screw_z = transform(rotz(0.5), [0.0, 0.0, 0.1])   # Rz(theta) Dz(d)
+    >>> bool(np.allclose(link_transform(0.3, 0.2, 0.1, 0.5), screw_x @ screw_z, rtol=0, atol=1e-15))
+    True
+    >>> bool(np.allclose(link_transform(0.3, 0.2, 0.1, 0.5), screw_z @ screw_x))   # standard DH
+    False
     """
     alpha, a = as_scalar(alpha, "alpha"), as_scalar(a, "a")
     d, theta = as_scalar(d, "d"), as_scalar(theta, "theta")
@@ -61,6 +129,81 @@ class Link:
     the joint variable is added.  ``com`` is the centre of mass and
     ``inertia`` the inertia tensor about it, both in the link's own frame {i}.
     ``qlim`` is ``(lower, upper)`` in radians or metres, or None.
+
+    The row is ``(alpha_{i-1}, a_{i-1}, d_i, theta_i)`` of Craig's modified
+    (proximal) DH convention (Craig eq. 3.6): the twist and length describe
+    the link *before* joint i, and frame {i} sits on joint axis i.
+
+    Parameters
+    ----------
+    alpha : float
+        Link twist alpha_{i-1}, rad.
+    a : float
+        Link length a_{i-1}, m.
+    d : float
+        Link offset d_i, m; for a prismatic joint, the offset the joint
+        variable is added to.
+    theta : float, optional
+        Joint angle theta_i, rad; for a revolute joint, the offset the joint
+        variable is added to.
+    joint : {"revolute", "prismatic"}, optional
+        The kind of joint i.
+    mass : float, optional
+        Link mass, kg, >= 0.
+    com : array_like, shape (3,), optional
+        Centre of mass, m, in frame {i}.
+    inertia : array_like, shape (3, 3), optional
+        Inertia tensor about the centre of mass, kg m^2, expressed in frame {i};
+        symmetric and positive semi-definite.
+    qlim : tuple of 2 float or None, optional
+        Joint limits ``(lower, upper)`` with lower < upper: rad for a revolute
+        joint, m for a prismatic one; None for no limits.
+
+    Attributes
+    ----------
+    alpha, a, d, theta : float
+        As given, as Python floats (rad, m, m, rad).
+    joint : str
+        ``"revolute"`` or ``"prismatic"``.
+    mass : float
+        kg.
+    com : numpy.ndarray, shape (3,)
+        m, read-only.
+    inertia : numpy.ndarray, shape (3, 3)
+        kg m^2, read-only.
+    qlim : tuple of 2 float or None
+        (lower, upper), rad or m.
+    is_revolute : bool
+        True for a revolute joint.
+
+    Raises
+    ------
+    TypeError
+        If ``alpha``, ``a``, ``d``, ``theta``, ``mass`` or a limit is not a
+        real number, or ``com`` or ``inertia`` is not numeric.
+    ValueError
+        If ``joint`` is not one of :data:`JOINT_TYPES`, ``mass`` is negative,
+        ``com`` is not shape (3,), ``inertia`` is not shape (3, 3), symmetric
+        (within 1e-9 relative) and positive semi-definite, ``qlim`` is not a
+        pair with lower < upper, or a value is not finite.
+
+    Warnings
+    --------
+    Modified DH, not the standard (distal) DH of Spong, Paul or Corke's
+    ``DHRobot`` with ``RevoluteDH`` links, whose row
+    ``(theta_i, d_i, a_i, alpha_i)`` belongs to a frame at the distal end of
+    link i (Rz(theta_i) Dz(d_i) Dx(a_i) Rx(alpha_i)).  A standard-DH table
+    cannot be typed in here row by row.
+
+    Examples
+    --------
+    >>> link = Link(np.pi / 2, 0.1, 0.0, qlim=(-1, 1))
+    >>> link.is_revolute, link.qlim, link.com.tolist()
+    (True, (-1.0, 1.0), [0.0, 0.0, 0.0])
+    >>> Link(0.0, 0.0, 0.0, joint="screw")
+    Traceback (most recent call last):
+        ...
+    ValueError: joint must be one of ('revolute', 'prismatic'), got 'screw'
     """
 
     alpha: float
@@ -71,7 +214,7 @@ class Link:
     mass: float = 0.0
     com: np.ndarray = field(default_factory=lambda: np.zeros(3))
     inertia: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
-    qlim: tuple = None
+    qlim: tuple[float, float] | None = None
 
     def __post_init__(self):
         set_ = lambda name, value: object.__setattr__(self, name, value)  # noqa: E731
@@ -102,7 +245,8 @@ class Link:
             set_("qlim", (lo, hi))
 
     @property
-    def is_revolute(self):
+    def is_revolute(self) -> bool:
+        """True for a revolute joint, False for a prismatic one."""
         return self.joint == "revolute"
 
 
@@ -111,9 +255,58 @@ class SerialArm:
 
     ``tool`` is ^N_T T, the tool frame {T} in the last link frame {N}
     (Craig's ^W_T T); :func:`fk` includes it.
+
+    The links are rows of a modified (proximal) DH table (Craig eq. 3.6); see
+    the module docstring for how that differs from standard DH.  An arm never
+    changes after construction.
+
+    Parameters
+    ----------
+    links : iterable of Link
+        The links 1..n, base first; at least one.
+    tool : array_like, shape (4, 4), optional
+        ^N_T T, a homogeneous transform (translation in m), or None for no
+        tool: the tool point is then the origin of frame {N}.
+    name : str, optional
+        A label for printing.
+
+    Attributes
+    ----------
+    links : tuple of Link
+        The links, base first.
+    tool : numpy.ndarray, shape (4, 4), or None
+        ^N_T T, translation in m.
+    name : str
+        The label.
+    n : int
+        The number of joints.
+    qlim : numpy.ndarray, shape (n, 2)
+        Joint limits, rad (revolute) or m (prismatic); +-inf where none.
+    joint_types : str
+        One letter per joint, ``"R"`` or ``"P"``.
+
+    Raises
+    ------
+    TypeError
+        If an entry of ``links`` is not a :class:`Link`, or ``tool`` is not numeric.
+    ValueError
+        If ``links`` is empty, or ``tool`` is not a finite 4 x 4 homogeneous
+        transform with an orthonormal rotation block.
+
+    Examples
+    --------
+    A revolute joint then a prismatic one whose offset is 0.5 m:
+
+    >>> arm = SerialArm([Link(0, 0, 0), Link(0, 0, 0.5, joint="prismatic", qlim=(0, 0.3))], name="RP")
+    >>> arm, arm.n
+    (SerialArm(name='RP', joints='RP'), 2)
+    >>> arm.qlim.tolist()
+    [[-inf, inf], [0.0, 0.3]]
+    >>> fk(arm, [np.pi / 2, 0.2])[:3, 3].round(12).tolist()   # d_2 = 0.5 + 0.2 m
+    [0.0, 0.0, 0.7]
     """
 
-    def __init__(self, links, tool=None, name=""):
+    def __init__(self, links: Iterable[Link], tool: ArrayLike | None = None, name: str = "") -> None:
         links = list(links)
         if not links:
             raise ValueError("links must hold at least one Link, got none")
@@ -142,24 +335,24 @@ class SerialArm:
         self._memo = {}
 
     @property
-    def n(self):
+    def n(self) -> int:
         """Number of joints."""
         return len(self.links)
 
     @property
-    def qlim(self):
-        """Joint limits as an (n, 2) array; +-inf where a link has none."""
+    def qlim(self) -> np.ndarray:
+        """Joint limits as an (n, 2) array (rad or m, lower then upper); +-inf where a link has none."""
         return np.array([link.qlim if link.qlim is not None else (-np.inf, np.inf) for link in self.links])
 
     @property
-    def joint_types(self):
+    def joint_types(self) -> str:
         """A string with one letter per joint: R (revolute) or P (prismatic)."""
         return "".join("R" if link.is_revolute else "P" for link in self.links)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"SerialArm(name={self.name!r}, joints={self.joint_types!r})"
 
-    def memo(self, key, compute):
+    def memo(self, key: Hashable, compute: Callable[[], Any]) -> Any:
         """A fact derived from this arm, computed by ``compute()`` on first use and kept.
 
         Other modules keep per-arm results here (the PUMA 560 parameters of the
@@ -175,12 +368,54 @@ class SerialArm:
             self._memo[key] = compute()
         return self._memo[key]
 
-    def dh_table(self):
-        """The DH table as an (n, 4) array with columns alpha_{i-1}, a_{i-1}, d_i, theta_i (offsets)."""
+    def dh_table(self) -> np.ndarray:
+        """The DH table as an (n, 4) array with columns alpha_{i-1}, a_{i-1}, d_i, theta_i (offsets).
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 4)
+            One modified-DH row per link: rad, m, m, rad.  The theta column
+            (revolute) or d column (prismatic) holds the constant offset only.
+
+        Examples
+        --------
+        >>> from robolib.models import planar_2link
+        >>> planar_2link(1.0, 0.5).dh_table().tolist()
+        [[0.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]]
+        """
         return np.array([[link.alpha, link.a, link.d, link.theta] for link in self.links])
 
-    def joint_values(self, q):
-        """The (theta_i, d_i) of every row for joint values ``q`` (n,): two arrays of shape (n,)."""
+    def joint_values(self, q: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+        """The (theta_i, d_i) of every row for joint values ``q`` (n,): two arrays of shape (n,).
+
+        Each joint variable is added to its link's offset: to theta_i for a
+        revolute joint, to d_i for a prismatic one.
+
+        Parameters
+        ----------
+        q : array_like, shape (n,)
+            Joint values, rad (revolute) or m (prismatic).
+
+        Returns
+        -------
+        theta : numpy.ndarray, shape (n,)
+            theta_i of every row, rad.
+        d : numpy.ndarray, shape (n,)
+            d_i of every row, m.
+
+        Raises
+        ------
+        TypeError
+            If ``q`` is not numeric.
+        ValueError
+            If ``q`` does not have shape (n,) or is not finite.
+
+        Examples
+        --------
+        >>> arm = SerialArm([Link(0, 0, 0, theta=0.1), Link(0, 0, 0.5, joint="prismatic")])
+        >>> [x.tolist() for x in arm.joint_values([1.0, 0.2])]
+        [[1.1, 0.0], [0.0, 0.7]]
+        """
         q = as_vector(q, self.n, "q")
         theta0, d0 = np.array(self._theta), np.array(self._d)
         theta = np.where(self._revolute, theta0 + q, theta0)
@@ -290,12 +525,51 @@ def _joints(arm, q, check):
     return (q2, True) if q2.ndim == 2 else (q2[None, :], False)
 
 
-def link_frames(arm, q, check=True):
+def link_frames(arm: SerialArm, q: ArrayLike, check: bool = True) -> np.ndarray:
     """Every ^0_i T, i = 1..n (and ^0_T T last when the arm has a tool) (Craig eq. 3.13).
 
     Returns an array of shape (n, 4, 4) for one configuration, (m, n, 4, 4)
     for a batch ``q`` of shape (m, n); with a tool, n + 1 frames.  ``check=False``
     skips validating ``arm`` and ``q``, for callers in a loop that already have.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, n joints.
+    q : array_like, shape (n,) or (m, n)
+        Joint values, rad (revolute) or m (prismatic); one configuration or a
+        batch of m.
+    check : bool, optional
+        True (the default) validates ``arm`` and ``q``.  False skips that, for
+        callers that have already validated them (an iterative solver's inner
+        loop); ``q`` must then be a finite float array of shape (n,) or (m, n),
+        or the result is undefined.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 4, 4) or (m, n, 4, 4); n + 1 frames with a tool
+        ^0_1 T, ..., ^0_n T (then ^0_T T), translations in m.
+
+    Raises
+    ------
+    TypeError
+        With ``check=True``: if ``arm`` is not a :class:`SerialArm` or ``q`` is not numeric.
+    ValueError
+        With ``check=True``: if ``q`` does not have shape (n,) or (m, n), or is not finite.
+
+    Examples
+    --------
+    The three-link planar arm: the origins of {1}, {2}, {3} and the tool,
+    the last frame equal to :func:`fk`:
+
+    >>> from robolib.models import planar_3link
+    >>> arm = planar_3link(0.1, 0.1, 0.05)
+    >>> q = np.radians([30, 40, 30])
+    >>> frames = link_frames(arm, q)
+    >>> frames.shape, frames[:, :2, 3].round(4).tolist()
+    ((4, 4, 4), [[0.0, 0.0], [0.0866, 0.05], [0.1208, 0.144], [0.1121, 0.1932]])
+    >>> bool(np.allclose(frames[-1], fk(arm, q))), link_frames(arm, np.zeros((5, 3))).shape
+    (True, (5, 4, 4, 4))
     """
     q2, batched = _joints(arm, q, check)
     if not batched:
@@ -309,19 +583,54 @@ def link_frames(arm, q, check=True):
     return np.stack(frames, axis=1)
 
 
-def fk(arm, q, check=True):
+def fk(arm: SerialArm, q: ArrayLike, check: bool = True) -> np.ndarray:
     """Forward kinematics: ^0_N T, times the tool transform if the arm has one (Craig eq. 3.13).
 
     ``q`` has shape (n,) for one configuration, giving (4, 4), or (m, n) for a
     batch, giving (m, 4, 4), computed without a Python loop over the batch.
+
+    ``check=False`` skips validating ``arm`` and ``q``, for callers in a loop
+    that already have (the iterations of :func:`robolib.inverse.ik_numeric`).
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, n joints.
+    q : array_like, shape (n,) or (m, n)
+        Joint values, rad (revolute) or m (prismatic); one configuration or a
+        batch of m.
+    check : bool, optional
+        True (the default) validates ``arm`` and ``q``.  False skips that, for
+        callers that have already validated them; ``q`` must then be a finite
+        float array of shape (n,) or (m, n), or the result is undefined.
+
+    Returns
+    -------
+    numpy.ndarray, shape (4, 4) or (m, 4, 4)
+        ^0_N T, or ^0_T T = ^0_N T ^N_T T with a tool; translation in m.
+
+    Raises
+    ------
+    TypeError
+        With ``check=True``: if ``arm`` is not a :class:`SerialArm` or ``q`` is not numeric.
+    ValueError
+        With ``check=True``: if ``q`` does not have shape (n,) or (m, n), or is not finite.
+
+    Examples
+    --------
+    The notes' three-link planar arm (Fig. 3.8), tool position at
+    theta = (30, 40, 30) degrees:
 
     >>> from robolib.models import planar_3link
     >>> arm = planar_3link(0.1, 0.1, 0.05)
     >>> fk(arm, np.radians([30, 40, 30]))[:2, 3].round(4)
     array([0.1121, 0.1932])
 
-    ``check=False`` skips validating ``arm`` and ``q``, for callers in a loop
-    that already have (the iterations of :func:`robolib.inverse.ik_numeric`).
+    A batch gives one transform per row; stretched out, the tool is at
+    L1 + L2 + L3 = 0.25 m:
+
+    >>> fk(arm, np.radians([[30, 40, 30], [0, 0, 0]]))[:, :2, 3].round(4).tolist()
+    [[0.1121, 0.1932], [0.25, 0.0]]
     """
     q2, batched = _joints(arm, q, check)
     if not batched:
@@ -335,26 +644,103 @@ def fk(arm, q, check=True):
     return _assemble(X, Y, Z, P)
 
 
-def tool_in_station(T_B_S, T_B_W, T_W_T):
+def tool_in_station(T_B_S: ArrayLike, T_B_W: ArrayLike, T_W_T: ArrayLike) -> np.ndarray:
     """Where is the tool? ^S_T T = (^B_S T)^-1 ^B_W T ^W_T T (Craig eq. 3.18).
 
     ``T_B_S`` is the station in the base frame, ``T_B_W`` the wrist in the
     base frame (forward kinematics, ^0_N T) and ``T_W_T`` the tool in the
     wrist frame.
+
+    Parameters
+    ----------
+    T_B_S : array_like, shape (4, 4)
+        ^B_S T, the station frame {S} in the base frame {B}; translation in m.
+    T_B_W : array_like, shape (4, 4)
+        ^B_W T, the wrist frame {W} in {B}; translation in m.
+    T_W_T : array_like, shape (4, 4)
+        ^W_T T, the tool frame {T} in {W}; translation in m.
+
+    Returns
+    -------
+    numpy.ndarray, shape (4, 4)
+        ^S_T T, the tool in the station frame; translation in m.
+
+    Raises
+    ------
+    TypeError
+        If an argument is not numeric.
+    ValueError
+        If an argument is not a finite 4 x 4 homogeneous transform with an
+        orthonormal rotation block (within ``ROTATION_TOL``).
+
+    See Also
+    --------
+    wrist_for_goal : the same equation solved for ^B_W T.
+
+    Examples
+    --------
+    The station 0.5 m along x_B; the wrist at (0.5, 0.2, 0) m turned 90
+    degrees about z; the tool 0.1 m along x_W, so 0.1 m along y_B.  The tool
+    is then 0.3 m along y_S:
+
+    >>> from robolib.transforms import rotz, transform
+    >>> T_B_S = transform(np.eye(3), [0.5, 0.0, 0.0])
+    >>> T_B_W = transform(rotz(np.pi / 2), [0.5, 0.2, 0.0])
+    >>> T_W_T = transform(np.eye(3), [0.1, 0.0, 0.0])
+    >>> (tool_in_station(T_B_S, T_B_W, T_W_T)[:3, 3].round(12) + 0.0).tolist()
+    [0.0, 0.3, 0.0]
     """
     return inverse_transform(T_B_S) @ as_transform(T_B_W, "T_B_W") @ as_transform(T_W_T, "T_W_T")
 
 
-def wrist_for_goal(T_B_S, T_S_G, T_W_T):
+def wrist_for_goal(T_B_S: ArrayLike, T_S_G: ArrayLike, T_W_T: ArrayLike) -> np.ndarray:
     """Where must the wrist go?  ^B_W T = ^B_S T ^S_G T (^W_T T)^-1 (eq. 3.18 solved for ^B_W T).
 
     Setting the tool frame {T} equal to the goal {G} in eq. 3.18 and solving
     for the wrist gives the pose that inverse kinematics must reach.
+
+    Parameters
+    ----------
+    T_B_S : array_like, shape (4, 4)
+        ^B_S T, the station frame {S} in the base frame {B}; translation in m.
+    T_S_G : array_like, shape (4, 4)
+        ^S_G T, the goal frame {G} in {S}; translation in m.
+    T_W_T : array_like, shape (4, 4)
+        ^W_T T, the tool frame {T} in the wrist frame {W}; translation in m.
+
+    Returns
+    -------
+    numpy.ndarray, shape (4, 4)
+        ^B_W T, the wrist pose that puts {T} on {G}; translation in m.
+
+    Raises
+    ------
+    TypeError
+        If an argument is not numeric.
+    ValueError
+        If an argument is not a finite 4 x 4 homogeneous transform with an
+        orthonormal rotation block (within ``ROTATION_TOL``).
+
+    See Also
+    --------
+    tool_in_station : eq. 3.18 itself.
+
+    Examples
+    --------
+    The round trip: the goal where :func:`tool_in_station` says the tool is
+    gives the wrist pose back.
+
+    >>> from robolib.transforms import rotz, transform
+    >>> T_B_S, T_W_T = transform(np.eye(3), [0.5, 0.0, 0.0]), transform(np.eye(3), [0.1, 0.0, 0.0])
+    >>> T_B_W = transform(rotz(np.pi / 2), [0.5, 0.2, 0.0])
+    >>> T_S_G = tool_in_station(T_B_S, T_B_W, T_W_T)
+    >>> bool(np.allclose(wrist_for_goal(T_B_S, T_S_G, T_W_T), T_B_W, rtol=0, atol=1e-12))
+    True
     """
     return as_transform(T_B_S, "T_B_S") @ as_transform(T_S_G, "T_S_G") @ inverse_transform(T_W_T)
 
 
-def wrap_to_limits(arm, q):
+def wrap_to_limits(arm: SerialArm, q: ArrayLike) -> tuple[np.ndarray, bool | np.ndarray]:
     """Shift each revolute angle by a multiple of 2 pi into its joint limits where possible.
 
     Returns ``(q_wrapped, ok)``: ``q_wrapped`` has the shape of ``q`` (n,) or
@@ -362,6 +748,45 @@ def wrap_to_limits(arm, q):
     within its limits.  A revolute angle already within its limits is kept; one
     outside is replaced by the representative theta + 2 pi k nearest the
     middle of the range.  Prismatic joints are never shifted.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, n joints, with limits ``Link.qlim`` (joints without limits are
+        always within them).
+    q : array_like, shape (n,) or (m, n)
+        Joint values, rad (revolute) or m (prismatic).
+
+    Returns
+    -------
+    q_wrapped : numpy.ndarray, shape (n,) or (m, n)
+        ``q`` with revolute angles shifted by multiples of 2 pi where that
+        brings them within their limits, rad or m.  An angle that no shift
+        brings within its limits is left as it was.
+    ok : bool or numpy.ndarray of bool, shape (m,)
+        Whether every joint of ``q_wrapped`` (of each row) is within its limits.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a :class:`SerialArm` or ``q`` is not numeric.
+    ValueError
+        If ``q`` does not have shape (n,) or (m, n), or is not finite.
+
+    Examples
+    --------
+    The PUMA 560's theta1 range is [-160, 160] degrees and theta4's [-110, 170]:
+    -200 degrees for theta1 becomes 160, but 200 for theta4 cannot be
+    shifted in (200 - 360 = -160 is out too):
+
+    >>> from robolib.models import puma560
+    >>> arm = puma560()
+    >>> q, ok = wrap_to_limits(arm, np.radians([-200, 0, 0, 0, 0, 0]))
+    >>> np.degrees(q).round(6).tolist(), ok
+    ([160.0, 0.0, 0.0, 0.0, 0.0, 0.0], True)
+    >>> q, ok = wrap_to_limits(arm, np.radians([0, 0, 0, 200, 0, 0]))
+    >>> np.degrees(q).round(6).tolist(), ok
+    ([0.0, 0.0, 0.0, 200.0, 0.0, 0.0], False)
     """
     check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
@@ -377,8 +802,43 @@ def wrap_to_limits(arm, q):
     return (out, ok) if batched else (out[0], bool(ok[0]))
 
 
-def within_limits(arm, q):
-    """True where every joint of ``q`` lies within its limits (no wrapping)."""
+def within_limits(arm: SerialArm, q: ArrayLike) -> bool | np.ndarray:
+    """True where every joint of ``q`` lies within its limits (no wrapping).
+
+    The limits are closed intervals ``Link.qlim``; a joint without limits is
+    always within them.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, n joints.
+    q : array_like, shape (n,) or (m, n)
+        Joint values, rad (revolute) or m (prismatic).
+
+    Returns
+    -------
+    bool or numpy.ndarray of bool, shape (m,)
+        For one configuration a bool, for a batch one per row.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a :class:`SerialArm` or ``q`` is not numeric.
+    ValueError
+        If ``q`` does not have shape (n,) or (m, n), or is not finite.
+
+    See Also
+    --------
+    wrap_to_limits : shifts revolute angles by 2 pi into their limits first.
+
+    Examples
+    --------
+    The PUMA 560's theta1 range is [-160, 160] degrees:
+
+    >>> from robolib.models import puma560
+    >>> within_limits(puma560(), np.radians([[0, 0, 0, 0, 0, 0], [170, 0, 0, 0, 0, 0]])).tolist()
+    [True, False]
+    """
     check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
     lim = arm.qlim
@@ -386,14 +846,47 @@ def within_limits(arm, q):
     return ok if batched else bool(ok[0])
 
 
-def random_configurations(arm, m, seed=0):
+def random_configurations(arm: SerialArm, m: int, seed: int | None = 0) -> np.ndarray:
     """``m`` configurations drawn uniformly within the joint limits, as an (m, n) array.
 
     Revolute joints without limits are drawn from [-pi, pi); a prismatic
     joint without limits is an error.  ``seed`` makes the draw reproducible.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, n joints.
+    m : int
+        How many configurations, a whole number >= 1.
+    seed : int or None, optional
+        Seed of :func:`numpy.random.default_rng`; the same seed gives the same
+        draw.  None draws fresh entropy.
+
+    Returns
+    -------
+    numpy.ndarray, shape (m, n)
+        Joint values, rad (revolute) or m (prismatic).
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a :class:`SerialArm` or ``m`` is not a real number.
+    ValueError
+        If ``m`` is not a whole number >= 1, or a prismatic joint has no limits.
+
+    Examples
+    --------
+    >>> from robolib.models import puma560
+    >>> arm = puma560()
+    >>> Q = random_configurations(arm, 3, seed=1)
+    >>> Q.shape, within_limits(arm, Q).tolist(), bool(np.array_equal(Q, random_configurations(arm, 3, seed=1)))
+    ((3, 6), [True, True, True], True)
     """
     check_arm(arm)
-    m = int(as_scalar(m, "m"))
+    m_value = as_scalar(m, "m")
+    if m_value != int(m_value):
+        raise ValueError(f"m must be a whole number of configurations, got {m_value:g}")
+    m = int(m_value)
     if m < 1:
         raise ValueError(f"m must be >= 1, got {m}")
     lim = arm.qlim.copy()
@@ -405,7 +898,9 @@ def random_configurations(arm, m, seed=0):
     return lim[:, 0] + (lim[:, 1] - lim[:, 0]) * rng.random((m, arm.n))
 
 
-def common_normal(p1, z1, p2, z2, tol=1e-12):
+def common_normal(
+    p1: ArrayLike, z1: ArrayLike, p2: ArrayLike, z2: ArrayLike, tol: float = 1e-12
+) -> tuple[float, float, np.ndarray, np.ndarray, np.ndarray]:
     """Link length and twist between two joint axes (Craig Section 3.3).
 
     Axis 1 passes through ``p1`` with direction ``z1``, axis 2 through ``p2``
@@ -415,6 +910,52 @@ def common_normal(p1, z1, p2, z2, tol=1e-12):
     direction ``x`` (from axis 1 towards axis 2), and the points where the
     normal meets each axis.  For parallel axes the normal through ``p1`` is
     used; for intersecting axes (a = 0) ``x`` is z1 x z2 normalised.
+
+    Parameters
+    ----------
+    p1, p2 : array_like, shape (3,)
+        A point on each axis, m.
+    z1, z2 : array_like, shape (3,)
+        The direction of each axis (any non-zero length; normalised here).
+    tol : float, optional
+        Below this norm a direction counts as zero, |z1 x z2| (of the unit
+        directions) as parallel, and a distance (m) as zero.
+
+    Returns
+    -------
+    a : float
+        The distance between the axes, m, >= 0: a_{i-1} when axis 1 is Z_{i-1}
+        and axis 2 is Z_i.
+    alpha : float
+        The twist from ``z1`` to ``z2`` about ``x``, rad, in (-pi, pi].
+    foot1, foot2 : numpy.ndarray, shape (3,)
+        Where the common normal meets axis 1 and axis 2, m.
+    x : numpy.ndarray, shape (3,)
+        The unit direction of the normal, X_{i-1} in Craig's frame assignment.
+
+    Raises
+    ------
+    TypeError
+        If a point or direction is not numeric.
+    ValueError
+        If a point or direction does not have shape (3,) or is not finite, a
+        direction is zero, or the two axes coincide (their normal is not
+        defined).
+
+    Examples
+    --------
+    Perpendicular skew axes 1 m apart; parallel axes 2 m apart; intersecting
+    axes, where ``x`` is z1 x z2:
+
+    >>> a, alpha, foot1, foot2, x = common_normal([0, 0, 0], [0, 0, 1], [1, 0, 0], [0, 1, 0])
+    >>> a, round(math.degrees(alpha), 6), foot2.tolist(), x.tolist()
+    (1.0, -90.0, [1.0, 0.0, 0.0], [1.0, 0.0, 0.0])
+    >>> a, alpha, *_ = common_normal([0, 0, 0], [0, 0, 1], [0, 2, 5], [0, 0, 1])
+    >>> a, alpha
+    (2.0, 0.0)
+    >>> a, alpha, foot1, foot2, x = common_normal([0, 0, 0], [0, 0, 1], [0, 0, 3], [1, 0, 0])
+    >>> a, round(math.degrees(alpha), 6), foot1.tolist(), x.tolist()
+    (0.0, 90.0, [0.0, 0.0, 3.0], [0.0, 1.0, 0.0])
     """
     p1, p2 = as_vector(p1, 3, "p1"), as_vector(p2, 3, "p2")
     z1, z2 = as_vector(z1, 3, "z1"), as_vector(z2, 3, "z2")

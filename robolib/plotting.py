@@ -5,7 +5,10 @@ creates its artists once and moves them on :meth:`ArmDrawing.update`, which
 is what sliders need: moving lines is much faster than drawing new ones.
 """
 
+from __future__ import annotations
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._validate import as_transform
 
@@ -25,8 +28,21 @@ __all__ = [
 AXIS_COLORS = ("tab:red", "tab:green", "tab:blue")
 
 
-def use_book_style():
-    """Large, readable defaults for lecture screens and the HTML book."""
+def use_book_style() -> None:
+    """Large, readable defaults for lecture screens and the HTML book.
+
+    Sets matplotlib's global ``rcParams``: a 6.4 x 4.4 inch figure at 96 dpi,
+    12 pt text, a light grid, and tight bounding boxes when saving.  Every
+    chapter notebook calls it in its first cell.
+
+    Examples
+    --------
+    >>> import matplotlib as mpl
+    >>> with mpl.rc_context():  # the doctest leaves the global style as it was
+    ...     use_book_style()
+    ...     print(mpl.rcParams["font.size"], mpl.rcParams["axes.grid"], mpl.rcParams["savefig.bbox"])
+    12.0 True tight
+    """
     import matplotlib as mpl
 
     mpl.rcParams.update(
@@ -47,12 +63,59 @@ def _is_3d(ax):
     return getattr(ax, "name", "") == "3d"
 
 
-def draw_frame(ax, T, label="", length=1.0, linewidth=2.0, alpha=1.0):
+def draw_frame(ax, T: ArrayLike, label: str = "", length: float = 1.0, linewidth: float = 2.0, alpha: float = 1.0):
     """Draw frame ``T`` (4 x 4) as three coloured arrows, labelled ``{label}``.
 
     On a 2D axes only the x and y axes of the frame are drawn, projected
-    onto the plane of the page.
+    onto the plane of the page.  The axes are red, green and blue
+    (:data:`AXIS_COLORS`) for x, y and z.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        A 2D axes, or a 3D one (``projection="3d"``).
+    T : array_like
+        The frame as a 4 x 4 homogeneous transform ^ref_F T, position in m.
+        Its rotation must be orthonormal within 1e-3, so that matrices typed
+        from the notes to four decimals draw.
+    label : str, optional
+        The frame's name, drawn as ``{label}`` near its origin; "" for none.
+    length : float, optional
+        The length of each arrow, in the units of the position (m).
+    linewidth : float, optional
+        Arrow width in points.
+    alpha : float, optional
+        Opacity, 0 to 1.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        ``ax``.
+
+    Raises
+    ------
+    TypeError
+        If ``T`` is not numeric.
+    ValueError
+        If ``T`` is not 4 x 4 and finite, its last row is not (0, 0, 0, 1), or
+        its rotation is not a proper rotation within 1e-3.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> _ = draw_frame(ax, np.eye(4), "A")
+    >>> [t.get_text() for t in ax.texts]  # two arrows (annotations without text) and the label
+    ['', '', '{A}']
+    >>> fig3 = plt.figure()
+    >>> ax3 = fig3.add_subplot(projection="3d")
+    >>> _ = draw_frame(ax3, np.eye(4), "B")
+    >>> len(ax3.collections), [t.get_text() for t in ax3.texts]  # three arrows in 3D
+    (3, ['{B}'])
+    >>> plt.close(fig); plt.close(fig3)
     """
+    # 1e-3, looser than ROTATION_TOL: frames typed from the notes to four decimals must still draw.
     T = as_transform(T, "T", tol=1e-3)
     o = T[:3, 3]
     if _is_3d(ax):
@@ -75,7 +138,7 @@ def draw_frame(ax, T, label="", length=1.0, linewidth=2.0, alpha=1.0):
     return ax
 
 
-def arm_skeleton(arm, q, frames=None):
+def arm_skeleton(arm, q: ArrayLike, frames: np.ndarray | None = None) -> np.ndarray:
     """The polyline that draws ``arm`` at ``q``: an (k, 3) array of points in the base frame.
 
     For each link it runs from the origin of {i-1} along x_{i-1} by a_{i-1}
@@ -84,6 +147,39 @@ def arm_skeleton(arm, q, frames=None):
     arms this is the familiar chain of link lengths; for the PUMA it shows
     the shoulder offset d3 and the forearm offset a3 as they are.
     ``frames`` may pass a precomputed :func:`~robolib.kinematics.link_frames` stack.
+
+    Parameters
+    ----------
+    arm : robolib.kinematics.SerialArm
+        The arm (Craig's modified DH parameters).
+    q : array_like
+        Joint values, shape (n,): rad for revolute joints, m for prismatic ones.
+    frames : numpy.ndarray, optional
+        ``link_frames(arm, q)``, shape (n, 4, 4), or (n + 1, 4, 4) with a tool, to save recomputing it.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (k, 3), in m in the base frame {0}: the base origin first, the
+        tool origin (or the origin of {n}) last.  A point repeats where a
+        length is zero.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a ``SerialArm`` or ``q`` is not numeric (when ``frames`` is None).
+    ValueError
+        If ``q`` does not have shape (n,) or is not finite (when ``frames`` is None).
+
+    Examples
+    --------
+    The two-link planar arm (l1 = 1, l2 = 0.5, the second length as a tool
+    offset) with its elbow bent 90 degrees:
+
+    >>> from robolib.models import planar_2link
+    >>> pts = arm_skeleton(planar_2link(1.0, 0.5), [0.0, np.pi / 2])
+    >>> (pts.round(4) + 0.0).tolist()
+    [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 0.5, 0.0]]
     """
     from .kinematics import link_frames
 
@@ -100,8 +196,32 @@ def arm_skeleton(arm, q, frames=None):
     return np.array(pts)
 
 
-def set_axes_equal(ax, center, radius):
-    """Equal scale on every axis of a 3D (or 2D) axes: a cube (square) of half-width ``radius`` around ``center``."""
+def set_axes_equal(ax, center: ArrayLike, radius: float) -> None:
+    """Equal scale on every axis of a 3D (or 2D) axes: a cube (square) of half-width ``radius`` about ``center``.
+
+    On a 3D axes the box aspect is set to a cube and each axis gets at most
+    five major ticks; on a 2D axes the aspect is set to "equal".
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        A 2D or 3D axes.
+    center : array_like
+        The centre (x, y, z) in m; on a 2D axes (x, y) is enough.
+    radius : float
+        Half the side of the cube, in m.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig = plt.figure()
+    >>> ax = fig.add_subplot(projection="3d")
+    >>> set_axes_equal(ax, (1.0, 0.0, 0.5), 2.0)
+    >>> [[float(v) for v in lim] for lim in (ax.get_xlim(), ax.get_ylim(), ax.get_zlim())]
+    [[-1.0, 3.0], [-2.0, 2.0], [-1.5, 2.5]]
+    >>> plt.close(fig)
+    """
     c = np.asarray(center, dtype=float)
     ax.set_xlim(c[0] - radius, c[0] + radius)
     ax.set_ylim(c[1] - radius, c[1] + radius)
@@ -116,13 +236,62 @@ def set_axes_equal(ax, center, radius):
         ax.set_aspect("equal")
 
 
-def draw_arm(ax, arm, q, frames=False, frame_length=None, color="0.25", label=None):
+def draw_arm(
+    ax,
+    arm,
+    q: ArrayLike,
+    frames: bool = False,
+    frame_length: float | None = None,
+    color="0.25",
+    label: str | None = None,
+) -> np.ndarray:
     """Draw ``arm`` at configuration ``q``: links as the polyline of :func:`arm_skeleton`.
 
     Works on 2D axes (the x-y plane) and 3D axes.  With ``frames=True`` every
     link frame is drawn too; frames that share an origin (such as {0} and
     {1}, or a spherical wrist's {4}, {5}, {6}) get one joint label, "{4,5,6}".
     Returns the ^0_i T stack that was drawn.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        A 2D or 3D axes.
+    arm : robolib.kinematics.SerialArm
+    q : array_like
+        Joint values, shape (n,): rad or m.
+    frames : bool, optional
+        Draw every link frame ({0} to {n}, and {T} for a tool).
+    frame_length : float, optional
+        Arrow length in m; default 0.15 times the farthest skeleton point's distance from the base.
+    color : matplotlib color, optional
+        The links' colour.
+    label : str, optional
+        A legend label for the links.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``link_frames(arm, q)``: shape (n, 4, 4), or (n + 1, 4, 4) with a tool.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a ``SerialArm`` or ``q`` is not numeric.
+    ValueError
+        If ``q`` does not have shape (n,) or is not finite.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> from robolib.models import planar_2link
+    >>> fig, ax = plt.subplots()
+    >>> Ts = draw_arm(ax, planar_2link(1.0, 0.5), [0.0, np.pi / 2], frames=True)
+    >>> len(Ts), len(ax.lines)  # {1}, {2} and the tool {T}; one polyline
+    (3, 1)
+    >>> [t.get_text() for t in ax.texts if t.get_text()]  # {0} and {1} share their origin
+    ['{0,1}', '{2}', '{T}']
+    >>> plt.close(fig)
     """
     from .kinematics import link_frames
 
@@ -164,6 +333,43 @@ class ArmDrawing:
     or ``"all"`` (a triad at every frame).  ``trace`` keeps a line through
     the last ``trace`` tool positions.  In 2D the x-y plane is drawn.
 
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        A 2D or 3D axes.
+    arm : robolib.kinematics.SerialArm
+    q : array_like
+        The first configuration, shape (n,): rad or m.
+    frames : {"tool", "all", None}, optional
+    frame_length : float, optional
+        Triad length in m; default 0.12 times the sum of |a| and |d| over the links (plus the tool offset).
+    color : matplotlib color, optional
+    linewidth : float, optional
+        The links' width in points.
+    label : str, optional
+        A legend label for the links.
+    trace : int, optional
+        How many past tool positions the dotted trace keeps; 0 for no trace.
+    alpha : float, optional
+        Opacity, 0 to 1.
+
+    Attributes
+    ----------
+    line, joints : matplotlib.lines.Line2D
+        The links, and the joints as circles.
+    triads : list of list of Line2D
+        One [x, y(, z)] triple of lines per drawn frame.
+    trace_line : Line2D or None
+
+    Raises
+    ------
+    KeyError
+        If ``frames`` is not "tool", "all" or None.
+    TypeError, ValueError
+        For a bad ``arm`` or ``q``, as :func:`robolib.kinematics.link_frames`.
+
+    Examples
+    --------
     >>> import matplotlib; matplotlib.use("Agg")
     >>> from matplotlib.figure import Figure
     >>> from robolib.models import planar_3link
@@ -171,11 +377,25 @@ class ArmDrawing:
     >>> from robolib.kinematics import fk
     >>> arm = planar_3link(0.1, 0.1, 0.05)
     >>> drawing = ArmDrawing(ax, arm, [0, 0, 0])
+    >>> len(ax.lines)  # links, joints, and the x and y lines of the tool triad
+    4
     >>> bool(np.allclose(drawing.update([0.1, 0.2, 0.3])[-1], fk(arm, [0.1, 0.2, 0.3])[:3, 3]))
     True
     """
 
-    def __init__(self, ax, arm, q, frames="tool", frame_length=None, color="0.25", linewidth=4, label=None, trace=0, alpha=1.0):
+    def __init__(
+        self,
+        ax,
+        arm,
+        q: ArrayLike,
+        frames: str | None = "tool",
+        frame_length: float | None = None,
+        color="0.25",
+        linewidth: float = 4,
+        label: str | None = None,
+        trace: int = 0,
+        alpha: float = 1.0,
+    ):
         from .kinematics import link_frames
 
         self.ax, self.arm = ax, arm
@@ -207,8 +427,40 @@ class ArmDrawing:
         else:
             line.set_data(xyz[:, 0], xyz[:, 1])
 
-    def update(self, q, frames=None, points=None):
-        """Move the drawing to configuration ``q``; returns the skeleton points."""
+    def update(self, q: ArrayLike, frames: np.ndarray | None = None, points: np.ndarray | None = None) -> np.ndarray:
+        """Move the drawing to configuration ``q``; returns the skeleton points.
+
+        Parameters
+        ----------
+        q : array_like
+            Joint values, shape (n,): rad or m.
+        frames : numpy.ndarray, optional
+            A precomputed ``link_frames(arm, q)``.
+        points : numpy.ndarray, optional
+            A precomputed ``arm_skeleton(arm, q)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            The skeleton, shape (k, 3), in m; its last row is the tool position.
+
+        Raises
+        ------
+        TypeError, ValueError
+            For a bad ``q``, as :func:`robolib.kinematics.link_frames` (when ``frames`` is None).
+
+        Examples
+        --------
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> from matplotlib.figure import Figure
+        >>> from robolib.models import planar_2link
+        >>> ax = Figure().add_subplot()
+        >>> drawing = ArmDrawing(ax, planar_2link(1.0, 1.0), [0.0, 0.0], trace=2)
+        >>> for q in ([0.0, 0.0], [np.pi / 2, 0.0], [np.pi, 0.0]):
+        ...     tip = drawing.update(q)[-1]
+        >>> (tip.round(4) + 0.0).tolist(), len(drawing.trace_line.get_xdata())  # the trace keeps the last 2
+        ([-2.0, 0.0, 0.0], 2)
+        """
         from .kinematics import link_frames
 
         Ts = link_frames(self.arm, q) if frames is None else frames
@@ -225,7 +477,23 @@ class ArmDrawing:
             self._set(self.trace_line, np.array(self.trace_pts))
         return pts
 
-    def set_visible(self, visible):
+    def set_visible(self, visible: bool) -> None:
+        """Show or hide the links, joints and triads (the trace stays as it is).
+
+        Parameters
+        ----------
+        visible : bool
+
+        Examples
+        --------
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> from matplotlib.figure import Figure
+        >>> from robolib.models import planar_2link
+        >>> drawing = ArmDrawing(Figure().add_subplot(), planar_2link(1.0, 1.0), [0.0, 0.0])
+        >>> drawing.set_visible(False)
+        >>> drawing.line.get_visible(), drawing.triads[0][0].get_visible()
+        (False, False)
+        """
         for artist in [self.line, self.joints] + [line for triad in self.triads for line in triad]:
             artist.set_visible(visible)
 
@@ -245,11 +513,31 @@ def _straight_arrow(ax, start, end, color="tab:blue", lw=2.0, both=True):
     ax.add_patch(FancyArrowPatch(start, end, arrowstyle="<|-|>" if both else "-|>", mutation_scale=14, color=color, lw=lw))
 
 
-def draw_lower_pairs(fig):
+def draw_lower_pairs(fig) -> np.ndarray:
     """The six lower pairs as 2D schematics on ``fig`` (2 x 3 panels): body A grey, body B blue.
 
     Red arrows are rotations, blue arrows translations; each title gives
     the number of degrees of freedom the joint leaves between the bodies.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        An empty figure; the panels are added to it.
+
+    Returns
+    -------
+    numpy.ndarray
+        The 2 x 3 array of axes.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig = plt.figure()
+    >>> axes = draw_lower_pairs(fig)
+    >>> axes.shape, [ax.get_title() for ax in axes.flat][:3]
+    ((2, 3), ['revolute: 1 DOF', 'prismatic: 1 DOF', 'cylindrical: 2 DOF'])
+    >>> plt.close(fig)
     """
     from matplotlib.patches import Circle, Polygon, Rectangle, Wedge
 
@@ -308,11 +596,38 @@ def draw_lower_pairs(fig):
     return axes
 
 
-def draw_link_parameters(ax, a=0.6, alpha=np.radians(50), half=0.9):
+def draw_link_parameters(ax, a: float = 0.6, alpha: float = np.radians(50), half: float = 0.9):
     """Two skew joint axes, their common normal (length a) and the twist alpha, on a 3D axes.
 
     Axis i-1 is the z axis of frame {i-1}; axis i passes through (a, 0, 0)
-    with direction Rx(alpha) z, as Craig's convention makes it.
+    with direction Rx(alpha) z, as Craig's convention makes it (modified DH:
+    a_{i-1} and alpha_{i-1} are measured along and about x_{i-1}).
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        A 3D axes.
+    a : float, optional
+        The link length a_{i-1}, the length of the common normal, in m.
+    alpha : float, optional
+        The link twist alpha_{i-1}, in rad.
+    half : float, optional
+        Half the drawn length of each joint axis, in m.
+
+    Returns
+    -------
+    mpl_toolkits.mplot3d.axes3d.Axes3D
+        ``ax``.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig = plt.figure()
+    >>> ax = draw_link_parameters(fig.add_subplot(projection="3d"))
+    >>> len(ax.lines), [t.get_text() for t in ax.texts]  # two axes, the normal, a guide line, the arc
+    (5, ['$a_{i-1}$', '$\\\\alpha_{i-1}$'])
+    >>> plt.close(fig)
     """
     z_prev = np.array([0.0, 0.0, 1.0])
     z_next = np.array([0.0, -np.sin(alpha), np.cos(alpha)])

@@ -7,7 +7,8 @@ Conventions (GUIDE section 3):
   (Craig's ^i omega_i and ^i v_i).
 * A Jacobian is 6 x n with the **linear rows first**: ``J @ qd`` is
   ``(v, omega)`` of the tool point.  When the arm has a tool frame the point
-  is the tool frame's origin, otherwise the origin of frame {N}.
+  is the tool frame's origin, otherwise the origin of frame {N}.  (Lynch and
+  Park's *Modern Robotics* put omega first; see :func:`jacobian`.)
 * ``f_tip`` and ``n_tip`` are the force and moment that the hand exerts on
   the environment, applied at the tool frame's origin and expressed in the
   tool frame (frame {N} without a tool): Craig's f_{N+1} and n_{N+1}.
@@ -15,14 +16,18 @@ Conventions (GUIDE section 3):
 Everything is in SI units and radians.
 """
 
+from __future__ import annotations
+
 import html
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._validate import as_float_array, as_joint_array, as_positive, as_rotation, as_vector, check_arm, check_finite
 from .chain import cross, link_rotations_origins, outward_velocities
-from .kinematics import link_frames
+from .kinematics import SerialArm, link_frames
 
 __all__ = [
     "LinkVelocities",
@@ -63,24 +68,58 @@ class LinkVelocities:
     tool frame, when the arm has one (else None); ``omega_0`` and ``v_0``
     are the same two vectors of the last frame expressed in the base frame
     ({T} if there is a tool, else {N}).
+
+    Attributes
+    ----------
+    omega : numpy.ndarray, shape (n, 3)
+        ^i omega_i, rad/s, row i - 1 for link i.
+    v : numpy.ndarray, shape (n, 3)
+        ^i v_i, the velocity of the origin of {i}, m/s, in {i}.
+    omega_tool : numpy.ndarray, shape (3,), or None
+        ^T omega_T, rad/s.
+    v_tool : numpy.ndarray, shape (3,), or None
+        ^T v_T, the velocity of the tool frame's origin, m/s, in {T}.
+    omega_0 : numpy.ndarray, shape (3,)
+        ^0 omega of the last frame, rad/s.
+    v_0 : numpy.ndarray, shape (3,)
+        ^0 v of the last frame's origin (the tool point), m/s.
+
+    Examples
+    --------
+    Printed, one row per frame, as the notes tabulate it:
+
+    >>> from robolib.models import planar_2link
+    >>> propagate_velocities(planar_2link(1.0, 1.0), [0.0, np.pi / 2], [1.0, 0.0])
+    frame        omega (rad/s)               v (m/s), each in that frame
+    {1}          [0.0000, 0.0000, 1.0000]    [0.0000, 0.0000, 0.0000]
+    {2}          [0.0000, 0.0000, 1.0000]    [1.0000, 0.0000, 0.0000]
+    {T}          [0.0000, 0.0000, 1.0000]    [1.0000, 1.0000, 0.0000]
+    hand, in {0} [0.0000, 0.0000, 1.0000]    [-1.0000, 1.0000, 0.0000]
     """
 
     omega: np.ndarray
     v: np.ndarray
-    omega_tool: np.ndarray
-    v_tool: np.ndarray
+    omega_tool: np.ndarray | None
+    v_tool: np.ndarray | None
     omega_0: np.ndarray
     v_0: np.ndarray
 
-    def rows(self):
-        """(frame label, omega, v) rows, the way the notes tabulate the propagation."""
+    def rows(self) -> list[tuple[str, np.ndarray, np.ndarray]]:
+        """(frame label, omega, v) rows, the way the notes tabulate the propagation.
+
+        Returns
+        -------
+        list of (str, numpy.ndarray, numpy.ndarray)
+            ``"{1}"`` .. ``"{n}"``, then ``"{T}"`` with a tool, then
+            ``"hand, in {0}"``; omega in rad/s and v in m/s, each in the frame named.
+        """
         out = [(f"{{{i + 1}}}", self.omega[i], self.v[i]) for i in range(len(self.omega))]
         if self.omega_tool is not None:
             out.append(("{T}", self.omega_tool, self.v_tool))
         out.append(("hand, in {0}", self.omega_0, self.v_0))
         return out
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         lines = [f"{'frame':<12} {'omega (rad/s)':<27} v (m/s), each in that frame"]
         for label, w, v in self.rows():
             lines.append(f"{label:<12} {_fmt_vec(w):<27} {_fmt_vec(v)}")
@@ -97,7 +136,7 @@ class LinkVelocities:
         )
 
 
-def propagate_velocities(arm, q, qd):
+def propagate_velocities(arm: SerialArm, q: ArrayLike, qd: ArrayLike) -> LinkVelocities:
     """Propagate velocities outward from the base, link by link (Craig eq. 5.45-5.49).
 
     Revolute joint i+1:   ^{i+1}w_{i+1} = ^{i+1}_i R ^i w_i + qd_{i+1} ^{i+1}Z   (5.45)
@@ -109,10 +148,42 @@ def propagate_velocities(arm, q, qd):
     gives the tool's velocity.  ``q`` and ``qd`` have shape (n,); the result
     is a :class:`LinkVelocities` with a row per frame.
 
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, n joints.
+    q : array_like, shape (n,)
+        Joint values, rad (revolute) or m (prismatic).
+    qd : array_like, shape (n,)
+        Joint rates, rad/s or m/s.
+
+    Returns
+    -------
+    LinkVelocities
+        ^i omega_i (rad/s) and ^i v_i (m/s) of every link, of the tool, and of
+        the last frame in {0}.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a :class:`~robolib.kinematics.SerialArm`, or ``q`` or ``qd`` is not numeric.
+    ValueError
+        If ``q`` or ``qd`` does not have shape (n,) (a batch (m, n) is refused
+        too), their shapes differ, or a value is not finite.
+
+    Examples
+    --------
     >>> from robolib.models import planar_2link
     >>> lv = propagate_velocities(planar_2link(1.0, 1.0), [0.0, np.pi / 2], [1.0, 0.0])
     >>> lv.v_0.round(6).tolist()   # the tip, at (1, 1), moves along -x and +y
     [-1.0, 1.0, 0.0]
+
+    The same numbers as the Jacobian times qd (Craig eq. 5.64), for any rates:
+
+    >>> arm, q, qd = planar_2link(1.0, 1.0), [0.0, np.pi / 2], np.array([0.3, -0.7])
+    >>> lv = propagate_velocities(arm, q, qd)
+    >>> bool(np.allclose(jacobian(arm, q) @ qd, np.concatenate([lv.v_0, lv.omega_0]), rtol=0, atol=1e-12))
+    True
     """
     check_arm(arm)
     q2, qd2, batched = _joint_arrays(arm, q, qd)
@@ -132,7 +203,7 @@ def propagate_velocities(arm, q, qd):
     return LinkVelocities(omega, v, w_tool, v_tool, R0 @ w_last, R0 @ v_last)
 
 
-def jacobian(arm, q, frame="base", check=True):
+def jacobian(arm: SerialArm, q: ArrayLike, frame: str = "base", check: bool = True) -> np.ndarray:
     """The 6 x n Jacobian of the tool point, linear rows first (Craig eq. 5.64).
 
     Column i is, for a revolute joint, ``(z_i x (p_tool - p_i), z_i)`` and, for
@@ -146,9 +217,72 @@ def jacobian(arm, q, frame="base", check=True):
     ``q`` of shape (m, n) gives a batch of shape (m, 6, n).  ``check=False``
     skips validating ``arm`` and ``q``, for callers that already have.
 
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, n joints.
+    q : array_like, shape (n,) or (m, n)
+        Joint values, rad (revolute) or m (prismatic); one configuration or a
+        batch of m.
+    frame : {"base", "tool"}, optional
+        The frame both halves are expressed in: {0}, or the tool frame ({N}
+        without a tool).
+    check : bool, optional
+        True (the default) validates ``arm`` and ``q``.  False skips that, for
+        callers that have already validated them (:func:`robolib.inverse.ik_numeric`'s
+        loop); ``q`` must then be a finite float array of shape (n,) or (m, n),
+        or the result is undefined.  ``frame`` is checked either way.
+
+    Returns
+    -------
+    numpy.ndarray, shape (6, n) or (m, 6, n)
+        Rows 0-2 map joint rates to the tool point's linear velocity (m/s per
+        rad/s for a revolute column, dimensionless for a prismatic one); rows
+        3-5 to the angular velocity (rad/s per rad/s, or zero).
+
+    Raises
+    ------
+    TypeError
+        With ``check=True``: if ``arm`` is not a :class:`~robolib.kinematics.SerialArm`
+        or ``q`` is not numeric.
+    ValueError
+        If ``frame`` is not ``"base"`` or ``"tool"``; with ``check=True``, if
+        ``q`` does not have shape (n,) or (m, n), or is not finite.
+
+    Warnings
+    --------
+    robolib puts the **linear rows first**, ``J @ qd = (v, omega)``, as Craig
+    does.  Lynch and Park (*Modern Robotics*) put **omega first** in both their
+    space Jacobian J_s and body Jacobian J_b.  Their body Jacobian is about the
+    origin of the end-effector frame and expressed in that frame, which is
+    ``jacobian(arm, q, "tool")`` with the two row blocks swapped::
+
+        J = jacobian(arm, q, "tool")
+        J_b = np.vstack((J[3:], J[:3]))          # and back: J = np.vstack((J_b[3:], J_b[:3]))
+
+    Their space Jacobian's linear part is the velocity of the body point at
+    the base origin, not of the tool point, so it needs one more term besides
+    the swap (p the tool point in {0}, ``skew`` from :mod:`robolib.transforms`)::
+
+        J = jacobian(arm, q)
+        J_s = np.vstack((J[3:], J[:3] + skew(p) @ J[3:]))
+
+    Examples
+    --------
+    The two-link planar arm with unit links at theta2 = 90 degrees; the x-y
+    rows, ``-(y_tip, y_tip - y_1)`` and ``(x_tip, x_tip - x_1)``:
+
     >>> from robolib.models import planar_2link
-    >>> jacobian(planar_2link(1.0, 1.0), [0.0, np.pi / 2])[:2].round(6).tolist()
+    >>> arm = planar_2link(1.0, 1.0)
+    >>> jacobian(arm, [0.0, np.pi / 2])[:2].round(6).tolist()
     [[-1.0, -1.0], [1.0, 0.0]]
+
+    In the tool frame (Craig eq. 5.66's form), and for a batch:
+
+    >>> (jacobian(arm, [0.0, np.pi / 2], "tool").round(6) + 0.0).tolist()
+    [[1.0, 0.0], [1.0, 1.0], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [1.0, 1.0]]
+    >>> jacobian(arm, np.zeros((4, 2))).shape
+    (4, 6, 2)
     """
     if frame not in ("base", "tool"):
         raise ValueError(f'frame must be "base" or "tool", got {frame!r}')
@@ -192,10 +326,40 @@ def jacobian(arm, q, frame="base", check=True):
     return J
 
 
-def change_jacobian_frame(J, R_A_B):
+def change_jacobian_frame(J: ArrayLike, R_A_B: ArrayLike) -> np.ndarray:
     """^A J = [[R, 0], [0, R]] ^B J (Craig eq. 5.71), for a 6 x n Jacobian with linear rows first.
 
     ``R_A_B`` is frame {B} described in {A}.
+
+    Parameters
+    ----------
+    J : array_like, shape (6, n)
+        ^B J, linear rows first (units as :func:`jacobian`'s).
+    R_A_B : array_like, shape (3, 3)
+        ^A_B R, a rotation matrix (orthonormal within ``ROTATION_TOL``).
+
+    Returns
+    -------
+    numpy.ndarray, shape (6, n)
+        ^A J, in the same units.
+
+    Raises
+    ------
+    TypeError
+        If ``J`` or ``R_A_B`` is not numeric.
+    ValueError
+        If ``J`` does not have shape (6, n) or is not finite, or ``R_A_B`` is
+        not a finite proper rotation.
+
+    Examples
+    --------
+    The tool-frame Jacobian turned by ^0_T R is the base-frame one:
+
+    >>> from robolib.models import planar_2link
+    >>> arm, q = planar_2link(1.0, 1.0), [0.3, 1.1]
+    >>> R_0_T = link_frames(arm, q)[-1][:3, :3]
+    >>> bool(np.allclose(change_jacobian_frame(jacobian(arm, q, "tool"), R_0_T), jacobian(arm, q), rtol=0, atol=1e-12))
+    True
     """
     J = as_float_array(J, "J")
     if J.ndim != 2 or J.shape[0] != 6:
@@ -212,13 +376,41 @@ def _as_jac(J):
     return check_finite(J, "J")
 
 
-def manipulability(J):
+def manipulability(J: ArrayLike) -> float:
     """Yoshikawa's manipulability sqrt(det(J J^T)) of a k x n Jacobian (k <= n).
 
     It is the product of J's singular values, proportional to the area (or
     volume) of the velocity ellipse, and zero exactly at a singularity.  For a
     square J it equals |det J|.  Pass the rows that matter, e.g. ``J[:2]`` for
     the x-y velocity of a planar arm.
+
+    Parameters
+    ----------
+    J : array_like, shape (k, n), k <= n
+        A Jacobian or some of its rows.
+
+    Returns
+    -------
+    float
+        sqrt(det(J J^T)) >= 0, in the product of the rows' units (m^2 for
+        the x-y rows of a planar arm with revolute joints).
+
+    Raises
+    ------
+    TypeError
+        If ``J`` is not numeric.
+    ValueError
+        If ``J`` is not a non-empty finite 2-D matrix, or has more rows than columns.
+
+    Examples
+    --------
+    For the two-link planar arm, det J = l1 l2 sin(theta2) (Craig eq. 5.69),
+    largest with the elbow at 90 degrees and zero stretched out:
+
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 1.0)
+    >>> [round(manipulability(jacobian(arm, [0.3, t2])[:2]), 9) for t2 in (np.pi / 2, np.pi / 6, 0.0)]
+    [1.0, 0.5, 0.0]
     """
     J = _as_jac(J)
     if J.shape[0] > J.shape[1]:
@@ -226,22 +418,86 @@ def manipulability(J):
     return float(np.prod(np.linalg.svd(J, compute_uv=False)))
 
 
-def velocity_ellipse(J):
+def velocity_ellipse(J: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """The ellipse (ellipsoid) of tool velocities J qd for unit joint rates |qd| = 1.
 
     Returns ``(radii, axes)``: the semi-axis lengths (J's singular values,
     largest first) and the unit directions as the columns of ``axes``.
+
+    Parameters
+    ----------
+    J : array_like, shape (k, n)
+        A Jacobian or some of its rows (``J[:2]`` for a planar arm's x-y velocity).
+
+    Returns
+    -------
+    radii : numpy.ndarray, shape (min(k, n),)
+        Semi-axis lengths, the tool speed per unit joint-rate norm (m/s per
+        rad/s for linear rows of revolute joints), largest first.
+    axes : numpy.ndarray, shape (k, min(k, n))
+        Unit directions of the semi-axes, as columns; each sign is arbitrary.
+
+    Raises
+    ------
+    TypeError
+        If ``J`` is not numeric.
+    ValueError
+        If ``J`` is not a non-empty finite 2-D matrix.
+
+    Examples
+    --------
+    Unit links at theta2 = 90 degrees: the radii are the golden ratio and
+    its inverse, and their product is the manipulability, 1:
+
+    >>> from robolib.models import planar_2link
+    >>> radii, axes = velocity_ellipse(jacobian(planar_2link(1.0, 1.0), [0.0, np.pi / 2])[:2])
+    >>> radii.round(6).tolist(), round(float(np.prod(radii)), 9)
+    ([1.618034, 0.618034], 1.0)
     """
     U, s, _ = np.linalg.svd(_as_jac(J))
     return s, U[:, : len(s)]
 
 
-def force_ellipse(J):
+def force_ellipse(J: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """The ellipse of tip forces F that need unit joint torques |J^T F| = 1 (Craig eq. 5.96).
 
     Its semi-axes point along the same directions as the velocity ellipse's,
     with reciprocal lengths 1/sigma: the arm pushes hardest where it moves
     slowest.  At a singularity one radius is infinite (returned as ``inf``).
+
+    Parameters
+    ----------
+    J : array_like, shape (k, n)
+        A Jacobian or some of its rows.
+
+    Returns
+    -------
+    radii : numpy.ndarray, shape (min(k, n),)
+        Semi-axis lengths 1/sigma, force per unit joint-torque norm (N per
+        N m for linear rows of revolute joints), smallest first; ``inf``
+        where sigma <= 1e-12 max(1, sigma_max).
+    axes : numpy.ndarray, shape (k, min(k, n))
+        Unit directions, as columns, the same as :func:`velocity_ellipse`'s.
+
+    Raises
+    ------
+    TypeError
+        If ``J`` is not numeric.
+    ValueError
+        If ``J`` is not a non-empty finite 2-D matrix.
+
+    Examples
+    --------
+    The reciprocals of the velocity ellipse's radii; stretched out, the arm
+    holds any radial force with no torque at all:
+
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 1.0)
+    >>> force_ellipse(jacobian(arm, [0.0, np.pi / 2])[:2])[0].round(6).tolist()
+    [0.618034, 1.618034]
+    >>> radii, axes = force_ellipse(jacobian(arm, [0.0, 0.0])[:2])
+    >>> radii.round(6).tolist(), np.abs(axes[:, 1]).round(6).tolist()
+    ([0.447214, inf], [1.0, 0.0])
     """
     s, U = velocity_ellipse(J)
     with np.errstate(divide="ignore"):
@@ -251,22 +507,51 @@ def force_ellipse(J):
 
 @dataclass
 class Singularity:
-    """The result of :func:`singularity`."""
+    """The result of :func:`singularity`.
+
+    Attributes
+    ----------
+    singular : bool
+        Whether the Jacobian rows asked about lost rank.
+    rank : int
+        Their numerical rank.
+    sigma_min : float
+        Their smallest singular value (of the min(rows, n) there are), in the
+        rows' units (m per rad for linear rows of revolute joints).
+    lost_direction : numpy.ndarray, shape (len(rows),)
+        A unit vector in the space of those rows that no joint rates can
+        produce (sign arbitrary); zeros when not singular.
+    null_motion : numpy.ndarray, shape (n,)
+        Unit joint rates that move nothing in those rows (sign arbitrary);
+        zeros when not singular.
+    reasons : list of str
+        What the geometry shows (empty when not singular).
+
+    Examples
+    --------
+    ``str`` gives a one-line verdict; with unit links and the elbow at 90
+    degrees the smallest singular value is 1 / golden ratio (see
+    :func:`velocity_ellipse`):
+
+    >>> from robolib.models import planar_2link
+    >>> print(singularity(planar_2link(1.0, 1.0), [0.3, np.pi / 2], rows=(0, 1)))
+    not singular (rank 2, smallest singular value 0.618)
+    """
 
     singular: bool
     rank: int
     sigma_min: float
     lost_direction: np.ndarray
     null_motion: np.ndarray
-    reasons: list
+    reasons: list[str]
 
-    def __str__(self):
+    def __str__(self) -> str:
         if not self.singular:
             return f"not singular (rank {self.rank}, smallest singular value {self.sigma_min:.4g})"
         return f"singular (rank {self.rank}): " + "; ".join(self.reasons)
 
 
-def singularity(arm, q, rows=None, tol=1e-6):
+def singularity(arm: SerialArm, q: ArrayLike, rows: Sequence[int] | None = None, tol: float = 1e-6) -> Singularity:
     """Is the arm at a singularity (Craig section 5.8), and why?
 
     The test is on the base-frame Jacobian restricted to ``rows`` (default all
@@ -285,6 +570,60 @@ def singularity(arm, q, rows=None, tol=1e-6):
       their plane: the links between are stretched out or folded back
       (the workspace boundary);
     * otherwise, the dependent columns of J.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, n joints.
+    q : array_like, shape (n,)
+        Joint values, rad (revolute) or m (prismatic).
+    rows : sequence of int, optional
+        Which rows of the base-frame Jacobian (0-2 linear, 3-5 angular) to
+        test; default all six.
+    tol : float, optional
+        Relative tolerance, > 0: a singular value below ``tol`` times the
+        largest counts as zero.
+
+    Returns
+    -------
+    Singularity
+        Whether it is singular, the rank, the smallest singular value, the
+        lost Cartesian direction and the null joint motion, and the reasons.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a :class:`~robolib.kinematics.SerialArm`, ``q`` is not
+        numeric, or ``tol`` is not a real number.
+    ValueError
+        If ``q`` does not have shape (n,), ``tol`` is not > 0, or a value is not
+        finite.
+    IndexError
+        If an entry of ``rows`` is not a row index of a 6-row matrix.
+
+    Examples
+    --------
+    The planar 2-link arm stretched out (theta2 = 0) cannot move its tip
+    radially, along (cos theta1, sin theta1); turning joint 2 three times as
+    fast as joint 1, the other way, moves it not at all:
+
+    >>> from robolib.models import planar_2link
+    >>> s = singularity(planar_2link(1.0, 0.5), [0.3, 0.0], rows=(0, 1))
+    >>> s.singular, s.rank
+    (True, 1)
+    >>> print(s.reasons[0])  # doctest: +ELLIPSIS
+    links 1 and 2 are stretched out (joints 1 and 2 parallel, ...): a workspace-boundary singularity
+    >>> round(abs(float(s.lost_direction @ [np.cos(0.3), np.sin(0.3)])), 9)
+    1.0
+    >>> (s.null_motion / s.null_motion[0]).round(9).tolist()
+    [1.0, -3.0]
+
+    The PUMA 560 with theta5 = 0: axes 4 and 6 line up and the full
+    Jacobian loses a rank:
+
+    >>> from robolib.models import puma560
+    >>> print(singularity(puma560(), np.radians([10, -30, 20, 40, 0, 60])))
+    singular (rank 5): the axes of joints 4 and 6 are collinear (a workspace-interior singularity)
     """
     check_arm(arm)
     q = as_vector(q, arm.n, "q")
@@ -340,20 +679,51 @@ def singularity(arm, q, rows=None, tol=1e-6):
 
 @dataclass
 class StaticForces:
-    """The inward static force iteration: ``f[i - 1]``, ``n[i - 1]`` are ^i f_i and ^i n_i; ``tau`` the joint torques."""
+    """The inward static force iteration: ``f[i - 1]``, ``n[i - 1]`` are ^i f_i and ^i n_i; ``tau`` the joint torques.
+
+    ^i f_i and ^i n_i are the force and moment exerted on link i by link i - 1
+    (Craig eq. 5.80-5.81), expressed in frame {i}, the moment about the origin of {i}.
+
+    Attributes
+    ----------
+    f : numpy.ndarray, shape (n, 3)
+        ^i f_i, N.
+    n : numpy.ndarray, shape (n, 3)
+        ^i n_i, N m.
+    tau : numpy.ndarray, shape (n,)
+        Joint torques, N m (revolute) or forces, N (prismatic).
+
+    Examples
+    --------
+    The planar three-link arm stretched along x, pushing with 1 N along y:
+    every link carries the force, and the moments grow towards the base.
+
+    >>> from robolib.models import planar_3link
+    >>> static_torques(planar_3link(0.3, 0.2, 0.1), [0.0, 0.0, 0.0], [0.0, 1.0, 0.0], trace=True)
+    link  f (N) in frame i                n (N m) in frame i                 tau
+       1  [0.0000, 1.0000, 0.0000]  [0.0000, 0.0000, 0.6000]  0.6000
+       2  [0.0000, 1.0000, 0.0000]  [0.0000, 0.0000, 0.3000]  0.3000
+       3  [0.0000, 1.0000, 0.0000]  [0.0000, 0.0000, 0.1000]  0.1000
+    """
 
     f: np.ndarray
     n: np.ndarray
     tau: np.ndarray
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         lines = ["link  f (N) in frame i                n (N m) in frame i                 tau"]
         for i in range(len(self.tau)):
             lines.append(f"{i + 1:>4}  {_fmt_vec(self.f[i])}  {_fmt_vec(self.n[i])}  {self.tau[i]:.4f}")
         return "\n".join(lines)
 
 
-def static_torques(arm, q, f_tip=(0.0, 0.0, 0.0), n_tip=(0.0, 0.0, 0.0), trace=False):
+def static_torques(
+    arm: SerialArm,
+    q: ArrayLike,
+    f_tip: ArrayLike = (0.0, 0.0, 0.0),
+    n_tip: ArrayLike = (0.0, 0.0, 0.0),
+    trace: bool = False,
+) -> np.ndarray | StaticForces:
     """Joint torques that hold the hand's force and moment in static equilibrium (Craig eq. 5.80-5.83).
 
     ``f_tip``, ``n_tip``: what the hand exerts on the environment, applied at
@@ -367,6 +737,53 @@ def static_torques(arm, q, f_tip=(0.0, 0.0, 0.0), n_tip=(0.0, 0.0, 0.0), trace=F
     The links are massless here; gravity is in :func:`robolib.dynamics.gravity_terms`.
     The result equals ``jacobian(arm, q, "tool").T @ (f_tip, n_tip)`` (5.96).
     With ``trace=True`` a :class:`StaticForces` holds every f_i and n_i too.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, n joints.
+    q : array_like, shape (n,)
+        Joint values, rad (revolute) or m (prismatic).
+    f_tip : array_like, shape (3,), optional
+        The force the hand exerts on the environment, N, in the tool frame.
+    n_tip : array_like, shape (3,), optional
+        The moment the hand exerts, N m, about the tool frame's origin, in the tool frame.
+    trace : bool, optional
+        Return the whole iteration (:class:`StaticForces`) instead of the torques alone.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,), or StaticForces
+        tau, N m (revolute) or N (prismatic); with ``trace=True`` also every
+        ^i f_i (N) and ^i n_i (N m).
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a :class:`~robolib.kinematics.SerialArm`, or ``q``,
+        ``f_tip`` or ``n_tip`` is not numeric.
+    ValueError
+        If ``q`` does not have shape (n,), ``f_tip`` or ``n_tip`` shape (3,),
+        or a value is not finite.
+
+    Examples
+    --------
+    The three-link planar arm (L1, L2, L3) = (0.3, 0.2, 0.1) m stretched
+    along x, pushing 1 N along y: the torques are the lever arms, 0.6, 0.3
+    and 0.1 N m:
+
+    >>> from robolib.models import planar_3link
+    >>> arm = planar_3link(0.3, 0.2, 0.1)
+    >>> static_torques(arm, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0]).round(12).tolist()
+    [0.6, 0.3, 0.1]
+
+    In general they equal J^T F with the tool-frame Jacobian (Craig eq. 5.96):
+
+    >>> q, f_tip, n_tip = [0.2, 0.5, -0.3], [1.0, 2.0, 0.0], [0.0, 0.0, 0.5]
+    >>> tau = static_torques(arm, q, f_tip, n_tip)
+    >>> J_T = jacobian(arm, q, "tool")
+    >>> tau.round(6).tolist(), bool(np.allclose(tau, J_T.T @ np.concatenate([f_tip, n_tip]), rtol=0, atol=1e-12))
+    ([1.670671, 1.023031, 0.7], True)
     """
     check_arm(arm)
     q = as_vector(q, arm.n, "q")

@@ -456,7 +456,7 @@ def add_salt_pepper(image: ArrayLike, amount: float, seed: int | None = 0) -> np
     Examples
     --------
     >>> img = np.full((8, 8), 128, np.uint8)
-    >>> sorted(np.unique(add_salt_pepper(img, 1.0)).tolist()) in ([0], [0, 255], [255])  # every pixel hit
+    >>> set(np.unique(add_salt_pepper(img, 1.0)).tolist()) <= {0, 255}  # every pixel hit: black or white
     True
     >>> bool(np.array_equal(add_salt_pepper(img, 0.0), img))
     True
@@ -652,6 +652,7 @@ def between_class_variance(hist: ArrayLike) -> np.ndarray:
     if h.ndim != 1 or h.size < 2 or h.dtype.kind not in "uif" or not np.all(np.isfinite(h)) or np.any(h < 0) or h.sum() <= 0:
         raise ValueError("hist must be a 1-D array of at least 2 non-negative counts with a positive sum")
     levels = np.arange(len(h))
+    # OpenCV's THRESH_OTSU treats a class whose weight is below float32's epsilon as empty; so do we, to agree.
     eps = np.finfo(np.float32).eps
     whole = bool(np.all(h == np.round(h)))
     N = float(h.sum())
@@ -716,6 +717,8 @@ def otsu_threshold(image: ArrayLike) -> int:
     top = s.max()
     if top <= 0:
         return 0
+    # 1e-12 relative: thresholds whose criterion differs only in the last bits of float64 rounding are ties,
+    # and the first of them is taken, as OpenCV does.
     return int(np.argmax(s >= top * (1.0 - 1e-12)))
 
 
@@ -773,12 +776,37 @@ def find_parts(binary: ArrayLike, min_area: int = 20) -> list[dict]:
 # --------------------------------------------------------------------------
 
 
-def spectrum(image):
-    """The centred log-magnitude spectrum log(1 + |F(u, v)|) of a gray image.
+def spectrum(image: ArrayLike) -> np.ndarray:
+    """The centred log-magnitude spectrum log(1 + |F(u, v)|) of a gray image (Niku Sec. 8.7).
 
     F is the 2-D discrete Fourier transform; ``np.fft.fftshift`` moves the
     zero frequency (the mean brightness) to the centre, so low frequencies are
     near the middle and high ones at the rim.
+
+    Parameters
+    ----------
+    image : array_like
+        A gray (h, w) image, ``uint8`` or float gray levels.
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape (h, w): log(1 + |F|), zero frequency at index (h // 2, w // 2).
+
+    Raises
+    ------
+    TypeError, ValueError
+        For an image that :func:`as_image` refuses (not 2-D, empty, NaN, wrong dtype).
+
+    Examples
+    --------
+    A constant image has only a zero-frequency term, F(0, 0) = the sum of the
+    pixels = 16, at the centre:
+
+    >>> spectrum(np.ones((4, 4))).round(4).tolist()
+    [[0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 2.8332, 0.0], [0.0, 0.0, 0.0, 0.0]]
+    >>> round(float(np.log1p(16)), 4)
+    2.8332
     """
     img = as_image(image).astype(float)
     return np.log1p(np.abs(np.fft.fftshift(np.fft.fft2(img))))
@@ -812,18 +840,60 @@ def _mask(r, cutoff, kind, shape, order):
     return lp if kind == "lowpass" else 1.0 - lp
 
 
-def frequency_mask(shape_hw, cutoff, kind="lowpass", shape="gaussian", order=2):
+def frequency_mask(
+    shape_hw: tuple[int, int], cutoff: float, kind: str = "lowpass", shape: str = "gaussian", order: int = 2
+) -> np.ndarray:
     """The filter H(u, v) of :func:`frequency_filter`, centred like :func:`spectrum`, for display.
 
     ``r`` is the distance from zero frequency as a fraction of the Nyquist
     frequency.  Low-pass: ideal H = [r <= cutoff]; Gaussian H = exp(-r^2 / 2 cutoff^2);
     Butterworth H = 1 / (1 + (r / cutoff)^(2 order)).  High-pass: 1 - low-pass.
+
+    Parameters
+    ----------
+    shape_hw : tuple of int
+        (h, w), the image size in pixels (each >= 1).
+    cutoff : float
+        In (0, 1], a fraction of the Nyquist frequency (0.5 cycles per pixel).
+    kind : {"lowpass", "highpass"}, optional
+    shape : {"gaussian", "ideal", "butterworth"}, optional
+    order : int, optional
+        The Butterworth order (>= 1); ignored by the other shapes.
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape (h, w), values in [0, 1], zero frequency at (h // 2, w // 2).
+
+    Raises
+    ------
+    TypeError
+        If a side of ``shape_hw`` or (Butterworth only) ``order`` is not an integer, or ``cutoff`` not
+        a real number.
+    ValueError
+        If ``cutoff`` is outside (0, 1], ``kind`` or ``shape`` is unknown, ``order`` < 1,
+        a side < 1, or ``shape_hw`` does not have two entries.
+
+    Examples
+    --------
+    On an 8 x 8 grid, two steps from the centre is 0.25 cycles per pixel, half
+    the Nyquist frequency: there r = cutoff = 0.5.
+
+    >>> H = frequency_mask((8, 8), 0.5)
+    >>> float(H[4, 4]), round(float(H[4, 6]), 4)  # 1 at zero frequency, exp(-1/2) at r = cutoff
+    (1.0, 0.6065)
+    >>> float(frequency_mask((8, 8), 0.5, shape="butterworth", order=3)[4, 6])  # 1/2 at r = cutoff, any order
+    0.5
+    >>> float(frequency_mask((8, 8), 0.5, kind="highpass")[4, 4])
+    0.0
     """
     h, w = (_int(v, "shape_hw", lo=1) for v in shape_hw)
     return np.fft.fftshift(_mask(_radius(h, w, False), _check_cutoff(cutoff), kind, shape, order))
 
 
-def frequency_filter(image, cutoff, kind="lowpass", shape="gaussian", order=2):
+def frequency_filter(
+    image: ArrayLike, cutoff: float, kind: str = "lowpass", shape: str = "gaussian", order: int = 2
+) -> np.ndarray:
     """Filter a gray (or colour) image in the frequency domain: inverse FFT of H(u, v) F(u, v).
 
     ``cutoff`` is in (0, 1], a fraction of the Nyquist frequency; ``kind`` is
@@ -832,6 +902,45 @@ def frequency_filter(image, cutoff, kind="lowpass", shape="gaussian", order=2):
     Niku Sec. 8.9); ``shape`` is "ideal", "gaussian" or "butterworth" (see
     :func:`frequency_mask`).  The image is treated as periodic.  Returns
     float64; a high-pass result has mean 0 and negative values.
+
+    Parameters
+    ----------
+    image : array_like
+        Gray (h, w) or RGB (h, w, 3), ``uint8`` or float gray levels; colour
+        channels are filtered one by one.
+    cutoff : float
+        In (0, 1], a fraction of the Nyquist frequency (0.5 cycles per pixel).
+    kind : {"lowpass", "highpass"}, optional
+    shape : {"gaussian", "ideal", "butterworth"}, optional
+    order : int, optional
+        The Butterworth order (>= 1).
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, the shape of ``image``, in gray levels (not clipped).
+
+    Raises
+    ------
+    TypeError
+        If ``cutoff`` is not a real number, ``order`` not an integer (Butterworth only), or ``image``
+        not a valid image.
+    ValueError
+        If ``cutoff`` is outside (0, 1], ``kind`` or ``shape`` is unknown, ``order`` < 1,
+        or ``image`` has a wrong shape, is empty or not finite.
+
+    Examples
+    --------
+    The low-pass and high-pass masks add up to 1, so the two results add up
+    to the image; the low-pass keeps the mean (H = 1 at zero frequency), the
+    high-pass removes it.
+
+    >>> img = np.random.default_rng(0).uniform(0, 255, (8, 8))
+    >>> lp, hp = frequency_filter(img, 0.3), frequency_filter(img, 0.3, kind="highpass")
+    >>> bool(np.allclose(lp + hp, img)), bool(np.isclose(lp.mean(), img.mean())), bool(abs(hp.mean()) < 1e-9)
+    (True, True, True)
+    >>> frequency_filter(np.zeros((8, 8, 3)), 0.3, shape="ideal").shape  # colour: channel by channel
+    (8, 8, 3)
     """
     img = as_image(image, allow_color=True).astype(float)
     cutoff = _check_cutoff(cutoff)
@@ -843,13 +952,70 @@ def frequency_filter(image, cutoff, kind="lowpass", shape="gaussian", order=2):
     return np.fft.irfft2(F * H, s=(h, w), axes=(0, 1))
 
 
-def lowpass(image, cutoff, shape="gaussian", order=2):
-    """Low-pass :func:`frequency_filter`."""
+def lowpass(image: ArrayLike, cutoff: float, shape: str = "gaussian", order: int = 2) -> np.ndarray:
+    """Low-pass :func:`frequency_filter`: keeps the slowly varying areas, removes noise, softens edges.
+
+    Parameters
+    ----------
+    image : array_like
+        Gray (h, w) or RGB (h, w, 3), ``uint8`` or float gray levels.
+    cutoff : float
+        In (0, 1], a fraction of the Nyquist frequency.
+    shape : {"gaussian", "ideal", "butterworth"}, optional
+    order : int, optional
+        The Butterworth order (>= 1).
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, the shape of ``image``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`frequency_filter`.
+
+    Examples
+    --------
+    >>> img = np.random.default_rng(0).uniform(0, 255, (8, 8))
+    >>> smooth = lowpass(img, 0.2)
+    >>> bool(smooth.std() < img.std()), bool(np.isclose(smooth.mean(), img.mean()))  # less varied, same mean
+    (True, True)
+    """
     return frequency_filter(image, cutoff, "lowpass", shape, order)
 
 
-def highpass(image, cutoff, shape="gaussian", order=2):
-    """High-pass :func:`frequency_filter`."""
+def highpass(image: ArrayLike, cutoff: float, shape: str = "gaussian", order: int = 2) -> np.ndarray:
+    """High-pass :func:`frequency_filter`: keeps edges and noise, removes the slowly varying areas.
+
+    Parameters
+    ----------
+    image : array_like
+        Gray (h, w) or RGB (h, w, 3), ``uint8`` or float gray levels.
+    cutoff : float
+        In (0, 1], a fraction of the Nyquist frequency.
+    shape : {"gaussian", "ideal", "butterworth"}, optional
+    order : int, optional
+        The Butterworth order (>= 1).
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, the shape of ``image``; mean 0, with negative values.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`frequency_filter`.
+
+    Examples
+    --------
+    >>> img = np.random.default_rng(0).uniform(0, 255, (8, 8))
+    >>> bool(np.allclose(highpass(img, 0.2) + lowpass(img, 0.2), img))
+    True
+    >>> float(np.abs(highpass(np.full((8, 8), 90.0), 0.2)).max().round(9))  # a flat image has no edges
+    0.0
+    """
     return frequency_filter(image, cutoff, "highpass", shape, order)
 
 
@@ -858,7 +1024,7 @@ def highpass(image, cutoff, shape="gaussian", order=2):
 # --------------------------------------------------------------------------
 
 
-def correlate(image, kernel, border="reflect101"):
+def correlate(image: ArrayLike, kernel: ArrayLike, border: str = "reflect101") -> np.ndarray:
     """Neighbourhood operation: out(y, x) = sum_{i, j} kernel(i, j) image(y + i - cy, x + j - cx).
 
     Written as a sum of shifted copies of the image, one per kernel entry.
@@ -867,6 +1033,51 @@ def correlate(image, kernel, border="reflect101"):
     with ``border="replicate"``, repeated.  This is correlation, as
     ``cv2.filter2D``; for symmetric kernels it is also convolution.
     Returns float64.
+
+    Parameters
+    ----------
+    image : array_like
+        A gray (h, w) image, ``uint8`` or float gray levels.
+    kernel : array_like
+        The weights, shape (kh, kw) with both sides odd; (cy, cx) = (kh // 2, kw // 2) is its centre.
+    border : {"reflect101", "replicate"}, optional
+        How pixels outside the image are made up.
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape (h, w).
+
+    Raises
+    ------
+    ValueError
+        If ``kernel`` is not a finite 2-D array with odd sides (also for a
+        non-numeric kernel), ``border`` is unknown, or, with ``"reflect101"``, the
+        kernel's half-width reaches the image's size.
+    TypeError, ValueError
+        For an image that :func:`as_image` refuses.
+
+    Warnings
+    --------
+    This is correlation, not convolution: the kernel is not flipped.  Texts
+    that define filtering as convolution flip it, which changes the sign of
+    an antisymmetric kernel such as Sobel's.
+
+    Examples
+    --------
+    A central difference along a row, out(x) = image(x + 1) - image(x - 1);
+    at the ends the mirror gives 0:
+
+    >>> correlate(np.array([[0.0, 1.0, 4.0, 9.0, 16.0]]), [[-1, 0, 1]]).tolist()
+    [[0.0, 4.0, 8.0, 12.0, 0.0]]
+
+    The same as OpenCV for any kernel:
+
+    >>> import cv2
+    >>> img = np.random.default_rng(0).uniform(0, 255, (8, 8))
+    >>> k = np.array([[0.0, 1.0, 2.0], [0.0, 0.0, 0.0], [-1.0, 0.0, 0.0]])
+    >>> bool(np.allclose(correlate(img, k), cv2.filter2D(img, -1, k, borderType=cv2.BORDER_REFLECT_101)))
+    True
     """
     img = as_image(image).astype(float)
     k = np.asarray(kernel, dtype=float)
@@ -888,7 +1099,7 @@ def correlate(image, kernel, border="reflect101"):
     return out
 
 
-def mean_filter(image, size=3, backend="numpy"):
+def mean_filter(image: ArrayLike, size: int = 3, backend: str = "numpy") -> np.ndarray:
     """Neighbourhood averaging over a ``size`` x ``size`` window (a low-pass filter in the spatial domain).
 
     Each pixel becomes the mean of its window, so isolated noise is spread
@@ -896,6 +1107,42 @@ def mean_filter(image, size=3, backend="numpy"):
     summed-area table (two cumulative sums), constant time per pixel whatever
     the size.  ``backend="opencv"`` calls ``cv2.blur``.  Borders are mirrored
     (``BORDER_REFLECT_101``).  Returns float64.
+
+    Parameters
+    ----------
+    image : array_like
+        A gray (h, w) image, ``uint8`` or float gray levels.
+    size : int, optional
+        The window's side in pixels, odd and >= 1.
+    backend : {"numpy", "opencv"}, optional
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape (h, w).
+
+    Raises
+    ------
+    TypeError
+        If ``size`` is not an integer, or ``image`` is not a valid image.
+    ValueError
+        If ``size`` is even or < 1, ``backend`` is unknown, or (numpy backend)
+        size // 2 reaches the image's smaller side.
+
+    Examples
+    --------
+    A single bright pixel of 9 is spread evenly over its 3 x 3 neighbourhood:
+
+    >>> img = np.zeros((5, 5))
+    >>> img[2, 2] = 9.0
+    >>> mean_filter(img)[1:4, 1:4].tolist()
+    [[1.0, 1.0, 1.0], [1.0, 1.0, 1.0], [1.0, 1.0, 1.0]]
+
+    The numpy and OpenCV backends agree:
+
+    >>> img = np.random.default_rng(0).integers(0, 256, (8, 8)).astype(np.uint8)
+    >>> bool(np.allclose(mean_filter(img, 5), mean_filter(img, 5, backend="opencv")))
+    True
     """
     img = as_image(image).astype(float)
     size = _odd_size(size)
@@ -912,7 +1159,7 @@ def mean_filter(image, size=3, backend="numpy"):
     return total / (size * size)
 
 
-def median_filter(image, size=3, backend="numpy"):
+def median_filter(image: ArrayLike, size: int = 3, backend: str = "numpy") -> np.ndarray:
     """Median of each ``size`` x ``size`` window: removes impulse (salt-and-pepper) noise and keeps edges sharp.
 
     Unlike averaging, one wildly wrong pixel in a window does not move the
@@ -920,6 +1167,43 @@ def median_filter(image, size=3, backend="numpy"):
     ``backend="opencv"`` calls it (``uint8`` input for sizes above 5).
     Returns float64.  A window larger than the image is allowed: the edge pixels are repeated
     as far as it needs, as in OpenCV and in scipy's ``mode="nearest"``.
+
+    Parameters
+    ----------
+    image : array_like
+        A gray (h, w) image, ``uint8`` or float gray levels.
+    size : int, optional
+        The window's side in pixels, odd and >= 1.
+    backend : {"numpy", "opencv"}, optional
+        OpenCV's filter works on float images (as float32) only for sizes 3 and 5.
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape (h, w).
+
+    Raises
+    ------
+    TypeError
+        If ``size`` is not an integer, ``image`` is not a valid image, or, with
+        ``backend="opencv"``, the image is float and ``size`` > 5.
+    ValueError
+        If ``size`` is even or < 1, or ``backend`` is unknown.
+
+    Examples
+    --------
+    A salt pixel on a flat area disappears, where averaging would smear it:
+
+    >>> img = np.full((5, 5), 50, np.uint8)
+    >>> img[2, 2] = 255
+    >>> float(median_filter(img).max()), round(float(mean_filter(img).max()), 1)
+    (50.0, 72.8)
+
+    The numpy and OpenCV backends agree:
+
+    >>> img = np.random.default_rng(0).integers(0, 256, (8, 8)).astype(np.uint8)
+    >>> bool(np.array_equal(median_filter(img, 5), median_filter(img, 5, backend="opencv")))
+    True
     """
     img = as_image(image)
     size = _odd_size(size)
@@ -934,8 +1218,40 @@ def median_filter(image, size=3, backend="numpy"):
     return np.median(windows.reshape(img.shape + (size * size,)), axis=-1)
 
 
-def gaussian_kernel(size, sigma):
-    """The normalised 1-D Gaussian kernel g_i = exp(-(i - (size - 1) / 2)^2 / (2 sigma^2)), as ``cv2.getGaussianKernel``."""
+def gaussian_kernel(size: int, sigma: float) -> np.ndarray:
+    """The normalised 1-D Gaussian kernel g_i = exp(-(i - (size - 1) / 2)^2 / (2 sigma^2)), as OpenCV's.
+
+    The same weights as ``cv2.getGaussianKernel(size, sigma)``, divided by their sum.
+
+    Parameters
+    ----------
+    size : int
+        The number of taps, odd and >= 1.
+    sigma : float
+        The standard deviation in pixels (> 0).
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape (size,), symmetric, summing to 1.
+
+    Raises
+    ------
+    TypeError
+        If ``size`` is not an integer or ``sigma`` not a real number.
+    ValueError
+        If ``size`` is even or < 1, or ``sigma`` is not > 0 or not finite.
+
+    Examples
+    --------
+    With sigma = 1 the outer taps weigh exp(-1/2) = 0.6065 of the centre one:
+
+    >>> gaussian_kernel(3, 1.0).round(4).tolist()
+    [0.2741, 0.4519, 0.2741]
+    >>> import cv2
+    >>> bool(np.allclose(gaussian_kernel(7, 1.5), cv2.getGaussianKernel(7, 1.5).ravel()))
+    True
+    """
     size = _odd_size(size)
     sigma = as_scalar(sigma, "sigma")
     if sigma <= 0:
@@ -945,13 +1261,67 @@ def gaussian_kernel(size, sigma):
     return g / g.sum()
 
 
-def gaussian_filter(image, sigma, size=None, backend="numpy"):
+def gaussian_filter(image: ArrayLike, sigma: float, size: int | None = None, backend: str = "numpy") -> np.ndarray:
     """Gaussian smoothing: a weighted average that weights near neighbours most.
 
     Separable: one pass along rows and one along columns with
     :func:`gaussian_kernel`.  ``size`` defaults to 2 ceil(3 sigma) + 1.
     ``backend="opencv"`` calls ``cv2.GaussianBlur``.  Mirrored borders.
     Returns float64.
+
+    Parameters
+    ----------
+    image : array_like
+        A gray (h, w) image, ``uint8`` or float gray levels.
+    sigma : float
+        The standard deviation in pixels (> 0), the same along rows and columns.
+    size : int or None, optional
+        The window's side in pixels, odd; None gives 2 ceil(3 sigma) + 1.
+    backend : {"numpy", "opencv"}, optional
+        Both get the same explicit window, so they agree.
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape (h, w).
+
+    Raises
+    ------
+    TypeError
+        If ``sigma`` is not a real number, ``size`` not an integer, or ``image`` not a valid image.
+    ValueError
+        If ``sigma`` is not > 0, ``size`` is even or < 1, ``backend`` is unknown,
+        or (numpy backend) size // 2 reaches a side of the image.
+
+    Warnings
+    --------
+    OpenCV's own default window, ``cv2.GaussianBlur(img, (0, 0), sigma)``,
+    is not ours.  OpenCV takes round(8 sigma + 1), made odd, for a float
+    image and round(6 sigma + 1), made odd, for a ``uint8`` one; ours is
+    2 ceil(3 sigma) + 1 for either.  So for sigma = 1 and a float image
+    OpenCV uses 9 taps and we use 7.  (For ``uint8`` the two agree whenever
+    3 sigma is a whole number.)  Give ``size`` to match OpenCV.
+
+    Examples
+    --------
+    >>> img = np.random.default_rng(0).uniform(0, 255, (16, 16))
+    >>> bool(np.allclose(gaussian_filter(img, 1.0), gaussian_filter(img, 1.0, backend="opencv")))
+    True
+
+    OpenCV's default window for a float image is 8 sigma + 1 = 9 taps here, not our 7:
+
+    >>> import cv2
+    >>> opencv_default = cv2.GaussianBlur(img, (0, 0), 1.0)
+    >>> bool(np.allclose(opencv_default, gaussian_filter(img, 1.0)))
+    False
+    >>> bool(np.allclose(opencv_default, gaussian_filter(img, 1.0, size=9)))
+    True
+
+    and for a ``uint8`` image 6 sigma + 1, which for sigma = 3 is 19 taps, not 25:
+
+    >>> u = img.astype(np.uint8)
+    >>> [bool(np.array_equal(cv2.GaussianBlur(u, (0, 0), 3.0), cv2.GaussianBlur(u, (k, k), 3.0))) for k in (19, 25)]
+    [True, False]
     """
     img = as_image(image).astype(float)
     sigma = as_scalar(sigma, "sigma")
@@ -968,11 +1338,44 @@ _SOBEL_X = np.array([[-1.0, 0.0, 1.0], [-2.0, 0.0, 2.0], [-1.0, 0.0, 1.0]])
 _LAPLACE = np.array([[0.0, 1.0, 0.0], [1.0, -4.0, 1.0], [0.0, 1.0, 0.0]])
 
 
-def sobel(image, backend="numpy"):
+def sobel(image: ArrayLike, backend: str = "numpy") -> tuple[np.ndarray, np.ndarray]:
     """The Sobel gradient (gx, gy): smoothed differences across columns (x) and rows (y).
 
     gx is positive where the image gets brighter to the right, gy where it
     gets brighter downwards.  ``backend="opencv"`` calls ``cv2.Sobel``.
+    The kernel for gx is [[-1, 0, 1], [-2, 0, 2], [-1, 0, 1]] (applied by
+    :func:`correlate`, mirrored borders), and its transpose for gy.
+
+    Parameters
+    ----------
+    image : array_like
+        A gray (h, w) image, ``uint8`` or float gray levels.
+    backend : {"numpy", "opencv"}, optional
+
+    Returns
+    -------
+    gx, gy : numpy.ndarray
+        float64, shape (h, w) each, in gray levels per pixel (times 8, the kernel's weight).
+
+    Raises
+    ------
+    ValueError
+        If ``backend`` is unknown, or the image is smaller than 2 pixels on a side (numpy backend).
+    TypeError, ValueError
+        For an image that :func:`as_image` refuses.
+
+    Examples
+    --------
+    A ramp that rises 10 gray levels per column: gx = (1 + 2 + 1) (10 + 10) = 80
+    inside, 0 at the mirrored edges, and gy = 0:
+
+    >>> ramp = np.tile(np.arange(5.0) * 10, (5, 1))
+    >>> gx, gy = sobel(ramp)
+    >>> gx[2].tolist(), float(np.abs(gy).max())
+    ([0.0, 80.0, 80.0, 80.0, 0.0], 0.0)
+    >>> ox, oy = sobel(ramp, backend="opencv")
+    >>> bool(np.allclose(ox, gx) and np.allclose(oy, gy))
+    True
     """
     img = as_image(image).astype(float)
     if _backend(backend) == "opencv":
@@ -983,17 +1386,74 @@ def sobel(image, backend="numpy"):
     return correlate(img, _SOBEL_X), correlate(img, _SOBEL_X.T)
 
 
-def edge_magnitude(image, backend="numpy"):
-    """The length of the Sobel gradient, sqrt(gx^2 + gy^2): large on edges (and on noise)."""
+def edge_magnitude(image: ArrayLike, backend: str = "numpy") -> np.ndarray:
+    """The length of the Sobel gradient, sqrt(gx^2 + gy^2): large on edges (and on noise).
+
+    Parameters
+    ----------
+    image : array_like
+        A gray (h, w) image, ``uint8`` or float gray levels.
+    backend : {"numpy", "opencv"}, optional
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape (h, w), >= 0.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`sobel`.
+
+    Examples
+    --------
+    A step of 100 gray levels between columns 2 and 3 gives 4 x 100 on both
+    sides of it and 0 elsewhere:
+
+    >>> step = np.zeros((5, 6))
+    >>> step[:, 3:] = 100.0
+    >>> edge_magnitude(step)[2].tolist()
+    [0.0, 0.0, 400.0, 400.0, 0.0, 0.0]
+    """
     gx, gy = sobel(image, backend)
     return np.hypot(gx, gy)
 
 
-def laplacian(image, backend="numpy"):
+def laplacian(image: ArrayLike, backend: str = "numpy") -> np.ndarray:
     """The discrete Laplacian (4-neighbour kernel): a high-pass filter in the spatial domain.
 
     Zero on flat and linearly varying areas, large where the brightness
-    bends: at edges and at noise.  ``backend="opencv"`` calls ``cv2.Laplacian``.
+    bends: at edges and at noise.  ``backend="opencv"`` calls ``cv2.Laplacian``
+    (``ksize=1``, the same kernel [[0, 1, 0], [1, -4, 1], [0, 1, 0]]).
+
+    Parameters
+    ----------
+    image : array_like
+        A gray (h, w) image, ``uint8`` or float gray levels.
+    backend : {"numpy", "opencv"}, optional
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape (h, w).
+
+    Raises
+    ------
+    ValueError
+        If ``backend`` is unknown, or the image is smaller than 2 pixels on a side (numpy backend).
+    TypeError, ValueError
+        For an image that :func:`as_image` refuses.
+
+    Examples
+    --------
+    A single bright pixel gives the kernel itself:
+
+    >>> img = np.zeros((5, 5))
+    >>> img[2, 2] = 1.0
+    >>> laplacian(img)[1:4, 1:4].tolist()
+    [[0.0, 1.0, 0.0], [1.0, -4.0, 1.0], [0.0, 1.0, 0.0]]
+    >>> bool(np.allclose(laplacian(img), laplacian(img, backend="opencv")))
+    True
     """
     img = as_image(image).astype(float)
     if _backend(backend) == "opencv":
@@ -1006,19 +1466,75 @@ def laplacian(image, backend="numpy"):
 # --------------------------------------------------------------------------
 
 
-def square_wave_terms(n_max=15):
-    """The frequencies n = 1, 3, 5, ... <= n_max and amplitudes 1/n of the notes' series (Fig. 8.7)."""
+def square_wave_terms(n_max: int = 15) -> tuple[np.ndarray, np.ndarray]:
+    """The frequencies n = 1, 3, 5, ... <= n_max and amplitudes 1/n of the notes' series (Fig. 8.7).
+
+    Parameters
+    ----------
+    n_max : int, optional
+        The highest harmonic allowed (>= 1).
+
+    Returns
+    -------
+    n : numpy.ndarray
+        The odd harmonics 1, 3, ..., int, shape (k,) with k = (n_max + 1) // 2.
+    amplitude : numpy.ndarray
+        1 / n, float64, shape (k,).
+
+    Raises
+    ------
+    TypeError
+        If ``n_max`` is not an integer.
+    ValueError
+        If ``n_max`` < 1.
+
+    Examples
+    --------
+    >>> n, amp = square_wave_terms(7)
+    >>> n.tolist(), amp.round(4).tolist()
+    ([1, 3, 5, 7], [1.0, 0.3333, 0.2, 0.1429])
+    """
     n_max = _int(n_max, "n_max", lo=1)
     n = np.arange(1, n_max + 1, 2)
     return n, 1.0 / n
 
 
-def square_wave_series(t, n_max=15):
+def square_wave_series(t: ArrayLike, n_max: int = 15) -> np.ndarray:
     """f(t) = sum over odd n <= n_max of (1/n) sin(n t), the notes' Fig. 8.7.
 
     As n_max grows it tends to a square wave of height pi/4 (the Fourier
     series of sign(sin t) is (4/pi) times this sum), with a ripple at each
     jump that narrows but does not shrink (the Gibbs phenomenon).
+
+    Parameters
+    ----------
+    t : array_like
+        The angle(s) in rad, any shape.
+    n_max : int, optional
+        The highest harmonic kept (>= 1).
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, the shape of ``t`` (a 0-d value for a scalar ``t``).
+
+    Raises
+    ------
+    TypeError
+        If ``t`` is not numeric or ``n_max`` not an integer.
+    ValueError
+        If ``t`` has a NaN or infinite entry, or ``n_max`` < 1.
+
+    Examples
+    --------
+    At t = pi/2 the sum is 1 - 1/3 + 1/5 - ..., which tends to pi/4 = 0.7854:
+
+    >>> float(square_wave_series(np.pi / 2, n_max=1))
+    1.0
+    >>> round(float(square_wave_series(np.pi / 2, n_max=2001)), 3)
+    0.786
+    >>> square_wave_series([0.0, np.pi]).round(12).tolist()  # zero at the jumps
+    [0.0, 0.0]
     """
     t = as_float_array(t, "t")
     if not np.all(np.isfinite(t)):
@@ -1027,13 +1543,33 @@ def square_wave_series(t, n_max=15):
     return np.sin(np.multiply.outer(t, n)) @ amp
 
 
-def pixel_row(seed=9):
+def pixel_row(seed: int | None = 9) -> tuple[np.ndarray, np.ndarray]:
     """A row of 16 gray values, pixels 129-144, with noise and two edges, like the notes' Fig. 8.8.
 
     Background near 50 up to pixel 133; an object near 170 from 135 to 140;
     pixels 134 and 141 half-cover the object's boundary (edges); pixel 136
     is a noise spike.  Small seeded variations make it look measured.
     Returns ``(pixels, values)``: int indices and float gray levels.
+
+    Parameters
+    ----------
+    seed : int or None, optional
+        Seed of ``np.random.default_rng`` for the variations of up to 4 gray levels.
+
+    Returns
+    -------
+    pixels : numpy.ndarray
+        int, shape (16,): 129, 130, ..., 144.
+    values : numpy.ndarray
+        float64, shape (16,): gray levels.
+
+    Examples
+    --------
+    >>> pixels, values = pixel_row()
+    >>> int(pixels[0]), int(pixels[-1]), float(values[pixels == 136][0])  # the spike is exactly 250
+    (129, 144, 250.0)
+    >>> bool(np.all(np.abs(values[:5] - 50) <= 4)), bool(np.all(np.abs(values[8:12] - 170) <= 4))
+    (True, True)
     """
     rng = np.random.default_rng(seed)
     pixels = np.arange(129, 145)
@@ -1058,12 +1594,47 @@ def _signal(signal):
     return s
 
 
-def fourier_coefficients(signal, n_harmonics):
+def fourier_coefficients(signal: ArrayLike, n_harmonics: int) -> tuple[np.ndarray, np.ndarray]:
     """The discrete Fourier series of N samples: a0/2 + sum_k a_k cos(2 pi k i / N) + b_k sin(2 pi k i / N).
 
     Returns ``(a, b)`` for k = 0..n_harmonics (b_0 = 0), from the DFT:
     a_k = 2/N sum s_i cos(2 pi k i / N), b_k = 2/N sum s_i sin(2 pi k i / N)
     (halved at the Nyquist term when N is even and n_harmonics = N / 2).
+
+    Parameters
+    ----------
+    signal : array_like
+        N >= 2 finite samples s_0 .. s_{N-1}, shape (N,), e.g. gray levels of a row of pixels.
+    n_harmonics : int
+        The highest harmonic k, in [0, N // 2].
+
+    Returns
+    -------
+    a, b : numpy.ndarray
+        float64, shape (n_harmonics + 1,) each, in the units of ``signal``.
+
+    Raises
+    ------
+    TypeError
+        If ``signal`` is not numeric or ``n_harmonics`` not an integer.
+    ValueError
+        If ``signal`` is not 1-D, has fewer than 2 samples or a non-finite one,
+        or ``n_harmonics`` is outside [0, N // 2].
+
+    Examples
+    --------
+    s_i = 3 + 2 cos(2 pi i / 8) + sin(4 pi i / 8) gives a0 / 2 = 3, a1 = 2 and b2 = 1:
+
+    >>> i = np.arange(8)
+    >>> a, b = fourier_coefficients(3 + 2 * np.cos(2 * np.pi * i / 8) + np.sin(4 * np.pi * i / 8), 3)
+    >>> (a.round(4) + 0.0).tolist(), (b.round(4) + 0.0).tolist()
+    ([6.0, 2.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0])
+
+    The Nyquist term k = N / 2 is halved: (-1)^i is cos(pi i), of amplitude 1, not 2.
+
+    >>> a, b = fourier_coefficients([1, -1, 1, -1], 2)
+    >>> (a + 0.0).tolist(), (b + 0.0).tolist()
+    ([0.0, 0.0, 1.0], [0.0, 0.0, 0.0])
     """
     s = _signal(signal)
     N = len(s)
@@ -1076,12 +1647,40 @@ def fourier_coefficients(signal, n_harmonics):
     return a, b
 
 
-def fourier_reconstruct(signal, n_harmonics=4):
+def fourier_reconstruct(signal: ArrayLike, n_harmonics: int = 4) -> np.ndarray:
     """The signal rebuilt from its mean and its first ``n_harmonics`` harmonics (Niku Fig. 8.9).
 
     Keeps k = 0..n_harmonics of the discrete Fourier transform and drops the
     rest: a low-pass filter on a row of pixels.  With n_harmonics = N // 2 the
     signal comes back exactly.
+
+    Parameters
+    ----------
+    signal : array_like
+        N >= 2 finite samples, shape (N,).
+    n_harmonics : int, optional
+        The highest harmonic kept, in [0, N // 2].
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape (N,), in the units of ``signal``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`fourier_coefficients`.
+
+    Examples
+    --------
+    >>> pixels, values = pixel_row()
+    >>> bool(np.allclose(fourier_reconstruct(values, 8), values))  # N // 2 = 8: every harmonic, exact
+    True
+    >>> bool(np.allclose(fourier_reconstruct(values, 0), values.mean()))  # no harmonic: the mean
+    True
+    >>> rebuilt = fourier_reconstruct(values, 4)
+    >>> bool(rebuilt[pixels == 136][0] < 250)  # the noise spike is flattened
+    True
     """
     s = _signal(signal)
     n_harmonics = _int(n_harmonics, "n_harmonics", lo=0, hi=len(s) // 2)

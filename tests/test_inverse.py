@@ -330,3 +330,15 @@ def test_geometric_jacobian_is_deprecated_but_still_answers():
         J, T = geometric_jacobian(arm, q)
     np.testing.assert_array_equal(J, jacobian(arm, q))
     np.testing.assert_array_equal(T, fk(arm, q))
+
+
+def test_a_four_decimal_target_gives_the_same_solutions_singly_and_in_a_batch_and_numerically():
+    arm = puma560()
+    q = np.radians([10, -30, 20, 40, 30, -20])
+    T = fk(arm, q).round(4)
+    single = np.array(ik_puma560(arm, T, within_limits=False, tol=1e-3))
+    batch, ok = ik_puma560_batch(arm, T, tol=1e-3)
+    for s in single:
+        assert np.min(np.max(np.abs(batch[0][ok[0]] - s), axis=1)) < 1e-9
+    result = ik_numeric(arm, T, q + 0.05, orth_tol=1e-3)
+    assert result.converged

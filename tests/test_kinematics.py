@@ -360,3 +360,11 @@ def test_explorers_and_scrubbers_smoke():
         PlanarIKView(puma)
     with pytest.raises(ValueError, match="PUMA"):
         PumaIKView(planar)
+
+
+def test_random_configurations_refuses_a_fractional_count():
+    from robolib.kinematics import random_configurations
+    from robolib.models import planar_2link
+
+    with pytest.raises(ValueError, match="whole number"):
+        random_configurations(planar_2link(1, 1), 2.5)

@@ -130,3 +130,12 @@ def test_mass_properties_are_physical():
     # Craig's frame {2}: the centre of mass of the upper arm sits 6.8 cm along it and 22.75 cm along z2.
     np.testing.assert_allclose(arm.links[1].com, [0.068, 0.006, 0.2275], atol=1e-15)
     np.testing.assert_allclose(arm.links[2].com, [0.0, 0.070, 0.014], atol=1e-15)
+
+
+def test_akb_to_craig_refuses_a_matrix_that_is_not_a_rotation():
+    import pytest
+
+    from robolib.models import akb_to_craig
+
+    with pytest.raises(ValueError, match="R_C_A must be orthonormal"):
+        akb_to_craig([0, 0, 0], np.eye(3), 2 * np.eye(3), [0, 0, 0])

@@ -269,3 +269,11 @@ def test_inverse_keeps_working_as_the_old_name_of_inverse_transform():
     assert transforms.inverse is transforms.inverse_transform
     T = transforms.transform(transforms.rotx(0.3) @ transforms.rotz(1.1), [0.2, -1.0, 0.5])
     np.testing.assert_allclose(transforms.inverse_transform(T) @ T, np.eye(4), rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize("R", ["not a matrix", None])
+def test_rotate_vector_names_a_non_numeric_rotation(R):
+    from robolib.transforms import rotate_vector
+
+    with pytest.raises(TypeError, match="R must be numeric"):
+        rotate_vector(R, [1, 0, 0])

@@ -11,22 +11,51 @@ Chapter-specific explorers (``fk_explorer``, ``pd_explorer``,
 and a :func:`scrubber` counterpart.
 """
 
+from __future__ import annotations
+
 import base64
 import hashlib
 import html
 import io
 import json
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
 __all__ = ["scrubber", "figure_to_png", "Scrubber"]
 
 
-def figure_to_png(fig, dpi=72, bbox_inches=None):
+def figure_to_png(fig, dpi: float = 72, bbox_inches=None) -> bytes:
     """The figure as PNG bytes, without the software tag that changes between versions.
 
     By default the whole canvas is rendered; ``bbox_inches`` (a matplotlib
     ``Bbox`` in inches) crops every frame of a scrubber to one common box.
+    The book style's ``savefig.bbox = "tight"`` is switched off while saving,
+    so that the picture has the figure's own size.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        Any figure with a canvas (pyplot's, or a ``Figure`` on ``FigureCanvasAgg``).
+    dpi : float, optional
+        Pixels per inch of the PNG.
+    bbox_inches : matplotlib.transforms.Bbox, optional
+        The part of the figure to save, in inches; None for the whole canvas.
+
+    Returns
+    -------
+    bytes
+        A PNG file (RGBA), width x height = figure size in inches times ``dpi``.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from matplotlib.figure import Figure
+    >>> png = figure_to_png(Figure(figsize=(2, 1)), dpi=10)
+    >>> png[:8] == b"\\x89PNG\\r\\n\\x1a\\n", int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
+    (True, 20, 10)
+    >>> b"matplotlib" in png  # no version tag, so the bytes do not change with matplotlib's version
+    False
     """
     import matplotlib as mpl
 
@@ -53,9 +82,29 @@ def _common_box(fig, update, values):
 
 
 class Scrubber:
-    """The HTML of a kernel-free slider; displays itself in a notebook."""
+    """The HTML of a kernel-free slider; displays itself in a notebook.
 
-    def __init__(self, html_text):
+    Made by :func:`scrubber`.  Jupyter shows it through ``_repr_html_``;
+    its plain ``repr`` is one fixed sentence, so that stored notebook
+    outputs do not hold megabytes of base64 or change between machines.
+
+    Parameters
+    ----------
+    html_text : str
+        The complete, self-contained HTML.
+
+    Attributes
+    ----------
+    html : str
+
+    Examples
+    --------
+    >>> s = Scrubber("<div>frames</div>")
+    >>> s._repr_html_(), repr(s)
+    ('<div>frames</div>', 'Scrubber (a slider that works without a kernel; shown as HTML)')
+    """
+
+    def __init__(self, html_text: str):
         self.html = html_text
 
     def _repr_html_(self):
@@ -65,18 +114,72 @@ class Scrubber:
         return "Scrubber (a slider that works without a kernel; shown as HTML)"
 
 
-def scrubber(fig, update, values, label, *, fmt="{:.3g}", initial=None, alt="", dpi=72):
+def scrubber(
+    fig,
+    update: Callable[[float], object],
+    values: Sequence[float],
+    label: str,
+    *,
+    fmt: str = "{:.3g}",
+    initial: float | None = None,
+    alt: str = "",
+    dpi: float = 72,
+) -> Scrubber:
     """A kernel-free slider over ``values``: one pre-rendered picture per value.
 
     ``update(value)`` redraws ``fig`` for one value of the parameter.  The
     figure is closed afterwards, so that the notebook does not also show it.
 
+    Every frame is cropped to one common box, the union of the tight boxes
+    of the first, middle and last frames, so that the picture does not jump
+    as the slider moves.  The frames are embedded as base64 PNGs with a range
+    input and a few lines of inline JavaScript: no network request, works
+    offline.  The element's id is a hash of the content, so the same input
+    gives the same HTML.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure that ``update`` draws on.
+    update : callable
+        ``update(value)`` redraws ``fig`` for one value; its return value is ignored.
+    values : sequence of float
+        The parameter's values, at least 2, in slider order (in whatever unit ``label`` names).
+    label : str
+        The slider's label, e.g. ``"θ1 (deg)"``.
+    fmt : str, optional
+        Format of the value shown beside the slider.
+    initial : float, optional
+        The value shown first (the nearest one in ``values``); default the middle one.
+    alt : str
+        Alt text describing the picture, for readers who cannot see it; required.
+    dpi : float, optional
+        Pixels per inch of each frame.
+
+    Returns
+    -------
+    Scrubber
+        Its ``html`` holds ``len(values)`` frames.
+
+    Raises
+    ------
+    ValueError
+        If there are fewer than 2 values, or ``alt`` is empty.
+
+    Examples
+    --------
     >>> import matplotlib; matplotlib.use("Agg")
     >>> import matplotlib.pyplot as plt
     >>> fig, ax = plt.subplots(); line, = ax.plot([0, 1], [0, 0])
     >>> s = scrubber(fig, lambda v: line.set_ydata([0, v]), [0, 1], "slope", alt="a line of varying slope")
     >>> "type=\\"range\\"" in s.html
     True
+    >>> import json, re
+    >>> data = json.loads(re.search(r'robolib-scrubber-data">(.*?)</script>', s.html).group(1))
+    >>> len(data["frames"]), data["labels"]  # one picture per value
+    (2, ['0', '1'])
+    >>> 'min="0" max="1"' in s.html, plt.fignum_exists(fig.number)  # the figure was closed
+    (True, False)
     """
     import matplotlib.pyplot as plt
 

@@ -7,6 +7,10 @@ point.  The live version keeps one matplotlib figure and only moves its lines,
 then sends a PNG to an ``ipywidgets.Image``, so a slider move costs one redraw.
 """
 
+from __future__ import annotations
+
+from collections.abc import Sequence
+
 import numpy as np
 
 from .. import control as ctl
@@ -29,9 +33,71 @@ class PDExplorer:
     ``draw(kp, kv)`` updates it for one pair of gains; ``render(kp, kv)``
     returns it as PNG bytes.  ``kp_max`` and ``kv_max`` fix the axes so the
     picture does not jump while the gains change.
+
+    Left, the closed-loop roots of m s^2 + (b + kv) s + (k + kp) = 0 in the
+    s-plane (Craig eq. 9.37-9.38), coloured by the kind of response; right,
+    the block's position released from x(0) = ``x0`` at rest, with the
+    envelope x0 e^(-zeta wn t) / sqrt(1 - zeta^2) when it is underdamped.
+
+    Parameters
+    ----------
+    m : float, optional
+        Mass in kg (> 0).
+    b : float, optional
+        Damping in N s/m.
+    k : float, optional
+        Stiffness in N/m.
+    x0 : float, optional
+        Initial position in m.
+    duration : float, optional
+        Length of the simulated response in s (400 samples).
+    kp_max, kv_max : float, optional
+        The largest gains the sliders reach, in N/m and N s/m: they set the axis limits.
+    dpi : float, optional
+        Pixels per inch of the figure.
+    figsize : tuple of float, optional
+        (width, height) in inches.
+
+    Attributes
+    ----------
+    fig : matplotlib.figure.Figure
+        On its own Agg canvas, outside pyplot (nothing to close).
+    ax_s, ax_x : matplotlib.axes.Axes
+        The s-plane and the response.
+    t : numpy.ndarray
+        The sample times in s, shape (400,).
+
+    Raises
+    ------
+    TypeError
+        If ``m``, ``b`` or ``k`` is not a real number.
+    ValueError
+        If ``m`` is not > 0 or a value is not finite.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> ex = PDExplorer(m=1.0, b=1.0, k=1.0, figsize=(3.0, 2.0))
+    >>> ex.draw(15.0, 7.0)  # b' = 8, k' = 16: zeta = 8 / (2 sqrt(16)) = 1
+    'critically damped'
+    >>> ex.draw(24.0, 1.0), ex.title.get_text()  # b' = 2, k' = 25: zeta = 0.2, wn = 5 rad/s
+    ('underdamped', 'ζ = 0.20, ωn = 5.00 rad/s: underdamped')
+    >>> ex.draw(-5.0, 0.0)  # k' = 1 - 5 < 0
+    'unstable'
     """
 
-    def __init__(self, m=1.0, b=1.0, k=1.0, x0=1.0, duration=3.0, kp_max=100.0, kv_max=20.0, dpi=72, figsize=(9.6, 3.9)):
+    def __init__(
+        self,
+        m: float = 1.0,
+        b: float = 1.0,
+        k: float = 1.0,
+        x0: float = 1.0,
+        duration: float = 3.0,
+        kp_max: float = 100.0,
+        kv_max: float = 20.0,
+        dpi: float = 72,
+        figsize: tuple[float, float] = (9.6, 3.9),
+    ):
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
 
@@ -71,8 +137,36 @@ class PDExplorer:
         self._dynamic = (self.roots, self.env_hi, self.env_lo, self.line, self.title)
         self._background = None
 
-    def draw(self, kp, kv):
-        """Redraw for the gains kp, kv; returns the classification."""
+    def draw(self, kp: float, kv: float) -> str:
+        """Redraw for the gains kp, kv; returns the classification.
+
+        Parameters
+        ----------
+        kp : float
+            Position gain in N/m.
+        kv : float
+            Velocity gain in N s/m.
+
+        Returns
+        -------
+        str
+            :func:`robolib.control.classify` of the closed loop ("underdamped",
+            "critically damped", "overdamped", "undamped", "marginally stable"),
+            or "unstable" when b + kv or k + kp is negative (then the roots and
+            the response are not drawn).
+
+        Raises
+        ------
+        TypeError
+            If ``kp`` or ``kv`` is not a real number.
+
+        Examples
+        --------
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> ex = PDExplorer(figsize=(3.0, 2.0))
+        >>> ex.draw(0.0, 20.0), len(ex.line.get_xdata())  # b' = 21, k' = 1: two real roots
+        ('overdamped', 400)
+        """
         try:
             bp, kpr = ctl.closed_loop(self.m, self.b, self.k, kp, kv)
         except ValueError:
@@ -103,12 +197,34 @@ class PDExplorer:
         self.title.set_text(text)
         return kind
 
-    def render(self, kp, kv):
+    def render(self, kp: float, kv: float) -> bytes:
         """The figure for kp, kv as PNG bytes, fast: only the lines, markers and title are redrawn.
 
         The axes, ticks and labels are rendered once and kept as a bitmap
         (blitting); each call restores it, draws the moving artists over it
         and encodes the PNG with OpenCV.
+
+        Parameters
+        ----------
+        kp : float
+            Position gain in N/m.
+        kv : float
+            Velocity gain in N s/m.
+
+        Returns
+        -------
+        bytes
+            A PNG of the whole figure (figsize times dpi pixels).
+
+        Examples
+        --------
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> ex = PDExplorer(figsize=(3.0, 2.0), dpi=72)
+        >>> png = ex.render(15.0, 7.0)
+        >>> png[1:4], int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")  # 3 x 2 in at 72 dpi
+        (b'PNG', 216, 144)
+        >>> ex.render(40.0, 2.0) != png
+        True
         """
         import cv2
 
@@ -131,11 +247,64 @@ class PDExplorer:
         return cv2.imencode(".png", cv2.cvtColor(rgba, cv2.COLOR_RGBA2BGR))[1].tobytes()
 
 
-def pd_explorer(m=1.0, b=1.0, k=1.0, kp=15.0, kv=7.0, kp_max=100.0, kv_max=20.0, x0=1.0, duration=3.0):
+def pd_explorer(
+    m: float = 1.0,
+    b: float = 1.0,
+    k: float = 1.0,
+    kp: float = 15.0,
+    kv: float = 7.0,
+    kp_max: float = 100.0,
+    kv_max: float = 20.0,
+    x0: float = 1.0,
+    duration: float = 3.0,
+):
     """Live sliders for the PD gains of m x'' + b x' + k x = -kp x - kv x' (needs a kernel).
 
     Dragging kp or kv moves the two closed-loop roots and redraws the
     response at once.  Returns an ``ipywidgets.VBox``.
+
+    Parameters
+    ----------
+    m, b, k : float, optional
+        The plant: mass (kg), damping (N s/m), stiffness (N/m).
+    kp, kv : float, optional
+        The starting gains, N/m and N s/m.
+    kp_max, kv_max : float, optional
+        The sliders' upper ends (they start at 0).
+    x0 : float, optional
+        Initial position in m.
+    duration : float, optional
+        Length of the response in s.
+
+    Returns
+    -------
+    ipywidgets.VBox
+        ``[HBox([kp slider, kv slider]), Image]``; its ``explorer`` attribute
+        is the :class:`PDExplorer`.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For a bad plant, as :class:`PDExplorer`.
+
+    See Also
+    --------
+    pd_scrubber : the kernel-free counterpart.
+
+    Examples
+    --------
+    The widgets can be built without a kernel; they only need one to be shown.
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> box = pd_explorer(kp_max=50.0)
+    >>> s_kp, s_kv = box.children[0].children
+    >>> (s_kp.description, s_kp.min, s_kp.max), (s_kv.description, s_kv.value)
+    (('kp', 0.0, 50.0), ('kv', 7.0))
+    >>> image = box.children[1]
+    >>> before = image.value
+    >>> s_kp.value = 30.0  # what dragging the slider does: the picture is redrawn
+    >>> image.value != before
+    True
     """
     import ipywidgets as w
 
@@ -154,8 +323,62 @@ def pd_explorer(m=1.0, b=1.0, k=1.0, kp=15.0, kv=7.0, kp_max=100.0, kv_max=20.0,
     return box
 
 
-def pd_scrubber(m=1.0, b=1.0, k=1.0, kv=7.0, kp_values=None, x0=1.0, duration=3.0, initial=None):
-    """The kernel-free counterpart of :func:`pd_explorer`: scrubs kp at a fixed kv."""
+def pd_scrubber(
+    m: float = 1.0,
+    b: float = 1.0,
+    k: float = 1.0,
+    kv: float = 7.0,
+    kp_values: Sequence[float] | None = None,
+    x0: float = 1.0,
+    duration: float = 3.0,
+    initial: float | None = None,
+):
+    """The kernel-free counterpart of :func:`pd_explorer`: scrubs kp at a fixed kv.
+
+    One picture of :class:`PDExplorer` per value of kp, embedded by
+    :func:`robolib.widgets.scrubber`.
+
+    Parameters
+    ----------
+    m, b, k : float, optional
+        The plant: mass (kg), damping (N s/m), stiffness (N/m).
+    kv : float, optional
+        The fixed velocity gain in N s/m.
+    kp_values : sequence of float, optional
+        The position gains in N/m, at least 2; default 17 values from 0 to 100.
+    x0 : float, optional
+        Initial position in m.
+    duration : float, optional
+        Length of the response in s.
+    initial : float, optional
+        The kp shown first; default the middle value.
+
+    Returns
+    -------
+    robolib.widgets.Scrubber
+        One frame per value of kp.
+
+    Raises
+    ------
+    ValueError
+        If fewer than 2 values of kp are given; and for a bad plant, as :class:`PDExplorer`.
+
+    Examples
+    --------
+    Rendering the frames of this 9.6 x 3.9 inch figure takes about a second,
+    too long for a doctest (``tests/test_control.py`` and the Chapter 9
+    notebook run it).  Here are the check on the values, and what two of the
+    frames show, drawn with :meth:`PDExplorer.draw`:
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> pd_scrubber(kp_values=[10.0])
+    Traceback (most recent call last):
+        ...
+    ValueError: values must hold at least 2 parameter values, got 1
+    >>> ex = PDExplorer(figsize=(3.0, 2.0))
+    >>> ex.draw(2.0, 7.0), ex.draw(60.0, 7.0)  # at kv = 7: slow creep for small kp, overshoot for large kp
+    ('overdamped', 'underdamped')
+    """
     if kp_values is None:
         kp_values = [0, 1, 2, 4, 6, 8, 10, 12, 15, 20, 25, 30, 40, 50, 60, 80, 100]
     kp_values = [float(v) for v in kp_values]

@@ -14,12 +14,17 @@ Each view draws into a plain matplotlib ``Figure`` on the Agg canvas; the
 live explorers show it as a PNG in an ``ipywidgets.Image``.
 """
 
+from __future__ import annotations
+
+from collections.abc import Sequence
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import check_arm
 
 from ..dynamics import simulate
-from ..kinematics import fk, link_frames
+from ..kinematics import SerialArm, fk, link_frames
 from ..plotting import ArmDrawing
 from ..velocity import force_ellipse, jacobian, manipulability, velocity_ellipse
 from . import figure_to_png, scrubber
@@ -33,7 +38,9 @@ __all__ = [
     "torque_scrubber",
 ]
 
+#: Colour of the velocity ellipse and its axes.
 VELOCITY_COLOR = "tab:blue"
+#: Colour of the force ellipse and its axes.
 FORCE_COLOR = "tab:orange"
 
 
@@ -74,9 +81,61 @@ class EllipseView:
     (m/N) does the same for forces.  By default both are chosen from the arm's
     reach.  A force radius that would leave the picture (near a singularity)
     is cut off at the edge, and the title says so.
+
+    The velocity ellipse is {J qd : |qd| = 1}, with radii the singular values
+    of the x-y rows of J; the force ellipse is {F : |J^T F| = 1}, with the
+    same axes and the reciprocal radii.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        A planar arm: every alpha_{i-1} = 0 and every joint revolute.
+    q0 : array_like, optional
+        The first joint angles in rad, shape (n,); default zeros.
+    v_scale : float, optional
+        Drawn length per tip speed, in s (m per m/s); default 0.3.
+    f_scale : float, optional
+        Drawn length per tip force, in m/N; default 0.12 reach^2.
+    figsize : tuple of float, optional
+        (width, height) in inches.
+
+    Attributes
+    ----------
+    fig : matplotlib.figure.Figure
+        On its own Agg canvas, outside pyplot (nothing to close).
+    ax : matplotlib.axes.Axes
+    q : numpy.ndarray
+        The joint angles last drawn, rad.
+    reach : float
+        The sum of the link lengths (and tool offset), in m.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a ``SerialArm``.
+    ValueError
+        If the arm is not planar with revolute joints.
+
+    Examples
+    --------
+    For two unit links the manipulability is l1 l2 |sin theta2|, 1 with the elbow at 90 degrees:
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import planar_2link
+    >>> view = EllipseView(planar_2link(1.0, 1.0), [0.0, np.pi / 2], figsize=(2.5, 2.5))
+    >>> print(view.title.get_text())
+    θ1 = 0°, θ2 = 90°, manipulability 1.000
+    velocity radii 1.62, 0.62 m/s; force radii 0.62, 1.62 N
     """
 
-    def __init__(self, arm, q0=None, v_scale=None, f_scale=None, figsize=(5.6, 5.2)):
+    def __init__(
+        self,
+        arm: SerialArm,
+        q0: ArrayLike | None = None,
+        v_scale: float | None = None,
+        f_scale: float | None = None,
+        figsize: tuple[float, float] = (5.6, 5.2),
+    ):
         _check_planar(arm)
         self.arm = arm
         self.q = np.zeros(arm.n) if q0 is None else np.asarray(q0, dtype=float)
@@ -105,8 +164,36 @@ class EllipseView:
         self.fig.tight_layout()
         self.update(self.q)
 
-    def update(self, q):
-        """Redraw for joint angles ``q`` (radians); returns the manipulability sqrt(det J J^T) of the x-y rows."""
+    def update(self, q: ArrayLike) -> float:
+        """Redraw for joint angles ``q`` (radians); returns the manipulability sqrt(det J J^T) of the x-y rows.
+
+        Parameters
+        ----------
+        q : array_like
+            Joint angles in rad, shape (n,).
+
+        Returns
+        -------
+        float
+            The manipulability, in m^2 for two joints (0 at a singularity).
+
+        Raises
+        ------
+        TypeError, ValueError
+            For a ``q`` that :func:`robolib.kinematics.fk` refuses.
+
+        Examples
+        --------
+        Stretched out, the arm is singular: no tip velocity along it, and an unbounded force.
+
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> from robolib.models import planar_2link
+        >>> view = EllipseView(planar_2link(1.0, 1.0), figsize=(2.5, 2.5))
+        >>> view.update([0.0, 0.0]), view.title.get_text().splitlines()[1]
+        (0.0, 'singular: no tip velocity along the arm, and unbounded force')
+        >>> round(view.update([0.3, np.pi / 6]), 4)  # l1 l2 sin(30 deg)
+        0.5
+        """
         self.q = np.asarray(q, dtype=float)
         self.drawing.update(self.q)
         tip = fk(self.arm, self.q)[:2, 3]
@@ -133,7 +220,27 @@ class EllipseView:
         self.title.set_text(f"{angles}, manipulability {w:.3f}\n{note}")
         return w
 
-    def png(self, dpi=80):
+    def png(self, dpi: float = 80) -> bytes:
+        """The figure as PNG bytes (:func:`robolib.widgets.figure_to_png`).
+
+        Parameters
+        ----------
+        dpi : float, optional
+            Pixels per inch.
+
+        Returns
+        -------
+        bytes
+            A PNG of the whole figure, figsize times ``dpi`` pixels.
+
+        Examples
+        --------
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> from robolib.models import planar_2link
+        >>> png = EllipseView(planar_2link(1.0, 1.0), figsize=(2.0, 2.0)).png(dpi=50)
+        >>> png[1:4], int.from_bytes(png[16:20], "big")  # 2 in at 50 dpi
+        (b'PNG', 100)
+        """
         return figure_to_png(self.fig, dpi)
 
 
@@ -149,10 +256,42 @@ def _angle_sliders(arm, q0, on_change):
     return sliders
 
 
-def ellipse_explorer(arm, q0=None, **view_options):
+def ellipse_explorer(arm: SerialArm, q0: ArrayLike | None = None, **view_options):
     """Live: one slider per joint angle; the arm, its velocity and force ellipses and the manipulability.
 
     Needs a running kernel; :func:`ellipse_scrubber` is the kernel-free counterpart.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        A planar arm with revolute joints.
+    q0 : array_like, optional
+        The first joint angles in rad, shape (n,).
+    **view_options
+        Passed to :class:`EllipseView` (``v_scale``, ``f_scale``, ``figsize``).
+
+    Returns
+    -------
+    ipywidgets.HBox
+        ``[Image, VBox(sliders)]``, one slider per joint in degrees, -180 to 180.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :class:`EllipseView`.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import planar_2link
+    >>> box = ellipse_explorer(planar_2link(1.0, 1.0), [0.0, np.pi / 2], figsize=(2.5, 2.5))
+    >>> image, sliders = box.children[0], box.children[1].children
+    >>> [(s.description, s.min, s.max, s.value) for s in sliders]
+    [('θ1 (deg)', -180.0, 180.0, 0.0), ('θ2 (deg)', -180.0, 180.0, 90.0)]
+    >>> before = image.value
+    >>> sliders[1].value = 45.0
+    >>> image.value != before
+    True
     """
     import ipywidgets as w
 
@@ -168,8 +307,54 @@ def ellipse_explorer(arm, q0=None, **view_options):
     return w.HBox([image, w.VBox(sliders)])
 
 
-def ellipse_scrubber(arm, q0, joint, values_deg, alt, **view_options):
-    """Kernel-free: scrub joint ``joint`` (0-based) over ``values_deg`` with the other joints at ``q0``."""
+def ellipse_scrubber(arm: SerialArm, q0: ArrayLike, joint: int, values_deg: Sequence[float], alt: str, **view_options):
+    """Kernel-free: scrub joint ``joint`` (0-based) over ``values_deg`` with the other joints at ``q0``.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        A planar arm with revolute joints.
+    q0 : array_like
+        The joint angles in rad, shape (n,); entry ``joint`` is replaced by each value.
+    joint : int
+        The swept joint, 0-based.
+    values_deg : sequence of float
+        Its angles in degrees, at least 2.
+    alt : str
+        Alt text for the picture (required).
+    **view_options
+        Passed to :class:`EllipseView`.
+
+    Returns
+    -------
+    robolib.widgets.Scrubber
+        One frame per angle.
+
+    Raises
+    ------
+    ValueError
+        If fewer than 2 values are given, ``alt`` is empty, or the arm is not planar.
+    IndexError
+        If ``joint`` is not a joint of the arm.
+
+    Examples
+    --------
+    Rendering even two frames takes about half a second, too long for a
+    doctest (``tests/test_dynamics.py`` and the Chapter 5 notebook run it).  Here are the
+    check on the values, and what two frames show, drawn by the
+    :class:`EllipseView` the scrubber uses:
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 1.0)
+    >>> ellipse_scrubber(arm, [0.0, 0.0], 1, [90], alt="the ellipses", figsize=(2, 2))
+    Traceback (most recent call last):
+        ...
+    ValueError: values must hold at least 2 parameter values, got 1
+    >>> view = EllipseView(arm, [0.0, 0.0], figsize=(2, 2))
+    >>> [round(view.update([0.0, np.radians(v)]), 3) for v in (30, 90)]  # the manipulability of each frame
+    [0.5, 1.0]
+    """
     view = EllipseView(arm, q0, **view_options)
     q0 = np.asarray(q0, dtype=float)
 
@@ -185,10 +370,60 @@ class TorqueView:
     """A planar arm driven by constant joint torques, simulated from rest at ``q0`` under ``gravity``.
 
     Left: the arm every ``strobe`` seconds (lighter is earlier), the final pose
-    dark, and the tip's path.  Right: the joint angles against time.
+    dark, and the tip's path.  Right: the joint angles against time.  The
+    motion is :func:`robolib.dynamics.simulate`: the forward dynamics
+    (Craig eq. 6.115) stepped with RK4.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        A planar arm with revolute joints and masses.
+    q0 : array_like
+        The starting joint angles in rad, shape (n,); the arm starts at rest.
+    duration : float, optional
+        Simulated time in s.
+    dt : float, optional
+        Time step in s.
+    gravity : array_like, optional
+        Gravity in the base frame, m/s^2, shape (3,); the notes' planar arms hang along -y.
+    strobe : float, optional
+        Time between drawn poses, in s.
+    figsize : tuple of float, optional
+        (width, height) in inches.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a ``SerialArm``.
+    ValueError
+        If the arm is not planar with revolute joints.
+
+    Examples
+    --------
+    The torques that hold the two-link arm (unit point masses at the ends of
+    unit links) level against gravity are G = ((m1 + m2) g l1 + m2 g l2, m2 g l2)
+    = (3 g, g): with them it does not move.
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import planar_2link
+    >>> view = TorqueView(planar_2link(1.0, 1.0), [0.0, 0.0], duration=0.2, figsize=(3, 2))
+    >>> sim = view.update([3 * 9.81, 9.81])
+    >>> sim.q.shape, bool(np.allclose(sim.q, 0.0, atol=1e-9)), view.title.get_text()
+    ((21, 2), True, 'τ1 = 29.4 N m, τ2 = 9.8 N m')
+    >>> len(view.strobe.get_segments())  # poses at t = 0, 0.1, 0.2 s
+    3
     """
 
-    def __init__(self, arm, q0, duration=2.0, dt=0.01, gravity=(0.0, -9.81, 0.0), strobe=0.1, figsize=(9.6, 4.4)):
+    def __init__(
+        self,
+        arm: SerialArm,
+        q0: ArrayLike,
+        duration: float = 2.0,
+        dt: float = 0.01,
+        gravity: ArrayLike = (0.0, -9.81, 0.0),
+        strobe: float = 0.1,
+        figsize: tuple[float, float] = (9.6, 4.4),
+    ):
         from matplotlib.collections import LineCollection
 
         _check_planar(arm)
@@ -220,8 +455,34 @@ class TorqueView:
         axq.legend(loc="upper left", fontsize=9)
         self.fig.tight_layout()
 
-    def update(self, tau):
-        """Simulate with constant torques ``tau`` (N m) and redraw; returns the :class:`~robolib.dynamics.Simulation`."""
+    def update(self, tau: ArrayLike):
+        """Simulate with constant torques ``tau`` (N m) and redraw; returns the :class:`~robolib.dynamics.Simulation`.
+
+        Parameters
+        ----------
+        tau : array_like
+            Joint torques in N m, shape (n,), constant over the run.
+
+        Returns
+        -------
+        robolib.dynamics.Simulation
+            Times ``t`` (s) and joint angles ``q`` (rad) and rates of the run.
+
+        Raises
+        ------
+        TypeError, ValueError
+            For a ``tau`` that :func:`robolib.dynamics.simulate` refuses.
+
+        Examples
+        --------
+        With no torque the arm falls: the shoulder angle goes negative.
+
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> from robolib.models import planar_2link
+        >>> view = TorqueView(planar_2link(1.0, 1.0), [0.0, 0.0], duration=0.2, figsize=(3, 2))
+        >>> bool(view.update([0.0, 0.0]).q[-1, 0] < 0)
+        True
+        """
         tau = np.asarray(tau, dtype=float)
         sim = simulate(self.arm, tau, self.q0, np.zeros(self.arm.n), self.dt, self.duration, "rk4", self.gravity, progress=False)
         snaps = sim.q[:: self.every]
@@ -242,14 +503,65 @@ class TorqueView:
         self.title.set_text(", ".join(f"τ{i + 1} = {t:.1f} N m" for i, t in enumerate(tau)))
         return sim
 
-    def png(self, dpi=80):
+    def png(self, dpi: float = 80) -> bytes:
+        """The figure as PNG bytes (:func:`robolib.widgets.figure_to_png`).
+
+        Parameters
+        ----------
+        dpi : float, optional
+            Pixels per inch.
+
+        Returns
+        -------
+        bytes
+            A PNG of the whole figure, figsize times ``dpi`` pixels.
+
+        Examples
+        --------
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> from robolib.models import planar_2link
+        >>> png = TorqueView(planar_2link(1.0, 1.0), [0.0, 0.0], duration=0.1, figsize=(3, 2)).png(dpi=50)
+        >>> png[1:4], int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
+        (b'PNG', 150, 100)
+        """
         return figure_to_png(self.fig, dpi)
 
 
-def torque_explorer(arm, q0, tau_max=40.0, **view_options):
+def torque_explorer(arm: SerialArm, q0: ArrayLike, tau_max: float = 40.0, **view_options):
     """Live: one slider per joint torque (N m, constant in time); the simulated motion is redrawn on each move.
 
     Needs a running kernel; :func:`torque_scrubber` is the kernel-free counterpart.
+    The sliders update on release (``continuous_update=False``), since each
+    move runs a simulation.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        A planar arm with revolute joints and masses.
+    q0 : array_like
+        The starting joint angles in rad, shape (n,).
+    tau_max : float, optional
+        Each slider runs from -tau_max to tau_max, in N m.
+    **view_options
+        Passed to :class:`TorqueView` (``duration``, ``dt``, ``gravity``, ``strobe``, ``figsize``).
+
+    Returns
+    -------
+    ipywidgets.VBox
+        ``[Image, HBox(sliders)]``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :class:`TorqueView`.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import planar_2link
+    >>> box = torque_explorer(planar_2link(1.0, 1.0), [0.0, 0.0], tau_max=20.0, duration=0.1, figsize=(3, 2))
+    >>> [(s.description, s.min, s.max) for s in box.children[1].children]
+    [('τ1 (N m)', -20.0, 20.0), ('τ2 (N m)', -20.0, 20.0)]
     """
     import ipywidgets as w
 
@@ -270,8 +582,58 @@ def torque_explorer(arm, q0, tau_max=40.0, **view_options):
     return w.VBox([image, w.HBox(sliders)])
 
 
-def torque_scrubber(arm, q0, joint, values, tau, alt, **view_options):
-    """Kernel-free: scrub joint ``joint``'s torque (0-based) over ``values`` (N m), the others fixed at ``tau``."""
+def torque_scrubber(
+    arm: SerialArm, q0: ArrayLike, joint: int, values: Sequence[float], tau: ArrayLike, alt: str, **view_options
+):
+    """Kernel-free: scrub joint ``joint``'s torque (0-based) over ``values`` (N m), the others fixed at ``tau``.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        A planar arm with revolute joints and masses.
+    q0 : array_like
+        The starting joint angles in rad, shape (n,).
+    joint : int
+        The joint whose torque is swept, 0-based.
+    values : sequence of float
+        Its torques in N m, at least 2.
+    tau : array_like
+        The torques in N m, shape (n,); entry ``joint`` is replaced by each value.
+    alt : str
+        Alt text for the picture (required).
+    **view_options
+        Passed to :class:`TorqueView`.
+
+    Returns
+    -------
+    robolib.widgets.Scrubber
+        One frame (one simulation) per torque.
+
+    Raises
+    ------
+    ValueError
+        If fewer than 2 values are given, ``alt`` is empty, or the arm is not planar.
+    IndexError
+        If ``joint`` is not a joint of the arm.
+
+    Examples
+    --------
+    Rendering even two frames takes about half a second, too long for a
+    doctest (``tests/test_dynamics.py`` and the Chapter 6 notebook run it).
+    Here are the check on the values, and what two frames show, simulated
+    by the :class:`TorqueView` the scrubber uses:
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 1.0)
+    >>> torque_scrubber(arm, [0.0, 0.0], 0, [30.0], [0.0, 0.0], alt="the arm", duration=0.1, figsize=(3, 2))
+    Traceback (most recent call last):
+        ...
+    ValueError: values must hold at least 2 parameter values, got 1
+    >>> view = TorqueView(arm, [0.0, 0.0], duration=0.1, figsize=(3, 2))
+    >>> [bool(view.update([t1, 0.0]).q[-1, 0] > 0) for t1 in (0.0, 40.0)]  # falls with 0 N m, lifts with 40 N m
+    [False, True]
+    """
     view = TorqueView(arm, q0, **view_options)
     tau = np.asarray(tau, dtype=float)
 

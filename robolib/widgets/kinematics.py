@@ -15,12 +15,17 @@ hold the figure and do the drawing; both kinds of explorer share them, and
 the benchmarks time their ``update`` and ``png`` methods.
 """
 
+from __future__ import annotations
+
+from collections.abc import Sequence
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import check_arm
 
 from ..inverse import ik_planar3, ik_puma560, is_puma560_like
-from ..kinematics import fk
+from ..kinematics import SerialArm, fk
 from ..plotting import ArmDrawing, set_axes_equal
 from ..transforms import euler_zyz, transform
 from . import figure_to_png, scrubber
@@ -38,11 +43,30 @@ __all__ = [
     "is_planar",
 ]
 
+#: One colour per IK solution, up to the PUMA's eight.
 SOLUTION_COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown", "tab:pink", "tab:olive")
 
 
-def is_planar(arm):
-    """True when every joint axis is parallel to z0 and every d_i is zero: the arm moves in the x-y plane."""
+def is_planar(arm: SerialArm) -> bool:
+    """True when every joint axis is parallel to z0 and every d_i is zero: the arm moves in the x-y plane.
+
+    That is, every twist alpha_{i-1} is 0, every offset d_i is 0 and every
+    joint is revolute (Craig's modified DH table).
+
+    Parameters
+    ----------
+    arm : SerialArm
+
+    Returns
+    -------
+    bool
+
+    Examples
+    --------
+    >>> from robolib.models import planar_3link, puma560
+    >>> is_planar(planar_3link(0.1, 0.1, 0.05)), is_planar(puma560())
+    (True, False)
+    """
     table = arm.dh_table()
     return bool(np.allclose(table[:, 0], 0.0) and np.allclose(table[:, 2], 0.0) and arm.joint_types == "R" * arm.n)
 
@@ -104,13 +128,56 @@ class _View:
             drawing.set_visible(k < len(self.solutions))
 
     def enable_blit(self):
+        """Make :meth:`png` redraw only the moving artists over a cached background; returns ``self``.
+
+        The live explorers call it.  The background is captured on the next
+        :meth:`png`, at that call's ``dpi``.
+
+        Returns
+        -------
+        _View
+            ``self``, so that ``View(...).enable_blit()`` chains.
+
+        Examples
+        --------
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> from robolib.models import planar_2link
+        >>> view = ArmView(planar_2link(1.0, 1.0), figsize=(2, 2)).enable_blit()
+        >>> first = view.png(dpi=50)
+        >>> _ = view.update([1.0, 1.0])
+        >>> second = view.png(dpi=50)
+        >>> second != first, int.from_bytes(second[16:20], "big")  # a new picture, 2 in at 50 dpi
+        (True, 100)
+        """
         self._blit = True
         for artist in self._moving():
             artist.set_animated(True)
         self._background = None
         return self
 
-    def png(self, dpi=80):
+    def png(self, dpi: float = 80) -> bytes:
+        """The figure as PNG bytes: the whole figure, or after :meth:`enable_blit` only its moving parts redrawn.
+
+        Parameters
+        ----------
+        dpi : float, optional
+            Pixels per inch.  After :meth:`enable_blit` the first call fixes
+            the resolution (the cached background is kept), and later values
+            are ignored.
+
+        Returns
+        -------
+        bytes
+            A PNG of the whole figure.
+
+        Examples
+        --------
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> from robolib.models import planar_2link
+        >>> png = ArmView(planar_2link(1.0, 1.0), figsize=(2, 2)).png(dpi=40)
+        >>> png[1:4], int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
+        (b'PNG', 80, 80)
+        """
         if not self._blit:
             return figure_to_png(self.fig, dpi)
         import io
@@ -144,9 +211,63 @@ class ArmView(_View):
 
     The title line shows the tool position (and, in 2D, its angle phi).
     ``trace`` draws the path of the tool tip over the last updates.
+
+    Parameters
+    ----------
+    arm : SerialArm
+    q0 : array_like, optional
+        The first joint values, shape (n,), rad or m; default zeros moved into the joint limits.
+    figsize : tuple of float, optional
+        (width, height) in inches; default (5.2, 4.4) for planar arms, (5.6, 5.0) otherwise.
+    frames : {"tool", "all", None}, optional
+        Which frames get a triad (see :class:`robolib.plotting.ArmDrawing`).
+    trace : int, optional
+        How many past tool positions the trace keeps; 0 for none.
+    elev, azim : float, optional
+        The 3D view's elevation and azimuth in degrees.
+    title : str, optional
+        A line above the readout.
+
+    Attributes
+    ----------
+    fig : matplotlib.figure.Figure
+        On its own Agg canvas, outside pyplot (nothing to close).
+    ax : matplotlib.axes.Axes
+    planar : bool
+        :func:`is_planar` of the arm.
+    q : numpy.ndarray
+        The joint values last drawn.
+    readout : matplotlib.text.Text
+        The title that shows the tool position.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a ``SerialArm``.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import planar_2link, puma560
+    >>> view = ArmView(planar_2link(1.0, 1.0), [0.0, np.pi / 2], figsize=(2.5, 2.5))
+    >>> view.ax.name, view.readout.get_text()
+    ('rectilinear', 'tool at x = 1.000 m, y = 1.000 m, phi = 90.0 deg')
+    >>> view = ArmView(puma560(), figsize=(2.5, 2.5))  # not planar: drawn in 3D
+    >>> view.ax.name, view.readout.get_text()
+    ('3d', 'tool at (0.452, 0.150, -0.432) m')
     """
 
-    def __init__(self, arm, q0=None, figsize=None, frames="tool", trace=0, elev=22, azim=-58, title=""):
+    def __init__(
+        self,
+        arm: SerialArm,
+        q0: ArrayLike | None = None,
+        figsize: tuple[float, float] | None = None,
+        frames: str | None = "tool",
+        trace: int = 0,
+        elev: float = 22,
+        azim: float = -58,
+        title: str = "",
+    ):
         check_arm(arm)
         self.arm = arm
         self.planar = is_planar(arm)
@@ -171,8 +292,33 @@ class ArmView(_View):
         self.update(self.q)
         self.fig.tight_layout()
 
-    def update(self, q):
-        """Redraw for joint values ``q`` (radians, metres); returns ^0_T T."""
+    def update(self, q: ArrayLike) -> np.ndarray:
+        """Redraw for joint values ``q`` (radians, metres); returns ^0_T T.
+
+        Parameters
+        ----------
+        q : array_like
+            Joint values, shape (n,): rad for revolute joints, m for prismatic ones.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``fk(arm, q)``, the 4 x 4 pose of the tool frame in the base frame (position in m).
+
+        Raises
+        ------
+        TypeError, ValueError
+            For a ``q`` that :func:`robolib.kinematics.fk` refuses.
+
+        Examples
+        --------
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> from robolib.models import planar_2link
+        >>> view = ArmView(planar_2link(1.0, 1.0), figsize=(2.5, 2.5))
+        >>> T = view.update([np.pi / 2, -np.pi / 2])  # up, then right: the tip at (1, 1), pointing along x
+        >>> (T[:2, 3].round(6) + 0.0).tolist(), view.readout.get_text()
+        ([1.0, 1.0], 'tool at x = 1.000 m, y = 1.000 m, phi = 0.0 deg')
+        """
         self.q = np.asarray(q, dtype=float)
         self.drawing.update(self.q)
         T = fk(self.arm, self.q)
@@ -218,11 +364,46 @@ def _values(arm, sliders):
     return np.array([np.radians(s.value) if link.is_revolute else s.value for s, link in zip(sliders, arm.links)])
 
 
-def fk_explorer(arm, q0=None, frames="tool", trace=40):
+def fk_explorer(arm: SerialArm, q0: ArrayLike | None = None, frames: str | None = "tool", trace: int = 40):
     """Live forward kinematics: one slider per joint, the arm redrawn at once, and ^0_T T printed.
 
     Planar arms are drawn in the x-y plane, others in 3D.  Needs a running
     kernel; :func:`fk_scrubber` is the kernel-free counterpart.
+
+    Parameters
+    ----------
+    arm : SerialArm
+    q0 : array_like, optional
+        The first joint values, shape (n,), rad or m.
+    frames : {"tool", "all", None}, optional
+        Which frames get a triad.
+    trace : int, optional
+        How many past tool positions the trace keeps.
+
+    Returns
+    -------
+    ipywidgets.HBox
+        ``[Image, VBox(sliders + [HTML matrix])]``.  Revolute joints get a
+        slider in degrees, prismatic ones in metres, over the joint limits
+        (-180 to 180 degrees, or -1 to 1 m, where a limit is infinite).
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :class:`ArmView`.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import puma560
+    >>> box = fk_explorer(puma560())
+    >>> image, controls = box.children
+    >>> [(s.description, s.min, s.max) for s in controls.children[:2]]  # the PUMA's joint limits
+    [('θ1 (deg)', -160.0, 160.0), ('θ2 (deg)', -225.0, 45.0)]
+    >>> before = image.value
+    >>> controls.children[0].value = 30.0
+    >>> image.value != before
+    True
     """
     import ipywidgets as w
 
@@ -240,8 +421,61 @@ def fk_explorer(arm, q0=None, frames="tool", trace=40):
     return w.HBox([image, w.VBox(sliders + [matrix])])
 
 
-def fk_scrubber(arm, q0, joint, values_deg, alt, trace=True, title="", figsize=None):
-    """Kernel-free forward kinematics: scrub joint ``joint`` (0-based) over ``values_deg`` with the others at ``q0``."""
+def fk_scrubber(
+    arm: SerialArm,
+    q0: ArrayLike,
+    joint: int,
+    values_deg: Sequence[float],
+    alt: str,
+    trace: bool = True,
+    title: str = "",
+    figsize: tuple[float, float] | None = None,
+):
+    """Kernel-free forward kinematics: scrub joint ``joint`` (0-based) over ``values_deg`` with the others at ``q0``.
+
+    With ``trace`` the path of the tool over the whole sweep is drawn in
+    every frame.
+
+    Parameters
+    ----------
+    arm : SerialArm
+    q0 : array_like
+        The joint values, shape (n,), rad or m; entry ``joint`` is replaced by each value.
+    joint : int
+        The swept joint, 0-based (a revolute one: the values are degrees).
+    values_deg : sequence of float
+        Its angles in degrees, at least 2.
+    alt : str
+        Alt text for the picture (required).
+    trace : bool, optional
+        Draw the tool's path over the sweep.
+    title : str, optional
+        A line above the readout.
+    figsize : tuple of float, optional
+        Default (4.8, 4.2) for planar arms, (5.0, 4.6) otherwise.
+
+    Returns
+    -------
+    robolib.widgets.Scrubber
+        One frame per angle.
+
+    Raises
+    ------
+    ValueError
+        If fewer than 2 values are given or ``alt`` is empty.
+    IndexError
+        If ``joint`` is not a joint of the arm.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import planar_2link
+    >>> s = fk_scrubber(planar_2link(1.0, 1.0), [0.0, 0.0], 0, [0, 90], alt="the arm", trace=False, figsize=(2, 2))
+    >>> import json, re
+    >>> data = json.loads(re.search(r'scrubber-data">(.*?)</script>', s.html).group(1))
+    >>> len(data["frames"]), data["labels"], "θ1 (deg)" in s.html
+    (2, ['0', '90'], True)
+    """
     if figsize is None:
         figsize = (4.8, 4.2) if is_planar(arm) else (5.0, 4.6)
     view = ArmView(arm, q0, trace=len(values_deg) if trace else 0, title=title, figsize=figsize)
@@ -266,9 +500,46 @@ class PlanarIKView(_View):
 
     Draws the reachable annulus of the wrist, the goal frame, each solution
     in its own colour, and says how many there are, or "out of reach".
+    The solutions are :func:`robolib.inverse.ik_planar3`'s.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        A three-link planar arm (:func:`robolib.models.planar_3link`).
+    goal : tuple of float, optional
+        The first goal (x, y, phi): the origin of {3} in m, and the angle of its x axis in rad.
+    figsize : tuple of float, optional
+        (width, height) in inches.
+
+    Attributes
+    ----------
+    fig : matplotlib.figure.Figure
+        On its own Agg canvas, outside pyplot (nothing to close).
+    solutions : list of numpy.ndarray
+        The last goal's solutions, joint angles in rad.
+    status : matplotlib.text.Text
+        The title that counts them.
+
+    Raises
+    ------
+    ValueError
+        If ``arm`` is not a three-link planar arm.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import planar_3link
+    >>> view = PlanarIKView(planar_3link(0.1, 0.1, 0.05), figsize=(2.5, 2.5))
+    >>> len(view.solutions), view.status.get_text()  # elbow up and elbow down
+    (2, '2 solutions (deg): (27, 46, 28); (72, -46, 73)')
     """
 
-    def __init__(self, arm, goal=(0.12, 0.14, np.radians(100)), figsize=(5.2, 4.6)):
+    def __init__(
+        self,
+        arm: SerialArm,
+        goal: tuple[float, float, float] = (0.12, 0.14, np.radians(100)),
+        figsize: tuple[float, float] = (5.2, 4.6),
+    ):
         table = arm.dh_table()
         if not is_planar(arm) or arm.n != 3:
             raise ValueError(f"arm must be a three-link planar arm (planar_3link), got {arm!r}")
@@ -295,8 +566,36 @@ class PlanarIKView(_View):
         self.update(*goal)
         self.fig.tight_layout()
 
-    def update(self, x, y, phi):
-        """Solve for the goal (x, y, phi) (metres, radians) and redraw; returns the solutions."""
+    def update(self, x: float, y: float, phi: float) -> list:
+        """Solve for the goal (x, y, phi) (metres, radians) and redraw; returns the solutions.
+
+        Parameters
+        ----------
+        x, y : float
+            The goal for the origin of {3}, in m.
+        phi : float
+            The goal for the angle of x_3 from x_0, in rad.
+
+        Returns
+        -------
+        list of numpy.ndarray
+            Each solution's joint angles in rad, shape (3,); empty when the goal is out of reach.
+
+        Raises
+        ------
+        TypeError, ValueError
+            For a goal that :func:`robolib.inverse.ik_planar3` refuses.
+
+        Examples
+        --------
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> from robolib.models import planar_3link
+        >>> view = PlanarIKView(planar_3link(0.1, 0.1, 0.05), figsize=(2.5, 2.5))
+        >>> view.update(1.0, 1.0, 0.0), view.status.get_text()  # beyond L1 + L2 = 0.2 m
+        ([], 'out of reach: no solution')
+        >>> len(view.update(0.15, 0.0, 0.0)), view.status.get_text()
+        (2, '2 solutions (deg): (-41, 83, -41); (41, -83, 41)')
+        """
         self.solutions = ik_planar3(x, y, phi, self.L1, self.L2)
         self._show_solutions()
         size = 0.25 * (self.L1 + self.L2)
@@ -318,8 +617,37 @@ class PlanarIKView(_View):
         return [a for d in self.drawings for a in _drawing_artists(d)] + [self.goal_x, self.goal_y, self.goal_dot, self.status]
 
 
-def ik_explorer(arm, goal=(0.12, 0.14, np.radians(100))):
-    """Live inverse kinematics of the planar arm: sliders for the goal (x, y, phi), every solution drawn."""
+def ik_explorer(arm: SerialArm, goal: tuple[float, float, float] = (0.12, 0.14, np.radians(100))):
+    """Live inverse kinematics of the planar arm: sliders for the goal (x, y, phi), every solution drawn.
+
+    Needs a running kernel; :func:`ik_scrubber` is the kernel-free counterpart.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        A three-link planar arm.
+    goal : tuple of float, optional
+        The first goal (x, y, phi) for frame {3}: m, m, rad.
+
+    Returns
+    -------
+    ipywidgets.HBox
+        ``[Image, VBox([x slider, y slider, phi slider])]``: x and y in m over
+        +-1.1 (L1 + L2), phi in degrees over +-180.
+
+    Raises
+    ------
+    ValueError
+        If ``arm`` is not a three-link planar arm.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import planar_3link
+    >>> box = ik_explorer(planar_3link(0.1, 0.1, 0.05))
+    >>> [(s.description, round(s.min, 3), round(s.max, 3), s.value) for s in box.children[1].children]
+    [('x (m)', -0.22, 0.22, 0.12), ('y (m)', -0.22, 0.22, 0.14), ('φ (deg)', -180.0, 180.0, 100.0)]
+    """
     import ipywidgets as w
 
     view = PlanarIKView(arm, goal).enable_blit()
@@ -338,16 +666,93 @@ def ik_explorer(arm, goal=(0.12, 0.14, np.radians(100))):
     return w.HBox([image, w.VBox([sx, sy, sp])])
 
 
-def ik_scrubber(arm, y, phi, xs, alt):
-    """Kernel-free inverse kinematics of the planar arm: scrub the goal's x over ``xs`` at fixed y and phi."""
+def ik_scrubber(arm: SerialArm, y: float, phi: float, xs: Sequence[float], alt: str):
+    """Kernel-free inverse kinematics of the planar arm: scrub the goal's x over ``xs`` at fixed y and phi.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        A three-link planar arm.
+    y : float
+        The goal's y, in m.
+    phi : float
+        The goal's angle, in rad.
+    xs : sequence of float
+        The goal's x values in m, at least 2.
+    alt : str
+        Alt text for the picture (required).
+
+    Returns
+    -------
+    robolib.widgets.Scrubber
+        One frame per x, labelled in m with three decimals.
+
+    Raises
+    ------
+    ValueError
+        If ``arm`` is not a three-link planar arm, fewer than 2 values are given, or ``alt`` is empty.
+
+    Examples
+    --------
+    Rendering even two frames takes about half a second, too long for a
+    doctest (``tests/test_kinematics.py`` and the Chapter 4 notebook run
+    it).  Here are the check on the values, and what two frames show, drawn
+    by the :class:`PlanarIKView` the scrubber uses:
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import planar_3link
+    >>> arm = planar_3link(0.1, 0.1, 0.05)
+    >>> ik_scrubber(arm, 0.0, 0.0, [0.15], alt="the solutions")
+    Traceback (most recent call last):
+        ...
+    ValueError: values must hold at least 2 parameter values, got 1
+    >>> view = PlanarIKView(arm, (0.15, 0.0, 0.0), figsize=(2.5, 2.5))
+    >>> [len(view.update(x, 0.0, 0.0)) for x in (0.15, 0.25)]  # two solutions, then out of reach
+    [2, 0]
+    """
     view = PlanarIKView(arm, (xs[0], y, phi))
     return scrubber(view.fig, lambda x: view.update(x, y, phi), list(xs), "goal x (m)", fmt="{:.3f}", alt=alt)
 
 
 class PumaIKView(_View):
-    """Every solution of the PUMA 560 within its joint limits for a goal pose, drawn together in 3D."""
+    """Every solution of the PUMA 560 within its joint limits for a goal pose, drawn together in 3D.
 
-    def __init__(self, arm, figsize=(5.8, 5.2), elev=20, azim=-60):
+    The solutions are :func:`robolib.inverse.ik_puma560`'s (Craig eq.
+    4.64-4.83), each arm drawing in its own colour, with the goal frame as a
+    small triad.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        An arm with the PUMA 560 structure (:func:`robolib.models.puma560`).
+    figsize : tuple of float, optional
+        (width, height) in inches.
+    elev, azim : float, optional
+        The 3D view's elevation and azimuth in degrees.
+
+    Attributes
+    ----------
+    fig : matplotlib.figure.Figure
+        On its own Agg canvas, outside pyplot (nothing to close).
+    solutions : list of numpy.ndarray
+        After :meth:`update`: the solutions in rad, shape (6,) each.
+    status : matplotlib.text.Text
+
+    Raises
+    ------
+    ValueError
+        If ``arm`` does not have the PUMA 560 structure.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import puma560
+    >>> view = PumaIKView(puma560(), figsize=(2.5, 2.5))
+    >>> len(view.drawings)  # room for Craig's eight solutions
+    8
+    """
+
+    def __init__(self, arm: SerialArm, figsize: tuple[float, float] = (5.8, 5.2), elev: float = 20, azim: float = -60):
         if not is_puma560_like(arm):
             raise ValueError(f"arm must have the PUMA 560 structure of Fig. 3.21, got {arm!r}")
         self.arm = arm
@@ -361,8 +766,40 @@ class PumaIKView(_View):
         self.status = self.ax.set_title(" ", fontsize=10)
         self.fig.tight_layout()
 
-    def update(self, T):
-        """Solve for ``T`` (^0_6 T) and redraw; returns the solutions within the joint limits."""
+    def update(self, T: ArrayLike) -> list:
+        """Solve for ``T`` (^0_6 T) and redraw; returns the solutions within the joint limits.
+
+        Parameters
+        ----------
+        T : array_like
+            The goal pose of frame {6} in the base frame, 4 x 4 homogeneous, position in m.
+
+        Returns
+        -------
+        list of numpy.ndarray
+            Joint angles in rad, shape (6,) each; empty when out of reach or beyond the limits.
+
+        Raises
+        ------
+        TypeError, ValueError
+            For a ``T`` that :func:`robolib.inverse.ik_puma560` refuses.
+
+        Examples
+        --------
+        A pose that the arm reaches: every solution reproduces it.
+
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> from robolib.kinematics import fk
+        >>> from robolib.models import puma560
+        >>> arm = puma560()
+        >>> view = PumaIKView(arm, figsize=(2.5, 2.5))
+        >>> T = fk(arm, np.radians([10, -30, 20, 15, 40, -20]))
+        >>> solutions = view.update(T)
+        >>> len(solutions), all(np.allclose(fk(arm, q), T) for q in solutions), view.status.get_text()
+        (2, True, '2 solutions within the joint limits')
+        >>> view.update(np.array([[1.0, 0, 0, 5.0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]))  # 5 m away
+        []
+        """
         self.solutions = ik_puma560(self.arm, T, within_limits=True)
         self._show_solutions()
         o = T[:3, 3]
@@ -386,8 +823,38 @@ def _puma_goal(x, y, z, alpha, beta, gamma):
     return transform(euler_zyz(np.radians(alpha), np.radians(beta), np.radians(gamma)), [x, y, z])
 
 
-def puma_ik_explorer(arm, goal=(0.45, 0.15, -0.2, 0.0, 180.0, 0.0)):
-    """Live inverse kinematics of the PUMA 560: sliders for the goal position and Z-Y-Z Euler angles of {6}."""
+def puma_ik_explorer(arm: SerialArm, goal: tuple[float, ...] = (0.45, 0.15, -0.2, 0.0, 180.0, 0.0)):
+    """Live inverse kinematics of the PUMA 560: sliders for the goal position and Z-Y-Z Euler angles of {6}.
+
+    Needs a running kernel; :func:`puma_ik_scrubber` is the kernel-free counterpart.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        An arm with the PUMA 560 structure.
+    goal : tuple of float, optional
+        (x, y, z, alpha, beta, gamma): the position of {6} in m and its Z-Y-Z
+        Euler angles (Craig eq. 2.72) in degrees.
+
+    Returns
+    -------
+    ipywidgets.HBox
+        ``[Image, VBox(six sliders)]``: x, y, z in m over +-0.9, alpha and
+        gamma over +-180 degrees, beta over 0 to 180 degrees.
+
+    Raises
+    ------
+    ValueError
+        If ``arm`` does not have the PUMA 560 structure.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import puma560
+    >>> box = puma_ik_explorer(puma560())
+    >>> [(s.description, s.min, s.max) for s in box.children[1].children][3:5]
+    [('α (deg)', -180.0, 180.0), ('β (deg)', 0.0, 180.0)]
+    """
     import ipywidgets as w
 
     view = PumaIKView(arm).enable_blit()
@@ -405,8 +872,59 @@ def puma_ik_explorer(arm, goal=(0.45, 0.15, -0.2, 0.0, 180.0, 0.0)):
     return w.HBox([image, w.VBox(sliders)])
 
 
-def puma_ik_scrubber(arm, xs, alt, y=0.15, z=-0.2, euler_deg=(0.0, 180.0, 0.0)):
-    """Kernel-free PUMA 560 inverse kinematics: scrub the goal's x over ``xs``, orientation fixed."""
+def puma_ik_scrubber(
+    arm: SerialArm,
+    xs: Sequence[float],
+    alt: str,
+    y: float = 0.15,
+    z: float = -0.2,
+    euler_deg: tuple[float, float, float] = (0.0, 180.0, 0.0),
+):
+    """Kernel-free PUMA 560 inverse kinematics: scrub the goal's x over ``xs``, orientation fixed.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        An arm with the PUMA 560 structure.
+    xs : sequence of float
+        The goal's x values in m, at least 2.
+    alt : str
+        Alt text for the picture (required).
+    y, z : float, optional
+        The goal's y and z, in m.
+    euler_deg : tuple of float, optional
+        The goal's Z-Y-Z Euler angles (alpha, beta, gamma) in degrees.
+
+    Returns
+    -------
+    robolib.widgets.Scrubber
+        One frame per x.
+
+    Raises
+    ------
+    ValueError
+        If ``arm`` does not have the PUMA 560 structure, fewer than 2 values are given, or ``alt`` is empty.
+
+    Examples
+    --------
+    Rendering even two 3D frames takes about half a second, too long for a
+    doctest (``tests/test_kinematics.py`` and the Chapter 4 notebook run
+    it).  Here are the check on the values, and the number of solutions two
+    frames show, from the :class:`PumaIKView` the scrubber uses:
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import puma560
+    >>> from robolib.transforms import euler_zyz, transform
+    >>> arm = puma560()
+    >>> puma_ik_scrubber(arm, [0.45], alt="the solutions")
+    Traceback (most recent call last):
+        ...
+    ValueError: values must hold at least 2 parameter values, got 1
+    >>> view = PumaIKView(arm, figsize=(2.5, 2.5))
+    >>> R = euler_zyz(0.0, np.pi, 0.0)  # the default orientation: {6} pointing down
+    >>> [len(view.update(transform(R, [x, 0.15, -0.2]))) for x in (0.45, 2.0)]  # 2.0 m is out of reach
+    [2, 0]
+    """
     view = PumaIKView(arm)
     return scrubber(view.fig, lambda x: view.update(_puma_goal(x, y, z, *euler_deg)), list(xs), "goal x (m)", fmt="{:.2f}", alt=alt)
 

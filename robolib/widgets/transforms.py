@@ -15,8 +15,12 @@ Angles are in degrees here, at the edge where people read them; robolib
 itself works in radians.
 """
 
+from __future__ import annotations
+
+from collections.abc import Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import transforms as tf
 from ..plotting import AXIS_COLORS, draw_frame
@@ -40,25 +44,90 @@ CONVENTIONS = {
 }
 
 
-def orientation(alpha, beta, gamma, convention="zyx"):
+def orientation(alpha: float, beta: float, gamma: float, convention: str = "zyx") -> np.ndarray:
     """The rotation matrix for three angles in degrees: Z-Y-X (Craig eq. 2.71) or Z-Y-Z Euler (eq. 2.72).
 
     For ``"zyx"``, ``orientation(a, b, g)`` equals ``fixed_xyz(g, b, a)`` (eq. 2.64),
     since rotations about moving axes Z, Y, X give the same matrix as rotations about
     fixed axes X, Y, Z taken in the opposite order.
+
+    Parameters
+    ----------
+    alpha, beta, gamma : float
+        The three angles in degrees (not radians: this is the slider edge),
+        in the convention's order: first about Z, then about the new Y (or
+        Z), then about the newest X (or Z).
+    convention : {"zyx", "zyz"}, optional
+        A key of :data:`CONVENTIONS`.
+
+    Returns
+    -------
+    numpy.ndarray
+        ^A_B R, shape (3, 3).
+
+    Raises
+    ------
+    ValueError
+        If ``convention`` is not a key of :data:`CONVENTIONS`.
+
+    Warnings
+    --------
+    The names follow Craig: alpha is the first rotation, about Z, and gamma
+    the last.  Texts that call Z-Y-X angles yaw, pitch and roll, or that list
+    X-Y-Z fixed angles as (roll, pitch, yaw), give the same matrix with the
+    angles in another order.
+
+    Examples
+    --------
+    >>> (orientation(90, 0, 0).round(6) + 0.0).tolist()  # 90 degrees about Z
+    [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
+    >>> from robolib.transforms import fixed_xyz
+    >>> bool(np.allclose(orientation(30, 20, 10), fixed_xyz(*np.radians([10, 20, 30]))))
+    True
     """
     if convention not in CONVENTIONS:
         raise ValueError(f"convention must be one of {sorted(CONVENTIONS)}, got {convention!r}")
     return CONVENTIONS[convention][1](*np.radians([alpha, beta, gamma]))
 
 
-def readings(R):
+def readings(R: ArrayLike) -> dict:
     """The orientation ``R`` in every Chapter 2 convention, angles in degrees.
 
     Returns a dict: ``"fixed_xyz"`` -> (gamma, beta, alpha), ``"euler_zyx"`` -> (alpha, beta, gamma),
     ``"euler_zyz"`` -> (alpha, beta, gamma), ``"angle_axis"`` -> (k, theta).  At a gimbal lock the
     extraction follows Craig's convention (alpha = 0), so the angles read back may differ from the
     ones that made ``R`` while describing the same matrix.
+
+    Parameters
+    ----------
+    R : array_like
+        A rotation matrix, shape (3, 3).
+
+    Returns
+    -------
+    dict
+        ``"fixed_xyz"``, ``"euler_zyx"``, ``"euler_zyz"``: tuples of three
+        angles in degrees (numpy floats); ``"angle_axis"``: (unit axis k, an
+        array of shape (3,); theta in degrees, a float).
+
+    Raises
+    ------
+    TypeError, ValueError
+        For an ``R`` that is not a proper rotation (see :mod:`robolib.transforms`).
+
+    Examples
+    --------
+    >>> r = readings(orientation(30, 20, 10))
+    >>> [round(float(a), 4) for a in r["euler_zyx"]], [round(float(a), 4) for a in r["fixed_xyz"]]
+    ([30.0, 20.0, 10.0], [10.0, 20.0, 30.0])
+
+    At the gimbal lock beta = 90 degrees only alpha - gamma is defined; the
+    reading sets alpha = 0 and still gives the same matrix:
+
+    >>> R = orientation(30, 90, 10)
+    >>> back = readings(R)["euler_zyx"]
+    >>> [round(float(a), 4) + 0.0 for a in back], bool(np.allclose(orientation(*back), R))
+    ([0.0, 90.0, -20.0], True)
     """
     k, theta = tf.to_angle_axis(R)
     return {
@@ -92,8 +161,38 @@ def _rows(R):
 _GREEK = {"alpha": "α", "beta": "β", "gamma": "γ"}
 
 
-def readings_text(R):
-    """The readings of ``R`` as fixed-width text, one convention a line (angles in degrees)."""
+def readings_text(R: ArrayLike) -> str:
+    """The readings of ``R`` as fixed-width text, one convention a line (angles in degrees).
+
+    Angles are rounded to 0.1 degree and the axis to three decimals, with no ``-0.0``.
+
+    Parameters
+    ----------
+    R : array_like
+        A rotation matrix, shape (3, 3).
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`readings`.
+
+    Examples
+    --------
+    >>> print(readings_text(orientation(30, 20, 10)))
+    X-Y-Z fixed:
+      γ=10.0  β=20.0  α=30.0
+    Z-Y-X Euler:
+      α=30.0  β=20.0  γ=10.0
+    Z-Y-Z Euler:
+      α=2.7  β=22.3  γ=25.5
+    angle-axis:
+      θ=35.8
+      k=(0.124, 0.616, 0.778)
+    """
     rows, (k, th) = _rows(R)
     lines = []
     for name, names, vals in rows:
@@ -105,8 +204,30 @@ def readings_text(R):
     return "\n".join(lines)
 
 
-def readings_html(R):
-    """The readings of ``R`` as a small HTML table (for the live explorer)."""
+def readings_html(R: ArrayLike) -> str:
+    """The readings of ``R`` as a small HTML table (for the live explorer).
+
+    Parameters
+    ----------
+    R : array_like
+        A rotation matrix, shape (3, 3).
+
+    Returns
+    -------
+    str
+        A ``<table>``: one row per convention and one for the angle-axis pair, angles in degrees.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`readings`.
+
+    Examples
+    --------
+    >>> html = readings_html(orientation(30, 20, 10))
+    >>> html.startswith("<table"), "<td>Z-Y-X Euler</td><td>&alpha; = 30.0&deg;</td>" in html
+    (True, True)
+    """
     rows, (k, th) = _rows(R)
     sym = {"alpha": "&alpha;", "beta": "&beta;", "gamma": "&gamma;"}
     body = "".join(
@@ -141,10 +262,45 @@ def _draw(ax, R, lim=1.2):
     ax.view_init(elev=22, azim=35)
 
 
-def orientation_figure(convention="zyx", with_text=True, figsize=None):
+def orientation_figure(convention: str = "zyx", with_text: bool = True, figsize: tuple[float, float] | None = None):
     """``(fig, ax, update)``: a figure of frame {B}, and ``update(alpha, beta, gamma)`` (degrees) that redraws it.
 
     With ``with_text`` the readings in every convention are printed beside the frame.
+    The figure is a pyplot figure: close it (or hand it to :func:`robolib.widgets.scrubber`, which does).
+
+    Parameters
+    ----------
+    convention : {"zyx", "zyz"}, optional
+        The convention of the angles ``update`` takes.
+    with_text : bool, optional
+        Print the readings (:func:`readings_text`) beside the frame.
+    figsize : tuple of float, optional
+        (width, height) in inches; default (7.6, 3.9) with text, (4.8, 4.4) without.
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+    update : callable
+        ``update(alpha, beta, gamma)``, angles in degrees: redraws and returns
+        the rotation matrix (shape (3, 3)).
+
+    Raises
+    ------
+    ValueError
+        If ``convention`` is not a key of :data:`CONVENTIONS`.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax, update = orientation_figure(figsize=(3, 2))
+    >>> R = update(30, 20, 10)
+    >>> bool(np.allclose(R, orientation(30, 20, 10))), fig.texts[1].get_text()
+    (True, 'Z-Y-X Euler: α = 30°, β = 20°, γ = 10°   (faint: frame {A}; bold: frame {B})')
+    >>> fig.texts[0].get_text().splitlines()[:2]
+    ['Read back:', '']
+    >>> plt.close(fig)
     """
     import matplotlib.pyplot as plt
 
@@ -172,11 +328,40 @@ def orientation_figure(convention="zyx", with_text=True, figsize=None):
     return fig, ax, update
 
 
-def rotation_explorer(alpha=30.0, beta=20.0, gamma=10.0, convention="zyx"):
+def rotation_explorer(alpha: float = 30.0, beta: float = 20.0, gamma: float = 10.0, convention: str = "zyx"):
     """Live explorer (needs a kernel): three angle sliders, a convention menu, the frame and its readings.
 
     The picture is re-rendered to a PNG on every move, so it works with any
     matplotlib backend.
+
+    Parameters
+    ----------
+    alpha, beta, gamma : float, optional
+        The starting angles in degrees.
+    convention : {"zyx", "zyz"}, optional
+        The convention the sliders start in; the menu switches it.
+
+    Returns
+    -------
+    ipywidgets.VBox
+        ``[Dropdown, HBox([VBox([alpha, beta, gamma sliders, Image]), HTML table])]``;
+        each slider runs from -180 to 180 degrees.
+
+    Raises
+    ------
+    ValueError
+        If ``convention`` is not a key of :data:`CONVENTIONS`.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> box = rotation_explorer(30.0, 20.0, 10.0)
+    >>> menu, (controls, table) = box.children[0], box.children[1].children
+    >>> [(s.description, s.min, s.max, s.value) for s in controls.children[:3]]
+    [('α (°)', -180.0, 180.0, 30.0), ('β (°)', -180.0, 180.0, 20.0), ('γ (°)', -180.0, 180.0, 10.0)]
+    >>> menu.value = "zyz"  # the sliders now mean Z-Y-Z angles: the table shows alpha = 30 there
+    >>> "<td>Z-Y-Z Euler</td><td>&alpha; = 30.0&deg;</td>" in table.value
+    True
     """
     import ipywidgets as w
     import matplotlib.pyplot as plt
@@ -211,12 +396,66 @@ def rotation_explorer(alpha=30.0, beta=20.0, gamma=10.0, convention="zyx"):
     return w.VBox([conv, w.HBox([w.VBox([sa, sb, sg, image]), table])])
 
 
-def rotation_scrubber(sweep="beta", values=None, alpha=30.0, beta=45.0, gamma=20.0, convention="zyx", alt="", dpi=80):
+def rotation_scrubber(
+    sweep: str = "beta",
+    values: Sequence[float] | None = None,
+    alpha: float = 30.0,
+    beta: float = 45.0,
+    gamma: float = 20.0,
+    convention: str = "zyx",
+    alt: str = "",
+    dpi: float = 80,
+):
     """Kernel-free counterpart of :func:`rotation_explorer`: sweep one angle, the others held.
 
     ``values`` are the swept angle's values in degrees (default -90 to 90 in
     steps of 15).  Each picture shows the frame and its readings in every
     convention.
+
+    Parameters
+    ----------
+    sweep : {"alpha", "beta", "gamma"}, optional
+        The angle that the slider moves.
+    values : sequence of float, optional
+        Its values in degrees, at least 2.
+    alpha, beta, gamma : float, optional
+        The held angles in degrees (the swept one's value is the frame shown first).
+    convention : {"zyx", "zyz"}, optional
+    alt : str, optional
+        Alt text; by default one is written from ``sweep`` and ``convention``.
+    dpi : float, optional
+        Pixels per inch of each frame.
+
+    Returns
+    -------
+    robolib.widgets.Scrubber
+        One frame per value.
+
+    Raises
+    ------
+    ValueError
+        If ``sweep`` or ``convention`` is unknown, or fewer than 2 values are given.
+
+    Examples
+    --------
+    Rendering even two frames of this 3D figure takes about half a second,
+    too long for a doctest (the Chapter 2 notebook runs it).  Here are the
+    check on ``sweep``, and what two frames show, drawn by the
+    :func:`orientation_figure` the scrubber uses:
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> rotation_scrubber("delta")
+    Traceback (most recent call last):
+        ...
+    ValueError: sweep must be 'alpha', 'beta' or 'gamma', got 'delta'
+    >>> fig, ax, update = orientation_figure(figsize=(3, 2))
+    >>> for beta in (0, 90):  # sweeping beta with alpha = 30 and gamma = 20 held
+    ...     R = update(30, beta, 20)
+    ...     print(fig.texts[0].get_text().splitlines()[5])  # the Z-Y-X reading: at 90 degrees, the gimbal lock
+      α=30.0  β=0.0  γ=20.0
+      α=0.0  β=90.0  γ=-10.0
+    >>> plt.close(fig)
     """
     if sweep not in ("alpha", "beta", "gamma"):
         raise ValueError(f"sweep must be 'alpha', 'beta' or 'gamma', got {sweep!r}")

@@ -8,8 +8,13 @@ below and above the cut) joined at the cut.  The kernel-free versions draw
 the same content with matplotlib, once per value, for :func:`scrubber`.
 """
 
+from __future__ import annotations
+
+from collections.abc import Sequence
+
 import cv2
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import vision as vis
 from . import scrubber
@@ -29,9 +34,48 @@ def _png(img):
 
 
 class ThresholdExplorer:
-    """Binary image and histogram for any threshold t, as PNG bytes (see :func:`threshold_explorer`)."""
+    """Binary image and histogram for any threshold t, as PNG bytes (see :func:`threshold_explorer`).
 
-    def __init__(self, image, hist_height=180, bar_width=2):
+    The histogram picture is drawn once in two colours (levels that become 0
+    in blue, those that become 1 in orange); each threshold only picks the
+    columns of one or the other and marks the cut in red (Niku Sec. 8.6).
+
+    Parameters
+    ----------
+    image : array_like
+        A ``uint8`` gray image, shape (h, w).
+    hist_height : int, optional
+        Height of the histogram's plot area in pixels (24 more hold the axis labels).
+    bar_width : int, optional
+        Width of each gray level's bar in pixels: the histogram is 256 bar_width wide.
+
+    Attributes
+    ----------
+    gray : numpy.ndarray
+        The image.
+    hist : numpy.ndarray
+        Its :func:`robolib.vision.histogram`, shape (256,).
+    otsu : int
+        Its :func:`robolib.vision.otsu_threshold`.
+
+    Raises
+    ------
+    TypeError
+        If ``image`` is not ``uint8``.
+    ValueError
+        If ``image`` is not 2-D or is empty.
+
+    Examples
+    --------
+    A two-level image with ripples, half dark and half bright:
+
+    >>> img = (np.add.outer(np.arange(8), np.arange(16)) % 5 * 6 + np.r_[[40] * 8, [170] * 8]).astype(np.uint8)
+    >>> ex = ThresholdExplorer(img)
+    >>> ex.otsu, ex.binary(ex.otsu)[0].tolist()
+    (64, [0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1])
+    """
+
+    def __init__(self, image: ArrayLike, hist_height: int = 180, bar_width: int = 2):
         self.gray = vis.as_image(image, uint8=True)
         self.hist = vis.histogram(self.gray)
         self.otsu = vis.otsu_threshold(self.gray)
@@ -56,13 +100,55 @@ class ThresholdExplorer:
                 cv2.putText(img, str(level), (int(np.clip(x - size // 2, 0, W - size)), H + 17), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (0, 0, 0), 1, cv2.LINE_AA)
         self._columns = np.arange(W) // self.bar
 
-    def binary(self, t):
-        """The binary image for threshold t (1 above t), via a 256-entry lookup table."""
+    def binary(self, t: int) -> np.ndarray:
+        """The binary image for threshold t (1 above t), via a 256-entry lookup table.
+
+        The same as :func:`robolib.vision.threshold` for an integer t.
+
+        Parameters
+        ----------
+        t : int
+            The threshold, a gray level.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``uint8`` 0/1, the image's shape.
+
+        Examples
+        --------
+        >>> ex = ThresholdExplorer(np.array([[10, 100, 101, 200]], np.uint8))
+        >>> ex.binary(100).tolist()
+        [[0, 0, 1, 1]]
+        """
         lut = (np.arange(256) > t).astype(np.uint8)
         return lut[self.gray]
 
-    def render(self, t):
-        """``(binary_png, histogram_png, fraction_on)`` for threshold t."""
+    def render(self, t: int) -> tuple[bytes, bytes, float]:
+        """``(binary_png, histogram_png, fraction_on)`` for threshold t.
+
+        Parameters
+        ----------
+        t : int
+            The threshold, clipped to 0..255.
+
+        Returns
+        -------
+        binary_png : bytes
+            The binary image, 0 black and 1 white, at the image's size.
+        histogram_png : bytes
+            The histogram, 256 bar_width by hist_height + 24 pixels, with the cut in red.
+        fraction_on : float
+            The fraction of pixels above t, 0 to 1.
+
+        Examples
+        --------
+        >>> img = (np.add.outer(np.arange(8), np.arange(16)) % 5 * 6 + np.r_[[40] * 8, [170] * 8]).astype(np.uint8)
+        >>> b, h, on = ThresholdExplorer(img).render(64)
+        >>> size = lambda png: (int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big"))
+        >>> size(b), size(h), on  # 16 x 8 image; 256 levels x 2 pixels wide, 180 + 24 high
+        ((16, 8), (512, 204), 0.5)
+        """
         t = int(np.clip(t, 0, 255))
         lut = np.where(np.arange(256) > t, 255, 0).astype(np.uint8)
         binary = cv2.LUT(self.gray, lut)
@@ -73,10 +159,43 @@ class ThresholdExplorer:
         return _png(binary), _png(hist), on
 
 
-def threshold_explorer(image, t=None):
+def threshold_explorer(image: ArrayLike, t: int | None = None):
     """A live threshold slider: the binary image and the histogram with the cut marked (needs a kernel).
 
     Starts at Otsu's threshold.  Returns an ``ipywidgets.VBox``.
+
+    Parameters
+    ----------
+    image : array_like
+        A ``uint8`` gray image, shape (h, w).
+    t : int, optional
+        The starting threshold; default Otsu's.
+
+    Returns
+    -------
+    ipywidgets.VBox
+        ``[IntSlider 0..255, Label, HBox([binary Image, histogram Image])]``;
+        its ``explorer`` attribute is the :class:`ThresholdExplorer`.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :class:`ThresholdExplorer`.
+
+    See Also
+    --------
+    threshold_scrubber : the kernel-free counterpart.
+
+    Examples
+    --------
+    >>> img = (np.add.outer(np.arange(8), np.arange(16)) % 5 * 6 + np.r_[[40] * 8, [170] * 8]).astype(np.uint8)
+    >>> box = threshold_explorer(img)
+    >>> slider, label = box.children[:2]
+    >>> (slider.min, slider.max, slider.value), label.value
+    ((0, 255, 64), 't = 64 (Otsu: 64); 50.0 % of the pixels are on')
+    >>> slider.value = 20  # below every pixel
+    >>> label.value
+    't = 20 (Otsu: 64); 100.0 % of the pixels are on'
     """
     import ipywidgets as w
 
@@ -101,8 +220,50 @@ def threshold_explorer(image, t=None):
     return box
 
 
-def threshold_scrubber(image, values=None, alt=None):
-    """The kernel-free counterpart of :func:`threshold_explorer`: scrubs the threshold in the HTML."""
+def threshold_scrubber(image: ArrayLike, values: Sequence[int] | None = None, alt: str | None = None):
+    """The kernel-free counterpart of :func:`threshold_explorer`: scrubs the threshold in the HTML.
+
+    Each frame shows the binary image and the histogram split at the
+    threshold, drawn with matplotlib.
+
+    Parameters
+    ----------
+    image : array_like
+        A ``uint8`` gray image, shape (h, w).
+    values : sequence of int, optional
+        The thresholds, Python or numpy integers, at least 2; default 0, 16,
+        ..., 240, 255 and Otsu's threshold.
+    alt : str, optional
+        Alt text; by default a description of the two panels.
+
+    Returns
+    -------
+    robolib.widgets.Scrubber
+        One frame per threshold, Otsu's (or the nearest value) shown first.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :class:`ThresholdExplorer`; ``ValueError`` for fewer than 2 values;
+        ``TypeError`` for a threshold that is not an integer (even 100.0).
+
+    Examples
+    --------
+    Rendering even two frames takes about half a second, too long for a
+    doctest (``tests/test_vision.py`` and the vision notebook run it).  Here
+    are the check on the image, and what two frames show, from the
+    :class:`ThresholdExplorer` the scrubber uses (a float image is refused,
+    since Otsu's method counts 256 gray levels):
+
+    >>> threshold_scrubber(np.zeros((8, 16)))  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+        ...
+    TypeError: image must be uint8 (gray levels 0-255), got dtype float64: ...
+    >>> img = (np.add.outer(np.arange(8), np.arange(16)) % 5 * 6 + np.r_[[40] * 8, [170] * 8]).astype(np.uint8)
+    >>> ex = ThresholdExplorer(img)
+    >>> [float(ex.binary(t).mean()) for t in (64, 200)]  # the fraction of pixels on in each frame
+    [0.5, 0.0]
+    """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -148,10 +309,37 @@ class FilterExplorer:
     """Low-pass and high-pass results of a gray image for any cutoff, as one PNG (see :func:`filter_explorer`).
 
     The image's FFT is computed once; each cutoff only multiplies by the
-    mask and transforms back.
+    mask and transforms back.  The filters are those of
+    :func:`robolib.vision.frequency_filter` (Niku Sec. 8.9), with Butterworth order 2.
+
+    Parameters
+    ----------
+    image : array_like
+        A gray image, shape (h, w), ``uint8`` or float gray levels.
+    shape : {"gaussian", "ideal", "butterworth"}, optional
+        The default filter shape.
+
+    Attributes
+    ----------
+    gray : numpy.ndarray
+        The image as float64.
+    shape : str
+
+    Raises
+    ------
+    TypeError, ValueError
+        For an image that :func:`robolib.vision.as_image` refuses.
+
+    Examples
+    --------
+    >>> from robolib import vision
+    >>> img = np.random.default_rng(0).uniform(0, 255, (8, 16))
+    >>> ex = FilterExplorer(img)
+    >>> bool(np.allclose(ex.filtered(0.3)[0], vision.lowpass(img, 0.3)))
+    True
     """
 
-    def __init__(self, image, shape="gaussian"):
+    def __init__(self, image: ArrayLike, shape: str = "gaussian"):
         self.gray = vis.as_image(image).astype(float)
         self.shape = shape
         h, w = self.gray.shape
@@ -161,15 +349,63 @@ class FilterExplorer:
         self._spec = (self._spec - self._spec.min()) / (np.ptp(self._spec) or 1.0)
         self._r_full = np.fft.fftshift(vis._radius(h, w, False))
 
-    def filtered(self, cutoff, shape=None):
-        """``(lowpass, highpass)`` for ``cutoff`` (a fraction of the Nyquist frequency)."""
+    def filtered(self, cutoff: float, shape: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """``(lowpass, highpass)`` for ``cutoff`` (a fraction of the Nyquist frequency).
+
+        Parameters
+        ----------
+        cutoff : float
+            In (0, 1], a fraction of the Nyquist frequency (0.5 cycles per pixel).
+        shape : {"gaussian", "ideal", "butterworth"}, optional
+            Default ``self.shape``.
+
+        Returns
+        -------
+        lowpass, highpass : numpy.ndarray
+            float64, the image's shape; highpass = image - lowpass.
+
+        Raises
+        ------
+        TypeError, ValueError
+            For a bad ``cutoff`` or ``shape``, as :func:`robolib.vision.frequency_filter`.
+
+        Examples
+        --------
+        >>> img = np.random.default_rng(0).uniform(0, 255, (8, 16))
+        >>> lp, hp = FilterExplorer(img).filtered(0.3, "ideal")
+        >>> bool(np.allclose(lp + hp, img)), bool(abs(hp.mean()) < 1e-9)
+        (True, True)
+        """
         shape = shape or self.shape
         H = vis._mask(self._r, vis._check_cutoff(cutoff), "lowpass", shape, 2)
         lp = np.fft.irfft2(self._F * H, s=self.gray.shape)
         return lp, self.gray - lp
 
-    def panels(self, cutoff, shape=None):
-        """Three uint8 pictures: the low-pass image, the high-pass image (0 shown as mid-gray), the spectrum kept."""
+    def panels(self, cutoff: float, shape: str | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Three uint8 pictures: the low-pass image, the high-pass image (0 shown as mid-gray), the spectrum kept.
+
+        The high-pass picture is 128 + 2 highpass, clipped; the spectrum is the
+        normalised :func:`robolib.vision.spectrum`, dimmed to 30 % where the
+        low-pass filter removes it.
+
+        Parameters
+        ----------
+        cutoff : float
+            In (0, 1], a fraction of the Nyquist frequency.
+        shape : {"gaussian", "ideal", "butterworth"}, optional
+            Default ``self.shape``.
+
+        Returns
+        -------
+        lowpass, highpass, spectrum : numpy.ndarray
+            ``uint8``, the image's shape each.
+
+        Examples
+        --------
+        >>> a, b, c = FilterExplorer(np.full((8, 16), 90.0)).panels(0.3)
+        >>> a.dtype.name, a.shape, int(a.max()), int(b.max())  # a flat image: unchanged, and no high-pass
+        ('uint8', (8, 16), 90, 128)
+        """
         shape = shape or self.shape
         lp, hp = self.filtered(cutoff, shape)
         keep = vis._mask(self._r_full, vis._check_cutoff(cutoff), "lowpass", shape, 2)
@@ -177,18 +413,76 @@ class FilterExplorer:
         to8 = lambda x: np.clip(np.rint(x), 0, 255).astype(np.uint8)  # noqa: E731
         return to8(lp), to8(128 + 2 * hp), to8(255 * spec)
 
-    def render(self, cutoff, shape=None):
-        """The three panels side by side as PNG bytes."""
+    def render(self, cutoff: float, shape: str | None = None) -> bytes:
+        """The three panels side by side as PNG bytes.
+
+        Parameters
+        ----------
+        cutoff : float
+            In (0, 1], a fraction of the Nyquist frequency.
+        shape : {"gaussian", "ideal", "butterworth"}, optional
+            Default ``self.shape``.
+
+        Returns
+        -------
+        bytes
+            A gray PNG, 3 w + 16 pixels wide (two 8-pixel gaps) and h high.
+
+        Examples
+        --------
+        >>> png = FilterExplorer(np.zeros((8, 16))).render(0.3)
+        >>> int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
+        (64, 8)
+        """
         a, b, c = self.panels(cutoff, shape)
         gap = np.full((a.shape[0], 8), 255, np.uint8)
         return _png(np.hstack([a, gap, b, gap, c]))
 
 
-def filter_explorer(image, cutoff=0.2, shape="gaussian"):
+def filter_explorer(image: ArrayLike, cutoff: float = 0.2, shape: str = "gaussian"):
     """A live cutoff slider for the frequency-domain filters (needs a kernel).
 
     Shows the low-pass result, the high-pass result and the part of the
     spectrum the low-pass filter keeps.  Returns an ``ipywidgets.VBox``.
+
+    Parameters
+    ----------
+    image : array_like
+        A gray image, shape (h, w), ``uint8`` or float gray levels.
+    cutoff : float, optional
+        The starting cutoff, a fraction of the Nyquist frequency.
+    shape : {"gaussian", "ideal", "butterworth"}, optional
+        The starting filter shape; a menu switches it.
+
+    Returns
+    -------
+    ipywidgets.VBox
+        ``[HBox([cutoff slider, shape menu]), Label, Image]``; the slider is
+        logarithmic, from 0.01 to 1; its ``explorer`` attribute is the :class:`FilterExplorer`.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For an image that :func:`robolib.vision.as_image` refuses, or a bad
+        ``cutoff`` or ``shape`` (also the ipywidgets' own errors for a value
+        outside their range or options).
+
+    See Also
+    --------
+    filter_scrubber : the kernel-free counterpart.
+
+    Examples
+    --------
+    >>> img = np.random.default_rng(0).uniform(0, 255, (8, 16))
+    >>> box = filter_explorer(img)
+    >>> slider, menu = box.children[0].children
+    >>> (slider.base, slider.min, slider.max, slider.value), menu.options  # 10^-2 to 10^0
+    ((10.0, -2.0, 0.0, 0.2), ('ideal', 'gaussian', 'butterworth'))
+    >>> image = box.children[2]
+    >>> before = image.value
+    >>> menu.value = "ideal"
+    >>> image.value != before
+    True
     """
     import ipywidgets as w
 
@@ -209,8 +503,52 @@ def filter_explorer(image, cutoff=0.2, shape="gaussian"):
     return box
 
 
-def filter_scrubber(image, cutoffs=None, shape="gaussian", alt=None):
-    """The kernel-free counterpart of :func:`filter_explorer`: scrubs the cutoff in the HTML."""
+def filter_scrubber(
+    image: ArrayLike, cutoffs: Sequence[float] | None = None, shape: str = "gaussian", alt: str | None = None
+):
+    """The kernel-free counterpart of :func:`filter_explorer`: scrubs the cutoff in the HTML.
+
+    Each frame shows the low-pass and high-pass images and the two filters'
+    gains against frequency, over the image's spectrum averaged over rings.
+
+    Parameters
+    ----------
+    image : array_like
+        A gray image, shape (h, w), ``uint8`` or float gray levels.
+    cutoffs : sequence of float, optional
+        The cutoffs, each in (0, 1], at least 2; default nine from 0.02 to 1.
+    shape : {"gaussian", "ideal", "butterworth"}, optional
+    alt : str, optional
+        Alt text; by default a description of the three panels.
+
+    Returns
+    -------
+    robolib.widgets.Scrubber
+        One frame per cutoff; the one nearest 0.2 is shown first.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For a bad image or shape, a cutoff outside (0, 1], or fewer than 2 cutoffs.
+
+    Examples
+    --------
+    Rendering even two frames takes about half a second, too long for a
+    doctest (``tests/test_vision.py`` and the vision notebook run it).  Here
+    are the checks on the values, and what two frames show, from the
+    :class:`FilterExplorer` the scrubber uses:
+
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> img = np.random.default_rng(0).uniform(0, 255, (8, 16))
+    >>> filter_scrubber(img, cutoffs=[0.1, 2.0])
+    Traceback (most recent call last):
+        ...
+    ValueError: cutoff must be in (0, 1], a fraction of the Nyquist frequency (0.5 cycles per pixel), got 2
+    >>> ex = FilterExplorer(img)
+    >>> lo, hi = (float(ex.filtered(c)[0].std()) for c in (0.1, 0.5))
+    >>> bool(lo < hi < img.std())  # the lower cutoff blurs more
+    True
+    """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 

@@ -51,7 +51,7 @@ execute: venv
 
 # JupyterLab for a lecture, on this machine only, at the notebooks; works as root (a container, a lab image).
 lab: venv
-	$(BIN)/jupyter lab --ip=127.0.0.1 --allow-root --ServerApp.root_dir=notebooks
+	$(BIN)/jupyter lab --config=tools/lab_config.py
 
 serve:
 	@test -d _build/html || $(MAKE) book

@@ -29,6 +29,8 @@ def execute(path):
     client.execute()
     elapsed = time.perf_counter() - start
     nb.metadata.pop("widgets", None)
+    # The kernelspec JupyterLab writes when it starts the venv's kernel: a different one marks the notebook modified.
+    nb.metadata["kernelspec"] = {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"}
     for cell in nb.cells:
         cell.metadata.pop("execution", None)
     nbformat.write(nb, path)

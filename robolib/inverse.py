@@ -528,7 +528,9 @@ def ik_puma560_batch(
     T = _check_target(T, tol, batch=True)
     if arm.tool is not None:
         T = T @ inverse_transform(arm.tool)
-    q, ok = _puma_closed_form(T[:, :3, :3], T[:, :3, 3], a2, a3, d3, d4, as_scalar(theta4_at_singularity, "theta4_at_singularity"))
+    q, ok = _puma_closed_form(
+        T[:, :3, :3], T[:, :3, 3], a2, a3, d3, d4, as_scalar(theta4_at_singularity, "theta4_at_singularity")
+    )
     if within_limits:
         m = q.shape[0]
         wrapped, inside = wrap_to_limits(arm, q.reshape(m * 8, 6))
@@ -544,7 +546,9 @@ def geometric_jacobian(arm, q):
     """Deprecated: ``(jacobian(arm, q), fk(arm, q))``; call :func:`robolib.velocity.jacobian` and :func:`fk`."""
     import warnings
 
-    warnings.warn("geometric_jacobian only repeats robolib.velocity.jacobian and fk; call those", DeprecationWarning, stacklevel=2)
+    warnings.warn(
+        "geometric_jacobian only repeats robolib.velocity.jacobian and fk; call those", DeprecationWarning, stacklevel=2
+    )
     return jacobian(arm, q), fk(arm, q)
 
 
@@ -745,7 +749,10 @@ def ik_numeric(
         # x, y and the rotation about z describe the pose only if every joint axis is parallel to z_0
         alphas = arm.dh_table()[:, 0]
         if not np.allclose(np.sin(alphas), 0.0, rtol=0, atol=1e-12):
-            raise ValueError(f'task="planar" needs a planar arm (every alpha_(i-1) 0 or pi), got alphas (rad) {alphas.round(4).tolist()}')
+            raise ValueError(
+                'task="planar" needs a planar arm (every alpha_(i-1) 0 or pi), '
+                f"got alphas (rad) {alphas.round(4).tolist()}"
+            )
     T = _check_target(T, orth_tol, "orth_tol")
     q = as_vector(q0, arm.n, "q0").copy()
     tol, lam = as_scalar(tol, "tol"), as_scalar(damping, "damping")

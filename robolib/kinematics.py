@@ -233,7 +233,9 @@ class Link:
         if np.max(np.abs(inertia - inertia.T)) > 1e-9 * max(1.0, np.max(np.abs(inertia))):
             raise ValueError(f"inertia must be symmetric, got {inertia.tolist()}")
         if np.min(np.linalg.eigvalsh(inertia)) < -1e-12 * max(1.0, np.max(np.abs(inertia))):
-            raise ValueError(f"inertia must be positive semi-definite, got eigenvalues {np.linalg.eigvalsh(inertia).tolist()}")
+            raise ValueError(
+                f"inertia must be positive semi-definite, got eigenvalues {np.linalg.eigvalsh(inertia).tolist()}"
+            )
         inertia.setflags(write=False)
         set_("inertia", inertia)
         if self.qlim is not None:

@@ -206,7 +206,14 @@ _CRAIG_FROM_AKB = (
 #: by theta_i(Craig) = theta_i(Corke) for every joint except
 #: theta2(Craig) = theta2(Corke) + 180 deg, with Craig's {0} turned by 180
 #: deg about z0 so that theta1 = 0 is the middle of joint 1's travel.
-PUMA560_LIMITS_DEG = ((-160.0, 160.0), (-225.0, 45.0), (-225.0, 45.0), (-110.0, 170.0), (-100.0, 100.0), (-266.0, 266.0))
+PUMA560_LIMITS_DEG = (
+    (-160.0, 160.0),
+    (-225.0, 45.0),
+    (-225.0, 45.0),
+    (-110.0, 170.0),
+    (-100.0, 100.0),
+    (-266.0, 266.0),
+)
 
 
 def akb_to_craig(

@@ -134,7 +134,9 @@ def draw_frame(ax, T: ArrayLike, label: str = "", length: float = 1.0, linewidth
                 arrowprops=dict(arrowstyle="->", color=color, lw=linewidth, alpha=alpha),
             )
         if label:
-            ax.text(*(o[:2] - 0.25 * length * (T[:2, 0] + T[:2, 1])), f"{{{label}}}", fontsize=11, ha="center", va="center")
+            ax.text(
+                *(o[:2] - 0.25 * length * (T[:2, 0] + T[:2, 1])), f"{{{label}}}", fontsize=11, ha="center", va="center"
+            )
     return ax
 
 
@@ -410,15 +412,28 @@ class ArmDrawing:
             frame_length = 0.12 * max(dims, 1e-9)
         self.frame_length = frame_length
         dim = slice(0, 3) if self.is_3d else slice(0, 2)
-        (self.line,) = ax.plot(*pts[:, dim].T, "-", color=color, linewidth=linewidth, solid_capstyle="round", label=label, alpha=alpha)
-        (self.joints,) = ax.plot(*pts[:, dim].T, "o", color="white", markeredgecolor=color, markersize=6, markeredgewidth=1.5, alpha=alpha)
+        (self.line,) = ax.plot(
+            *pts[:, dim].T, "-", color=color, linewidth=linewidth, solid_capstyle="round", label=label, alpha=alpha
+        )
+        (self.joints,) = ax.plot(
+            *pts[:, dim].T, "o", color="white", markeredgecolor=color, markersize=6, markeredgewidth=1.5, alpha=alpha
+        )
         self.triads = []
         n_triads = {None: 0, "tool": 1, "all": len(Ts)}[frames]
         for _ in range(n_triads):
-            self.triads.append([ax.plot(*np.zeros((2, 3 if self.is_3d else 2)).T, color=c, linewidth=2, alpha=alpha)[0] for c in AXIS_COLORS[: 3 if self.is_3d else 2]])
+            self.triads.append(
+                [
+                    ax.plot(*np.zeros((2, 3 if self.is_3d else 2)).T, color=c, linewidth=2, alpha=alpha)[0]
+                    for c in AXIS_COLORS[: 3 if self.is_3d else 2]
+                ]
+            )
         self.trace_len = int(trace)
         self.trace_pts = []
-        self.trace_line = ax.plot(*np.zeros((0, 3 if self.is_3d else 2)).T, ":", color="tab:purple", linewidth=1.5)[0] if trace else None
+        self.trace_line = (
+            ax.plot(*np.zeros((0, 3 if self.is_3d else 2)).T, ":", color="tab:purple", linewidth=1.5)[0]
+            if trace
+            else None
+        )
         self.update(q, frames=Ts, points=pts)
 
     def _set(self, line, xyz):
@@ -504,13 +519,19 @@ class ArmDrawing:
 def _curved_arrow(ax, start, end, rad=0.5, color="tab:red", lw=2.0):
     from matplotlib.patches import FancyArrowPatch
 
-    ax.add_patch(FancyArrowPatch(start, end, connectionstyle=f"arc3,rad={rad}", arrowstyle="-|>", mutation_scale=14, color=color, lw=lw))
+    ax.add_patch(
+        FancyArrowPatch(
+            start, end, connectionstyle=f"arc3,rad={rad}", arrowstyle="-|>", mutation_scale=14, color=color, lw=lw
+        )
+    )
 
 
 def _straight_arrow(ax, start, end, color="tab:blue", lw=2.0, both=True):
     from matplotlib.patches import FancyArrowPatch
 
-    ax.add_patch(FancyArrowPatch(start, end, arrowstyle="<|-|>" if both else "-|>", mutation_scale=14, color=color, lw=lw))
+    ax.add_patch(
+        FancyArrowPatch(start, end, arrowstyle="<|-|>" if both else "-|>", mutation_scale=14, color=color, lw=lw)
+    )
 
 
 def draw_lower_pairs(fig) -> np.ndarray:
@@ -632,7 +653,10 @@ def draw_link_parameters(ax, a: float = 0.6, alpha: float = np.radians(50), half
     z_prev = np.array([0.0, 0.0, 1.0])
     z_next = np.array([0.0, -np.sin(alpha), np.cos(alpha)])
     foot = np.array([a, 0.0, 0.0])
-    for p, d, name, color in ((np.zeros(3), z_prev, r"axis $i-1$ ($\hat Z_{i-1}$)", "0.3"), (foot, z_next, r"axis $i$ ($\hat Z_i$)", "tab:blue")):
+    for p, d, name, color in (
+        (np.zeros(3), z_prev, r"axis $i-1$ ($\hat Z_{i-1}$)", "0.3"),
+        (foot, z_next, r"axis $i$ ($\hat Z_i$)", "tab:blue"),
+    ):
         pts = np.array([p - half * d, p + half * d])
         ax.plot(*pts.T, color=color, lw=3, label=name)
     ax.plot([0, a], [0, 0], [0, 0], color="tab:red", lw=3, label=r"common normal ($\hat X_{i-1}$)")

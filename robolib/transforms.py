@@ -1116,5 +1116,7 @@ def to_cayley(R: ArrayLike, tol: float = ROTATION_TOL) -> np.ndarray:
     R = as_rotation(R, "R", tol)
     k, theta = to_angle_axis(R, tol)
     if np.pi - theta < 1e-9:
-        raise ValueError(f"R is a half turn (theta = {theta:.12g}); it has no Cayley parameters (tan(theta/2) is infinite)")
+        raise ValueError(
+            f"R is a half turn (theta = {theta:.12g}); it has no Cayley parameters (tan(theta/2) is infinite)"
+        )
     return np.tan(theta / 2.0) * k

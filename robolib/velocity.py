@@ -127,7 +127,8 @@ class LinkVelocities:
 
     def _repr_html_(self):
         body = "".join(
-            f"<tr><td>{html.escape(label)}</td><td><code>{_fmt_vec(w)}</code></td><td><code>{_fmt_vec(v)}</code></td></tr>"
+            f"<tr><td>{html.escape(label)}</td><td><code>{_fmt_vec(w)}</code></td>"
+            f"<td><code>{_fmt_vec(v)}</code></td></tr>"
             for label, w, v in self.rows()
         )
         return (
@@ -654,7 +655,9 @@ def singularity(arm: SerialArm, q: ArrayLike, rows: Sequence[int] | None = None,
         for a_ in rev:
             for b_ in rev:
                 if b_ > a_ and np.linalg.norm(np.cross(z[a_], z[b_])) < 1e-6 and dist_to_axis(p[b_], a_) < geo:
-                    reasons.append(f"the axes of joints {a_ + 1} and {b_ + 1} are collinear (a workspace-interior singularity)")
+                    reasons.append(
+                        f"the axes of joints {a_ + 1} and {b_ + 1} are collinear (a workspace-interior singularity)"
+                    )
         linear_only = all(r < 3 for r in rows)  # with angular rows, a joint on the point still turns the hand
         for i in rev if linear_only else []:
             if dist_to_axis(tip, i) < geo:
@@ -666,10 +669,15 @@ def singularity(arm: SerialArm, q: ArrayLike, rows: Sequence[int] | None = None,
             u = u - np.dot(u, z[a_]) * z[a_]  # common normal from axis a to axis b
             w = tip - p[b_]
             w = w - np.dot(w, z[a_]) * z[a_]  # from axis b to the tool point, across the axes
-            if np.linalg.norm(u) > geo and np.linalg.norm(w) > geo and np.linalg.norm(np.cross(u, w)) < 1e-6 * np.linalg.norm(u) * np.linalg.norm(w):
+            if (
+                np.linalg.norm(u) > geo
+                and np.linalg.norm(w) > geo
+                and np.linalg.norm(np.cross(u, w)) < 1e-6 * np.linalg.norm(u) * np.linalg.norm(w)
+            ):
                 how = "stretched out" if np.dot(u, w) > 0 else "folded back"
                 reasons.append(
-                    f"links {a_ + 1} and {b_ + 1} are {how} (joints {a_ + 1} and {b_ + 1} parallel, tool point in their plane): "
+                    f"links {a_ + 1} and {b_ + 1} are {how} "
+                    f"(joints {a_ + 1} and {b_ + 1} parallel, tool point in their plane): "
                     "a workspace-boundary singularity"
                 )
         if not reasons:

@@ -137,7 +137,11 @@ def as_image(
         ...
     TypeError: image must be uint8 (0-255) or float, got dtype int64
     """
-    if isinstance(image, (str, bytes)) or image is None or not hasattr(image, "__len__") and not isinstance(image, np.ndarray):
+    if (
+        isinstance(image, (str, bytes))
+        or image is None
+        or not hasattr(image, "__len__") and not isinstance(image, np.ndarray)
+    ):
         raise TypeError(f"{name} must be an array of pixels, got {type(image).__name__}")
     arr = np.asarray(image)
     kind = arr.dtype.kind
@@ -146,7 +150,10 @@ def as_image(
     if kind == "O" or kind in "USc":
         raise TypeError(f"{name} must be uint8 or float, got dtype {arr.dtype}")
     if uint8 and arr.dtype != np.uint8:
-        raise TypeError(f"{name} must be uint8 (gray levels 0-255), got dtype {arr.dtype}: convert with np.clip(x, 0, 255).astype(np.uint8)")
+        raise TypeError(
+            f"{name} must be uint8 (gray levels 0-255), got dtype {arr.dtype}: "
+            "convert with np.clip(x, 0, 255).astype(np.uint8)"
+        )
     if kind in "iu" and arr.dtype != np.uint8:
         raise TypeError(f"{name} must be uint8 (0-255) or float, got dtype {arr.dtype}")
     if arr.size == 0:
@@ -158,7 +165,9 @@ def as_image(
     if not gray and not (arr.ndim == 2 or ok_color):
         raise ValueError(f"{name} must have shape (h, w) or (h, w, 3), got shape {arr.shape}")
     if kind == "f" and not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite, got {int(np.count_nonzero(~np.isfinite(arr)))} NaN or infinite pixels")
+        raise ValueError(
+            f"{name} must be finite, got {int(np.count_nonzero(~np.isfinite(arr)))} NaN or infinite pixels"
+        )
     return arr
 
 
@@ -299,7 +308,9 @@ def make_scene(
         raise ValueError(f"shape must be (h, w), got {shape!r}")
     h, w = (_int(v, "shape", lo=16) for v in shape)
     n_parts = _int(n_parts, "n_parts", lo=0)
-    noise, lighting, blur = (as_scalar(v, name) for v, name in ((noise, "noise"), (lighting, "lighting"), (blur, "blur")))
+    noise, lighting, blur = (
+        as_scalar(v, name) for v, name in ((noise, "noise"), (lighting, "lighting"), (blur, "blur"))
+    )
     background, foreground = as_scalar(background, "background"), as_scalar(foreground, "foreground")
     if noise < 0 or blur < 0:
         raise ValueError(f"noise and blur must be >= 0, got noise = {noise}, blur = {blur}")
@@ -316,7 +327,11 @@ def make_scene(
             cy = int(rng.uniform(0.15 * h, 0.85 * h))
             m = _part_mask(kind, h, w, cx, cy, s, rng.uniform(0, 180))
             grown = cv2.dilate(m.astype(np.uint8), np.ones((9, 9), np.uint8)).astype(bool)
-            if m.any() and not (grown & taken).any() and not (m[0].any() or m[-1].any() or m[:, 0].any() or m[:, -1].any()):
+            if (
+                m.any()
+                and not (grown & taken).any()
+                and not (m[0].any() or m[-1].any() or m[:, 0].any() or m[:, -1].any())
+            ):
                 taken |= m
                 parts.append((m, i))
                 break
@@ -649,7 +664,14 @@ def between_class_variance(hist: ArrayLike) -> np.ndarray:
     [2.25, 2.25, 2.25, 0.0]
     """
     h = np.asarray(hist)
-    if h.ndim != 1 or h.size < 2 or h.dtype.kind not in "uif" or not np.all(np.isfinite(h)) or np.any(h < 0) or h.sum() <= 0:
+    if (
+        h.ndim != 1
+        or h.size < 2
+        or h.dtype.kind not in "uif"
+        or not np.all(np.isfinite(h))
+        or np.any(h < 0)
+        or h.sum() <= 0
+    ):
         raise ValueError("hist must be a 1-D array of at least 2 non-negative counts with a positive sum")
     levels = np.arange(len(h))
     # OpenCV's THRESH_OTSU treats a class whose weight is below float32's epsilon as empty; so do we, to agree.
@@ -764,7 +786,11 @@ def find_parts(binary: ArrayLike, min_area: int = 20) -> list[dict]:
     min_area = _int(min_area, "min_area", lo=0)
     n, _, stats, cents = cv2.connectedComponentsWithStats((img > 0).astype(np.uint8), connectivity=8)
     parts = [
-        {"area": int(stats[i, cv2.CC_STAT_AREA]), "centroid": (float(cents[i, 0]), float(cents[i, 1])), "bbox": tuple(int(v) for v in stats[i, :4])}
+        {
+            "area": int(stats[i, cv2.CC_STAT_AREA]),
+            "centroid": (float(cents[i, 0]), float(cents[i, 1])),
+            "bbox": tuple(int(v) for v in stats[i, :4]),
+        }
         for i in range(1, n)
         if stats[i, cv2.CC_STAT_AREA] >= min_area
     ]
@@ -815,7 +841,9 @@ def spectrum(image: ArrayLike) -> np.ndarray:
 def _check_cutoff(cutoff):
     c = as_scalar(cutoff, "cutoff")
     if not 0 < c <= 1:
-        raise ValueError(f"cutoff must be in (0, 1], a fraction of the Nyquist frequency (0.5 cycles per pixel), got {c:g}")
+        raise ValueError(
+            f"cutoff must be in (0, 1], a fraction of the Nyquist frequency (0.5 cycles per pixel), got {c:g}"
+        )
     return c
 
 

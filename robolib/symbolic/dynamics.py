@@ -409,7 +409,10 @@ def notes_planar2_mvg() -> MVG:
     c12 = sp.cos(s.th1 + s.th2)
     M = sp.Matrix(
         [
-            [s.l2**2 * s.m2 + 2 * s.l1 * s.l2 * s.m2 * c2 + s.l1**2 * (s.m1 + s.m2), s.l2**2 * s.m2 + s.l1 * s.l2 * s.m2 * c2],
+            [
+                s.l2**2 * s.m2 + 2 * s.l1 * s.l2 * s.m2 * c2 + s.l1**2 * (s.m1 + s.m2),
+                s.l2**2 * s.m2 + s.l1 * s.l2 * s.m2 * c2,
+            ],
             [s.l2**2 * s.m2 + s.l1 * s.l2 * s.m2 * c2, s.l2**2 * s.m2],
         ]
     )

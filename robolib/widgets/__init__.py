@@ -199,11 +199,14 @@ def scrubber(
     # A content hash, not a random id, so the same input gives the same HTML.
     uid = "scrub-" + hashlib.sha1(("".join(frames[:1]) + label + "".join(labels)).encode()).hexdigest()[:10]
     label_html = html.escape(label)
-    text = f"""<div class="robolib-scrubber" id="{uid}">
+    text = (
+        f"""<div class="robolib-scrubber" id="{uid}">
 <img class="robolib-scrubber-frame" src="{frames[start]}" alt="{html.escape(alt)}" style="max-width:100%">
-<div><label>{label_html} <input type="range" min="0" max="{len(values) - 1}" step="1" value="{start}" aria-label="{label_html}" style="width:60%;vertical-align:middle"></label>
+<div><label>{label_html} <input type="range" min="0" max="{len(values) - 1}" step="1" value="{start}" """
+        f"""aria-label="{label_html}" style="width:60%;vertical-align:middle"></label>
 <output>{html.escape(labels[start])}</output></div>
-<script type="application/json" class="robolib-scrubber-data">{json.dumps({"frames": frames, "labels": labels})}</script>
+<script type="application/json" class="robolib-scrubber-data">"""
+        f"""{json.dumps({"frames": frames, "labels": labels})}</script>
 <script>(function () {{
   var root = document.getElementById("{uid}");
   var data = JSON.parse(root.querySelector(".robolib-scrubber-data").textContent);
@@ -213,6 +216,7 @@ def scrubber(
   }});
 }})();</script>
 </div>"""
+    )
     return Scrubber(text)
 
 

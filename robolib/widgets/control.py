@@ -388,4 +388,6 @@ def pd_scrubber(
         f"for kv = {kv:g} and the chosen kp. Small kp gives two real roots and a slow creep back; "
         "large kp gives complex roots and an oscillation that overshoots."
     )
-    return scrubber(ex.fig, lambda kp: ex.draw(kp, kv), kp_values, f"kp (with kv = {kv:g})", fmt="{:g}", initial=initial, alt=alt)
+    return scrubber(
+        ex.fig, lambda kp: ex.draw(kp, kv), kp_values, f"kp (with kv = {kv:g})", fmt="{:g}", initial=initial, alt=alt
+    )

@@ -206,7 +206,12 @@ class EllipseView:
         pf = _ellipse_points(rf, U, self.f_scale, cap)
         self.v_line.set_data(tip[0] + pv[0], tip[1] + pv[1])
         self.f_line.set_data(tip[0] + pf[0], tip[1] + pf[1])
-        seg = lambda r, s: np.concatenate([[tip + min(r[k] * s, cap) * U[:2, k], tip - min(r[k] * s, cap) * U[:2, k], [np.nan, np.nan]] for k in range(2)])  # noqa: E731
+        seg = lambda r, s: np.concatenate(  # noqa: E731
+            [
+                [tip + min(r[k] * s, cap) * U[:2, k], tip - min(r[k] * s, cap) * U[:2, k], [np.nan, np.nan]]
+                for k in range(2)
+            ]
+        )
         va, fa = seg(rv, self.v_scale), seg(rf, self.f_scale)
         self.v_axes.set_data(va[:, 0], va[:, 1])
         self.f_axes.set_data(fa[:, 0], fa[:, 1])
@@ -249,7 +254,9 @@ def _angle_sliders(arm, q0, on_change):
 
     sliders = []
     for i in range(arm.n):
-        s = w.FloatSlider(value=float(np.degrees(q0[i])), min=-180.0, max=180.0, step=1.0, description=f"θ{i + 1} (deg)")
+        s = w.FloatSlider(
+            value=float(np.degrees(q0[i])), min=-180.0, max=180.0, step=1.0, description=f"θ{i + 1} (deg)"
+        )
         s.style.description_width = "70px"
         s.observe(on_change, names="value")
         sliders.append(s)
@@ -439,7 +446,12 @@ class TorqueView:
         ax.set_aspect("equal")
         ax.set_xlabel("x (m)")
         ax.set_ylabel("y (m)")
-        ax.annotate("", xy=(0.9 * lim, -0.55 * lim), xytext=(0.9 * lim, -0.25 * lim), arrowprops=dict(arrowstyle="->", color="0.4"))
+        ax.annotate(
+            "",
+            xy=(0.9 * lim, -0.55 * lim),
+            xytext=(0.9 * lim, -0.25 * lim),
+            arrowprops=dict(arrowstyle="->", color="0.4"),
+        )
         ax.text(0.84 * lim, -0.4 * lim, "g", ha="right", va="center", color="0.4")
         self.strobe = LineCollection([], colors="0.5", linewidths=2)
         ax.add_collection(self.strobe)
@@ -484,7 +496,9 @@ class TorqueView:
         True
         """
         tau = np.asarray(tau, dtype=float)
-        sim = simulate(self.arm, tau, self.q0, np.zeros(self.arm.n), self.dt, self.duration, "rk4", self.gravity, progress=False)
+        sim = simulate(
+            self.arm, tau, self.q0, np.zeros(self.arm.n), self.dt, self.duration, "rk4", self.gravity, progress=False
+        )
         snaps = sim.q[:: self.every]
         Ts = link_frames(self.arm, snaps)
         pts = np.concatenate([np.zeros((len(snaps), 1, 2)), Ts[:, :, :2, 3]], axis=1)
@@ -573,7 +587,9 @@ def torque_explorer(arm: SerialArm, q0: ArrayLike, tau_max: float = 40.0, **view
         image.value = view.png()
 
     for i in range(arm.n):
-        s = w.FloatSlider(value=0.0, min=-tau_max, max=tau_max, step=0.5, description=f"τ{i + 1} (N m)", continuous_update=False)
+        s = w.FloatSlider(
+            value=0.0, min=-tau_max, max=tau_max, step=0.5, description=f"τ{i + 1} (N m)", continuous_update=False
+        )
         s.style.description_width = "70px"
         s.observe(on_change, names="value")
         sliders.append(s)

@@ -281,7 +281,11 @@ class ArmView(_View):
             self.ax.set_aspect("equal")
             self.ax.set_xlabel("x (m)")
             self.ax.set_ylabel("y (m)")
-            self.ax.plot(*(reach * np.array([np.cos(np.linspace(0, 2 * np.pi, 200)), np.sin(np.linspace(0, 2 * np.pi, 200))])), color="0.8", lw=1)
+            self.ax.plot(
+                *(reach * np.array([np.cos(np.linspace(0, 2 * np.pi, 200)), np.sin(np.linspace(0, 2 * np.pi, 200))])),
+                color="0.8",
+                lw=1,
+            )
         else:
             lim = 0.75 * reach
             _style_3d(self.ax, (0, 0, 0), lim, elev, azim)
@@ -336,7 +340,10 @@ class ArmView(_View):
 
 
 def _matrix_html(T):
-    rows = "".join("<tr>" + "".join(f"<td style='padding:0 8px;text-align:right'>{v:+.4f}</td>" for v in row) + "</tr>" for row in T)
+    rows = "".join(
+        "<tr>" + "".join(f"<td style='padding:0 8px;text-align:right'>{v:+.4f}</td>" for v in row) + "</tr>"
+        for row in T
+    )
     return f"<div><b>^0_T T =</b><table style='font-family:monospace'>{rows}</table></div>"
 
 
@@ -349,11 +356,20 @@ def _joint_sliders(arm, q0, on_change):
         if link.is_revolute:
             lo = np.degrees(lo) if np.isfinite(lo) else -180.0
             hi = np.degrees(hi) if np.isfinite(hi) else 180.0
-            s = w.FloatSlider(value=float(np.degrees(q0[i])), min=lo, max=hi, step=1.0, description=f"θ{i + 1} (deg)", continuous_update=True)
+            s = w.FloatSlider(
+                value=float(np.degrees(q0[i])),
+                min=lo,
+                max=hi,
+                step=1.0,
+                description=f"θ{i + 1} (deg)",
+                continuous_update=True,
+            )
         else:
             lo = lo if np.isfinite(lo) else -1.0
             hi = hi if np.isfinite(hi) else 1.0
-            s = w.FloatSlider(value=float(q0[i]), min=lo, max=hi, step=0.005, description=f"d{i + 1} (m)", continuous_update=True)
+            s = w.FloatSlider(
+                value=float(q0[i]), min=lo, max=hi, step=0.005, description=f"d{i + 1} (m)", continuous_update=True
+            )
         s.style.description_width = "70px"
         s.observe(on_change, names="value")
         sliders.append(s)
@@ -554,9 +570,18 @@ class PlanarIKView(_View):
         ax.set_ylabel("y (m)")
         t = np.linspace(0, 2 * np.pi, 200)
         outer, inner = self.L1 + self.L2, abs(self.L1 - self.L2)
-        ax.fill(np.r_[outer * np.cos(t), inner * np.cos(t[::-1])], np.r_[outer * np.sin(t), inner * np.sin(t[::-1])], color="tab:green", alpha=0.08, label="wrist can reach")
+        ax.fill(
+            np.r_[outer * np.cos(t), inner * np.cos(t[::-1])],
+            np.r_[outer * np.sin(t), inner * np.sin(t[::-1])],
+            color="tab:green",
+            alpha=0.08,
+            label="wrist can reach",
+        )
         q0 = np.zeros(3)
-        self.drawings = [ArmDrawing(ax, arm, q0, frames=None, color=c, label=f"solution {k + 1}") for k, c in enumerate(SOLUTION_COLORS[:2])]
+        self.drawings = [
+            ArmDrawing(ax, arm, q0, frames=None, color=c, label=f"solution {k + 1}")
+            for k, c in enumerate(SOLUTION_COLORS[:2])
+        ]
         (self.goal_x,) = ax.plot([], [], color="tab:red", lw=2.5)
         (self.goal_y,) = ax.plot([], [], color="tab:green", lw=2.5)
         (self.goal_dot,) = ax.plot([], [], "k*", markersize=12, label="goal for {3}")
@@ -614,7 +639,10 @@ class PlanarIKView(_View):
         return self.solutions
 
     def _moving(self):
-        return [a for d in self.drawings for a in _drawing_artists(d)] + [self.goal_x, self.goal_y, self.goal_dot, self.status]
+        return (
+            [a for d in self.drawings for a in _drawing_artists(d)]
+            + [self.goal_x, self.goal_y, self.goal_dot, self.status]
+        )
 
 
 def ik_explorer(arm: SerialArm, goal: tuple[float, float, float] = (0.12, 0.14, np.radians(100))):
@@ -761,7 +789,9 @@ class PumaIKView(_View):
         _style_3d(self.ax, (0, 0, 0), 0.75 * reach, elev, azim)
         self.ax.plot([0, 0], [0, 0], [-0.75 * reach, 0], color="0.55", linewidth=7, solid_capstyle="butt")
         q0 = np.zeros(6)
-        self.drawings = [ArmDrawing(self.ax, arm, q0, frames=None, color=c, linewidth=3, alpha=0.85) for c in SOLUTION_COLORS]
+        self.drawings = [
+            ArmDrawing(self.ax, arm, q0, frames=None, color=c, linewidth=3, alpha=0.85) for c in SOLUTION_COLORS
+        ]
         self.goal = [self.ax.plot([], [], [], color=c, lw=3)[0] for c in ("tab:red", "tab:green", "tab:blue")]
         self.status = self.ax.set_title(" ", fontsize=10)
         self.fig.tight_layout()
@@ -860,8 +890,18 @@ def puma_ik_explorer(arm: SerialArm, goal: tuple[float, ...] = (0.45, 0.15, -0.2
     view = PumaIKView(arm).enable_blit()
     view.update(_puma_goal(*goal))
     image = w.Image(value=view.png(), format="png")
-    specs = [("x (m)", -0.9, 0.9, 0.005), ("y (m)", -0.9, 0.9, 0.005), ("z (m)", -0.9, 0.9, 0.005), ("α (deg)", -180, 180, 1), ("β (deg)", 0, 180, 1), ("γ (deg)", -180, 180, 1)]
-    sliders = [w.FloatSlider(value=float(v), min=lo, max=hi, step=st, description=d) for v, (d, lo, hi, st) in zip(goal, specs)]
+    specs = [
+        ("x (m)", -0.9, 0.9, 0.005),
+        ("y (m)", -0.9, 0.9, 0.005),
+        ("z (m)", -0.9, 0.9, 0.005),
+        ("α (deg)", -180, 180, 1),
+        ("β (deg)", 0, 180, 1),
+        ("γ (deg)", -180, 180, 1),
+    ]
+    sliders = [
+        w.FloatSlider(value=float(v), min=lo, max=hi, step=st, description=d)
+        for v, (d, lo, hi, st) in zip(goal, specs)
+    ]
 
     def on_change(_):
         view.update(_puma_goal(*[s.value for s in sliders]))
@@ -926,5 +966,7 @@ def puma_ik_scrubber(
     [2, 0]
     """
     view = PumaIKView(arm)
-    return scrubber(view.fig, lambda x: view.update(_puma_goal(x, y, z, *euler_deg)), list(xs), "goal x (m)", fmt="{:.2f}", alt=alt)
+    return scrubber(
+        view.fig, lambda x: view.update(_puma_goal(x, y, z, *euler_deg)), list(xs), "goal x (m)", fmt="{:.2f}", alt=alt
+    )
 

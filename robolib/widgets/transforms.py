@@ -231,7 +231,9 @@ def readings_html(R: ArrayLike) -> str:
     rows, (k, th) = _rows(R)
     sym = {"alpha": "&alpha;", "beta": "&beta;", "gamma": "&gamma;"}
     body = "".join(
-        f"<tr><td>{name}</td>" + "".join(f"<td>{sym[n]} = {_deg(v).strip()}&deg;</td>" for n, v in zip(names, vals)) + "</tr>"
+        f"<tr><td>{name}</td>"
+        + "".join(f"<td>{sym[n]} = {_deg(v).strip()}&deg;</td>" for n, v in zip(names, vals))
+        + "</tr>"
         for name, names, vals in rows
     )
     kk = ", ".join(f"{c + 0.0:.3f}" for c in k)
@@ -374,7 +376,9 @@ def rotation_explorer(alpha: float = 30.0, beta: float = 20.0, gamma: float = 10
         return w.FloatSlider(value=value, min=lo, max=hi, step=1.0, description=name + " (°)", continuous_update=True)
 
     sa, sb, sg = slider("α", alpha, -180, 180), slider("β", beta, -180, 180), slider("γ", gamma, -180, 180)
-    conv = w.Dropdown(options=[(label, key) for key, (label, _) in CONVENTIONS.items()], value=convention, description="sliders are")
+    conv = w.Dropdown(
+        options=[(label, key) for key, (label, _) in CONVENTIONS.items()], value=convention, description="sliders are"
+    )
     image = w.Image(format="png", layout=w.Layout(width="420px"))
     table = w.HTML()
 

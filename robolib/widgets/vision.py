@@ -19,7 +19,14 @@ from numpy.typing import ArrayLike
 from .. import vision as vis
 from . import scrubber
 
-__all__ = ["ThresholdExplorer", "threshold_explorer", "threshold_scrubber", "FilterExplorer", "filter_explorer", "filter_scrubber"]
+__all__ = [
+    "ThresholdExplorer",
+    "threshold_explorer",
+    "threshold_scrubber",
+    "FilterExplorer",
+    "filter_explorer",
+    "filter_scrubber",
+]
 
 _BELOW = (150, 90, 40)  # BGR: a dark blue for the levels that become 0
 _ABOVE = (40, 160, 240)  # BGR: orange for the levels that become 1
@@ -97,7 +104,16 @@ class ThresholdExplorer:
                 x = level * self.bar
                 img[H : H + 4, min(x, W - 1)] = 0
                 size = cv2.getTextSize(str(level), cv2.FONT_HERSHEY_SIMPLEX, 0.4, 1)[0][0]
-                cv2.putText(img, str(level), (int(np.clip(x - size // 2, 0, W - size)), H + 17), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (0, 0, 0), 1, cv2.LINE_AA)
+                cv2.putText(
+                    img,
+                    str(level),
+                    (int(np.clip(x - size // 2, 0, W - size)), H + 17),
+                    cv2.FONT_HERSHEY_SIMPLEX,
+                    0.4,
+                    (0, 0, 0),
+                    1,
+                    cv2.LINE_AA,
+                )
         self._columns = np.arange(W) // self.bar
 
     def binary(self, t: int) -> np.ndarray:
@@ -300,7 +316,8 @@ def threshold_scrubber(image: ArrayLike, values: Sequence[int] | None = None, al
     if alt is None:
         alt = (
             "Left: the binary image for the chosen threshold, white where the gray level is above it; "
-            "right: the image's histogram with the cut drawn as a red line, the levels below it in blue and above it in orange."
+            "right: the image's histogram with the cut drawn as a red line, "
+            "the levels below it in blue and above it in orange."
         )
     return scrubber(fig, update, list(values), "threshold t", fmt="{:d}", initial=ex.otsu, alt=alt)
 
@@ -487,7 +504,9 @@ def filter_explorer(image: ArrayLike, cutoff: float = 0.2, shape: str = "gaussia
     import ipywidgets as w
 
     ex = FilterExplorer(image, shape)
-    slider = w.FloatLogSlider(value=cutoff, base=10, min=-2, max=0, step=0.02, description="cutoff", readout_format=".3f")
+    slider = w.FloatLogSlider(
+        value=cutoff, base=10, min=-2, max=0, step=0.02, description="cutoff", readout_format=".3f"
+    )
     kind = w.Dropdown(options=list(vis.FILTER_SHAPES), value=shape, description="filter")
     img = w.Image(format="png")
     label = w.Label("low-pass | high-pass (mid-gray = 0) | spectrum kept by the low-pass filter")
@@ -560,7 +579,10 @@ def filter_scrubber(
     FigureCanvasAgg(fig)
     axes = fig.subplots(1, 3, gridspec_kw={"width_ratios": [1, 1, 1.1]})
     lp, hp = ex.filtered(cutoffs[0])
-    ims = [axes[0].imshow(lp, cmap="gray", vmin=0, vmax=255), axes[1].imshow(128 + 2 * hp, cmap="gray", vmin=0, vmax=255)]
+    ims = [
+        axes[0].imshow(lp, cmap="gray", vmin=0, vmax=255),
+        axes[1].imshow(128 + 2 * hp, cmap="gray", vmin=0, vmax=255),
+    ]
     for ax, t in zip(axes, ("low-pass", "high-pass (gray = 0)")):
         ax.set_title(t)
         ax.set_axis_off()
@@ -592,8 +614,9 @@ def filter_scrubber(
 
     if alt is None:
         alt = (
-            "Three panels for the chosen cutoff: the image after a low-pass filter, which blurs it more as the cutoff falls; "
-            "the image after the matching high-pass filter, which keeps only edges and noise; and the two filters' gains "
-            "against frequency, drawn over the image's spectrum, which is large at low frequencies and small at high ones."
+            "Three panels for the chosen cutoff: the image after a low-pass filter, which blurs it more as the cutoff "
+            "falls; the image after the matching high-pass filter, which keeps only edges and noise; and the two "
+            "filters' gains against frequency, drawn over the image's spectrum, which is large at low frequencies "
+            "and small at high ones."
         )
     return scrubber(fig, update, list(cutoffs), "cutoff", fmt="{:g}", initial=0.2, alt=alt)

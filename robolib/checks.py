@@ -175,6 +175,7 @@ class Comparison:
             ...
         ValueError: v: the notes' value has shape (2,), ours (3,)
         """
+        tol = as_nonnegative(tol, "tol")
         printed_arr = np.asarray(printed, dtype=float)
         ours_arr = np.asarray(ours, dtype=float)
         if printed_arr.shape != ours_arr.shape:
@@ -335,6 +336,8 @@ def check(answer: object, expected: ArrayLike, tol: float = 1e-3, hint: str = ""
         print(f"Not a number: your answer is {type(answer).__name__} {answer!r}.")
         return False
     e = np.asarray(expected, dtype=float)
+    if not np.all(np.isfinite(e)):  # the exercise's author's mistake, not the student's
+        raise ValueError(f"expected must be finite, got {e.tolist()}")
     if a.shape != e.shape:
         print(f"Not yet: your answer has shape {a.shape}, the expected one {e.shape}.")
         return False

@@ -400,6 +400,8 @@ class ArmDrawing:
     ):
         from .kinematics import link_frames
 
+        if frames not in (None, "tool", "all"):
+            raise ValueError(f'frames must be None, "tool" or "all", got {frames!r}')
         self.ax, self.arm = ax, arm
         self.is_3d = _is_3d(ax)
         self.mode = frames

@@ -663,7 +663,7 @@ def between_class_variance(hist: ArrayLike) -> np.ndarray:
     >>> between_class_variance([2, 0, 0, 2]).tolist()
     [2.25, 2.25, 2.25, 0.0]
     """
-    h = np.asarray(hist)
+    h = as_float_array(hist, "hist") if np.asarray(hist).dtype.kind not in "uif" else np.asarray(hist)
     if (
         h.ndim != 1
         or h.size < 2

@@ -67,3 +67,14 @@ def test_check_refuses_a_tolerance_that_is_not_a_non_negative_number(tol):
 
     with pytest.raises(ValueError, match="tol"):
         check(1.0, 1.0, tol=tol)
+
+
+@pytest.mark.parametrize("tol", [float("nan"), -1.0])
+def test_a_comparison_row_refuses_a_tolerance_that_is_not_a_non_negative_number(tol):
+    with pytest.raises(ValueError, match="tol"):
+        compare("x", 1.0, 1.0, tol=tol)
+
+
+def test_check_refuses_an_expected_value_that_is_not_finite():
+    with pytest.raises(ValueError, match="expected must be finite"):
+        check(1.0, float("nan"))

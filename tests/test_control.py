@@ -526,3 +526,4 @@ def test_control_laws_reject_bad_input(kw, exc, word):
     for law in (ctl.computed_torque_law, ctl.feedforward_law):
         with pytest.raises(exc, match=word):
             law(**args)
+

@@ -425,3 +425,8 @@ def test_median_filter_with_a_window_larger_than_the_image_repeats_the_edges():
     """The documented behaviour, against scipy's median filter with repeated edges."""
     img = np.random.default_rng(7).uniform(0, 255, (3, 9))
     np.testing.assert_array_equal(vis.median_filter(img, 7), ndimage.median_filter(img, 7, mode="nearest"))
+
+
+def test_between_class_variance_names_a_non_numeric_histogram():
+    with pytest.raises(TypeError, match="hist must be numeric"):
+        vis.between_class_variance(["a", "b"])

@@ -48,3 +48,30 @@ def test_every_explorer_is_reachable_from_robolib_widgets():
         assert callable(getattr(w, name)), name
     with pytest.raises(AttributeError, match="no attribute 'nope'"):
         w.nope
+
+
+def test_two_scrubbers_that_differ_only_after_their_first_frame_get_different_ids():
+    import re
+
+    def slider(values):  # same first frame, label and value labels ("0", "1"); only the second picture differs
+        fig, ax = plt.subplots()
+        (line,) = ax.plot([0, 1], [0, 0])
+        ax.set_ylim(-2, 2)
+        return scrubber(fig, lambda v: line.set_ydata([0, v]), values, "slope", fmt="{:.0f}", alt="a line")
+
+    a, b = slider([0.0, 1.2]), slider([0.0, 1.4])
+    id_a = re.search(r'id="(scrub-\w+)"', a._repr_html_()).group(1)
+    id_b = re.search(r'id="(scrub-\w+)"', b._repr_html_()).group(1)
+    assert id_a != id_b
+
+
+def test_arm_drawing_names_an_unknown_frames_choice():
+    import pytest
+
+    from robolib.models import planar_2link
+    from robolib.plotting import ArmDrawing
+
+    fig, ax = plt.subplots()
+    with pytest.raises(ValueError, match='frames must be None, "tool" or "all"'):
+        ArmDrawing(ax, planar_2link(1, 1), [0, 0], frames="every")
+    plt.close(fig)

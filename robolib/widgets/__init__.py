@@ -197,7 +197,7 @@ def scrubber(
     start = len(values) // 2 if initial is None else int(np.argmin([abs(v - initial) for v in values]))
     labels = [fmt.format(v) for v in values]
     # A content hash, not a random id, so the same input gives the same HTML.
-    uid = "scrub-" + hashlib.sha1(("".join(frames[:1]) + label + "".join(labels)).encode()).hexdigest()[:10]
+    uid = "scrub-" + hashlib.sha1(("".join(frames) + label + "".join(labels)).encode()).hexdigest()[:10]
     label_html = html.escape(label)
     text = (
         f"""<div class="robolib-scrubber" id="{uid}">

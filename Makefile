@@ -32,7 +32,8 @@ lockcheck: venv
 	$(BIN)/python tools/check_lock.py requirements.txt
 
 unit: venv
-	$(BIN)/python -m pytest tests --ignore=tests/browser --doctest-modules robolib -q
+	$(BIN)/python -m pytest tests --ignore=tests/browser --doctest-modules robolib tools/check_lock.py \
+	    book/_ext/launch_config.py -q
 
 nbval: venv
 	$(BIN)/python -m pytest --nbval --nbval-current-env --nbval-cell-timeout=300 \

@@ -15,13 +15,16 @@ parse:
 bibtex_bibfiles:
   - book/references.bib
 
+# The repository and hub a course's copy links to: set them here or, at build time,
+# in BOOK_REPOSITORY_URL and BOOK_JUPYTERHUB_URL (book/_ext/launch_config.py).
+# Unset, the buttons that need them are not rendered.
 repository:
-  url: https://github.com/robolib-book/robolib-book
+  url: ""
   path_to_book: ""
   branch: main
 
 html:
-  use_repository_button: true
+  use_repository_button: false  # turned on by book/_ext/launch_config.py when a repository is set
   use_issues_button: false
   use_edit_page_button: false
   use_multitoc_numbering: false
@@ -29,7 +32,7 @@ html:
 launch_buttons:
   notebook_interface: jupyterlab
   binderhub_url: "https://mybinder.org"
-  jupyterhub_url: "https://hub.example.org"
+  jupyterhub_url: ""
   colab_url: "https://colab.research.google.com"
   thebe: false
 
@@ -43,9 +46,11 @@ sphinx:
     - sphinx_proof
     - offline_assets
     - tagged_math
+    - launch_config
   local_extensions:
     offline_assets: book/_ext
     tagged_math: book/_ext
+    launch_config: book/_ext
   config:
     html_show_copyright: false
     html_last_updated_fmt: null

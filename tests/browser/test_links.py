@@ -57,28 +57,38 @@ def test_internal_links_resolve(page):
 
 
 def _repository():
+    """The repository the book was built against, as book/_ext/launch_config.py chose it ('' when unset)."""
+    import os
+
     import yaml
 
     config = yaml.safe_load((HTML.parents[1] / "_config.yml").read_text())
-    url = config["repository"]["url"].rstrip("/")
-    return url, url.split("github.com/")[1], config["repository"]["branch"]
+    url = os.environ.get("BOOK_REPOSITORY_URL", config["repository"]["url"]).strip().rstrip("/")
+    hub = os.environ.get("BOOK_JUPYTERHUB_URL", config["launch_buttons"]["jupyterhub_url"]).strip()
+    return url, hub, config["repository"]["branch"]
 
 
 CHAPTER_PAGES = sorted((HTML / "notebooks").glob("*.html"))
 
 
 @pytest.mark.parametrize("page", CHAPTER_PAGES, ids=lambda p: p.stem)
-def test_download_and_launch_buttons_are_well_formed(page):
-    url, slug, branch = _repository()
+def test_download_and_launch_buttons_are_well_formed_or_absent(page):
+    """The download button always; Binder, Colab, hub and repository buttons only when their URLs are set."""
+    url, hub, branch = _repository()
     nb = f"notebooks/{page.stem}.ipynb"
     links = parse(page).links
-    expected = [
-        f"../_sources/{nb}",
-        f"https://mybinder.org/v2/gh/{slug}/{branch}?urlpath=lab/tree/{nb}",
-        f"https://colab.research.google.com/github/{slug}/blob/{branch}/{nb}",
-    ]
-    for link in expected:
-        assert link in links, f"{page.name}: no button links to {link}"
-    hub = [link for link in links if "git-pull?repo=" in link]
-    assert hub and all(nb in link and f"branch={branch}" in link for link in hub), hub
+    assert f"../_sources/{nb}" in links, f"{page.name}: no download button"
     assert (HTML / "_sources" / nb).exists()
+    launch = [link for link in links if re.search(r"mybinder|colab|git-pull\?repo=|github\.com", link)]
+    if not url:
+        assert launch == [], f"{page.name}: buttons that need a repository, with none set: {launch}"
+        return
+    slug = url.split("github.com/")[1]
+    for link in (f"https://mybinder.org/v2/gh/{slug}/{branch}?urlpath=lab/tree/{nb}",
+                 f"https://colab.research.google.com/github/{slug}/blob/{branch}/{nb}", url):
+        assert link in links, f"{page.name}: no button links to {link}"
+    hubs = [link for link in links if "git-pull?repo=" in link]
+    if hub:
+        assert hubs and all(link.startswith(hub) and nb in link and f"branch={branch}" in link for link in hubs), hubs
+    else:
+        assert hubs == [], f"{page.name}: a JupyterHub button with no hub set: {hubs}"

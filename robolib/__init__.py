@@ -3,7 +3,8 @@
 One module per chapter of Craig's *Introduction to Robotics* (3rd ed.):
 ``transforms`` (Ch 2), ``kinematics`` and ``models`` (Ch 3), ``inverse`` (Ch 4),
 ``velocity`` (Ch 5), ``dynamics`` (Ch 6), ``control`` (Ch 9) and ``vision``,
-with ``symbolic`` (sympy twins), ``plotting``, ``widgets`` and ``checks``.
+with ``symbolic`` (sympy twins), ``plotting``, ``widgets``, ``checks`` and
+``answers`` (the expected answers of the exercises, for ``checks.self_check``).
 """
 
 __version__ = "0.1.0"

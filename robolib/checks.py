@@ -2,8 +2,11 @@
 
 :func:`compare` builds the small table that every worked example ends with:
 the value the notes print, the value robolib computes, their largest
-difference, and a verdict.  :func:`check` is the helper a student calls on an
-exercise answer.
+difference, and a verdict; :func:`parse_printed` and :func:`compare_printed`
+build its rows from a matrix typed as the notes print it.  :func:`check`
+compares an answer with an expected value, and :func:`self_check` is what a
+student calls on an exercise answer: it looks the expected value up in
+:mod:`robolib.answers`, so that the notebook does not show it.
 """
 
 from __future__ import annotations
@@ -15,7 +18,7 @@ from numpy.typing import ArrayLike
 
 from ._validate import as_nonnegative
 
-__all__ = ["Comparison", "compare", "check", "fmt", "fmt_diff"]
+__all__ = ["Comparison", "compare", "check", "self_check", "parse_printed", "compare_printed", "fmt", "fmt_diff"]
 
 
 #: Differences below this are rounding noise, whose last bits vary between machines;
@@ -359,3 +362,180 @@ def check(answer: object, expected: ArrayLike, tol: float = 1e-3, hint: str = ""
         message += f" Hint: {hint}"
     print(message)
     return False
+
+
+#: What :func:`self_check` prints while an exercise's answer is still ``None``.
+NO_ANSWER = "No answer yet: put your answer in place of None and run this cell again."
+
+
+def self_check(exercise: str, answer: object, tol: float | None = None) -> bool | None:
+    """Check a student's answer to the exercise labelled ``exercise``.
+
+    The expected value, the hint and the tolerance come from
+    :mod:`robolib.answers`, so that a notebook's cells do not give the answer
+    away; the verdict is :func:`check`'s.  Both the answer and the expected
+    value are rounded to 9 decimals first, so that the verdict does not depend
+    on a machine's last bits.
+
+    Parameters
+    ----------
+    exercise : str
+        The exercise's ``:label:`` in its notebook, e.g. ``"ex-ch03-reach"``;
+        ``"<label>/<part>"`` for one part of an exercise with several answers.
+    answer : object
+        The student's answer; ``None`` means there is none yet.
+    tol : float, optional
+        The largest absolute error accepted; by default the exercise's own.
+
+    Returns
+    -------
+    bool or None
+        None when ``answer`` is None, else True for a correct answer.
+
+    Raises
+    ------
+    TypeError
+        If ``exercise`` is not a string, or ``tol`` not a real number.
+    ValueError
+        If there is no exercise ``exercise`` (the message lists the chapter's
+        labels), or ``tol`` is negative.
+
+    Examples
+    --------
+    >>> self_check("ex-ch09-classify", None)
+    No answer yet: put your answer in place of None and run this cell again.
+    >>> self_check("ex-ch09-classify", 0.5)
+    Correct (largest error < 1e-12, tolerance 0.001).
+    True
+    >>> self_check("ex-ch09-classify", 0.7)
+    Not yet: the largest error is 0.2, above the tolerance 0.001. Hint: zeta = b / (2 sqrt(m k))
+    False
+    >>> self_check("ex-ch09-clasify", 0.5)
+    Traceback (most recent call last):
+        ...
+    ValueError: no expected answer for exercise 'ex-ch09-clasify'; the labels of ch09 are: ex-ch09-classify, ex-ch09-gains, ex-ch09-unstable, ex-ch09-kp-needed, ex-ch09-heavy, ex-ch09-pid
+    """
+    from . import answers  # here, not at the top: answers imports the chapter modules
+
+    item = answers.entry(exercise)  # an unknown label fails even before there is an answer
+    if answer is None:
+        print(NO_ANSWER)
+        return None
+    expected, hint, default_tol = answers.expected(exercise)
+    try:
+        answer = np.round(np.asarray(answer, dtype=float), 9)
+    except (TypeError, ValueError):
+        pass  # check() says what is wrong with it
+    return check(answer, np.round(np.asarray(expected, dtype=float), 9), item.tol if tol is None else tol, hint=hint)
+
+
+def parse_printed(text: str) -> tuple[np.ndarray, np.ndarray]:
+    """A matrix or vector typed as the notes print it, and the decimals of each entry.
+
+    Parameters
+    ----------
+    text : str
+        Numbers separated by spaces, rows by ``;``: ``"0.866 -0.5; 0.5 0.866"``.
+
+    Returns
+    -------
+    values : numpy.ndarray
+        The numbers: 1-D for a single row, else 2-D.
+    decimals : numpy.ndarray
+        The number of digits after the decimal point of each, same shape.
+
+    Raises
+    ------
+    TypeError
+        If ``text`` is not a string.
+    ValueError
+        If an entry is not a number or the rows differ in length.
+
+    Examples
+    --------
+    >>> values, decimals = parse_printed("0.866 -0.5 0; 0.5 0.866 0")
+    >>> values.tolist(), decimals.tolist()
+    ([[0.866, -0.5, 0.0], [0.5, 0.866, 0.0]], [[3, 1, 0], [1, 3, 0]])
+    >>> parse_printed("-1.34 22.32 30.0")[0].tolist()
+    [-1.34, 22.32, 30.0]
+    """
+    if not isinstance(text, str):
+        raise TypeError(f"text must be a string of numbers, got {type(text).__name__} {text!r}")
+    rows = [row.split() for row in text.strip().split(";")]
+    if len({len(row) for row in rows}) != 1:
+        raise ValueError(f"text must have rows of equal length, got {[len(row) for row in rows]} entries in {text!r}")
+    values = np.array([[float(x) for x in row] for row in rows])
+    decimals = np.array([[len(x.partition(".")[2]) for x in row] for row in rows])
+    if len(rows) == 1:
+        values, decimals = values[0], decimals[0]
+    return values, decimals
+
+
+def compare_printed(table: Comparison, quantity: str, text: str, ours: ArrayLike) -> Comparison:
+    """Add rows to ``table`` comparing a value typed as the notes print it with ours.
+
+    Each entry's tolerance is one unit of its last printed digit (an entry
+    written ``0`` counts with the finest precision of the others).  If every
+    entry agrees to the finest precision there is one row; otherwise one row
+    per precision, naming the entries it holds (``11 23`` for row 1 column 1
+    and row 2 column 3).  A transform (4 columns) is compared as its ``R`` and
+    ``p``; vectors longer than 3 are shown as columns.  ``ours`` is rounded
+    to 12 decimals, the last bits of floating point varying between machines.
+
+    Parameters
+    ----------
+    table : Comparison
+        The table to add the rows to.
+    quantity : str
+        What is compared.
+    text : str
+        The notes' value, as :func:`parse_printed` reads it.
+    ours : array_like
+        robolib's value, the same shape (for a transform, the top 3 rows or all 4).
+
+    Returns
+    -------
+    Comparison
+        ``table``, so that calls chain.
+
+    Raises
+    ------
+    TypeError
+        If ``text`` is not a string.
+    ValueError
+        If the shapes differ, as :meth:`Comparison.add`.
+
+    Examples
+    --------
+    >>> c = np.cos(np.radians(30))
+    >>> table = compare_printed(Comparison(), "R", "0.866 -0.5; 0.5 0.866", [[c, -0.5], [0.5, c]])
+    >>> print(table)
+    R: max |diff| = 2.54e-05, agrees (within 0.001)
+      notes:   [[0.8660, -0.5000],
+                [0.5000, 0.8660]]
+      robolib: [[0.8660, -0.5000],
+                [0.5000, 0.8660]]
+    >>> compare_printed(Comparison(), "v", "1.25 2.0", [1.2504, 2.2]).disagreements()
+    ['v, entries 2 (1 d.p.)']
+    """
+    values, decimals = parse_printed(text)
+    ours = np.round(np.asarray(ours, dtype=float), 12)
+    if values.ndim == 2 and values.shape[1] == 4:  # a transform: its R and its p apart
+        for part, cols in [("R", slice(0, 3)), ("p", 3)]:
+            _compare_values(table, f"{quantity}: {part}", values[:3, cols], decimals[:3, cols], ours[:3, cols])
+        return table
+    return _compare_values(table, quantity, values, decimals, ours)
+
+
+def _compare_values(table, quantity, values, decimals, ours):
+    # One row if every entry agrees to the finest printed precision, else one row per precision
+    column = lambda x: x[:, None] if x.ndim == 1 and x.size > 3 else x  # long lists as columns: narrow tables
+    decimals = np.where(decimals == 0, decimals.max(), decimals)
+    finest = decimals.max()
+    if np.all(np.abs(values - ours) <= 10.0**-finest):
+        return table.add(quantity, column(values), column(ours), 10.0**-finest)
+    for d in sorted(set(decimals.ravel().tolist()), reverse=True):
+        mask = decimals == d
+        names = " ".join("".join(str(i) for i in idx) for idx in np.argwhere(mask) + 1)
+        table.add(f"{quantity}, entries {names} ({d} d.p.)", column(values[mask]), column(ours[mask]), 10.0**-d)
+    return table

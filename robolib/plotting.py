@@ -21,6 +21,9 @@ __all__ = [
     "set_axes_equal",
     "draw_lower_pairs",
     "draw_link_parameters",
+    "arrow",
+    "block",
+    "block_arrow",
     "AXIS_COLORS",
 ]
 
@@ -675,3 +678,154 @@ def draw_link_parameters(ax, a: float = 0.6, alpha: float = np.radians(50), half
     set_axes_equal(ax, (a / 2, 0, 0), 0.75)
     ax.set_axis_off()
     return ax
+
+
+# --- arrows and block diagrams --------------------------------------------------------------
+
+
+def arrow(ax, start: ArrayLike, vec: ArrayLike, color, label: str | None = None, **kw):
+    """Draw the vector ``vec`` as an arrow from ``start`` on 2D axes, with an optional legend entry.
+
+    Only the first two components of ``start`` and ``vec`` are used, so 3-vectors
+    in the plane can be passed as they are.  The arrow is drawn even where it
+    leaves the axes.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2D axes.
+    start : array_like
+        The tail, (x, y) or (x, y, z).
+    vec : array_like
+        The vector; the head is at ``start + vec``.
+    color : color
+        Any matplotlib colour.
+    label : str, optional
+        A legend entry for the arrow (shown by ``ax.legend()``).
+    **kw
+        Further ``arrowprops``, e.g. ``connectionstyle="arc3,rad=0.2"``.
+
+    Returns
+    -------
+    matplotlib.text.Annotation
+        The arrow.
+
+    Raises
+    ------
+    ValueError
+        If ``start`` or ``vec`` has fewer than two components.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> a = arrow(ax, [0, 0], [1.0, 0.5, 0.0], "tab:purple", label="v")
+    >>> a.xy, [t.get_text() for t in ax.legend().get_texts()]
+    ((1.0, 0.5), ['v'])
+    >>> plt.close(fig)
+    """
+    start, vec = np.asarray(start, dtype=float), np.asarray(vec, dtype=float)
+    if start.size < 2 or vec.size < 2:
+        raise ValueError(f"start and vec need at least 2 components, got {start.size} and {vec.size}")
+    head = tuple(float(v) for v in start[:2] + vec[:2])
+    artist = ax.annotate(
+        "",
+        xy=head,
+        xytext=tuple(float(v) for v in start[:2]),
+        annotation_clip=False,
+        arrowprops=dict(arrowstyle="-|>", color=color, lw=2.2, mutation_scale=16, **kw),
+    )
+    if label:
+        ax.plot([], [], color=color, lw=2.2, label=label)
+    return artist
+
+
+def block(ax, x: float, y: float, text: str, w: float = 1.6, h: float = 0.8, color="tab:blue"):
+    """A block of a block diagram: an outlined rectangle centred on (x, y), with its text.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2D axes, in data coordinates.
+    x, y : float
+        The centre.
+    text : str
+        The label (mathtext allowed), centred.
+    w, h : float, optional
+        Width and height.
+    color : color, optional
+        The outline's colour.
+
+    Returns
+    -------
+    matplotlib.patches.Rectangle
+        The outline.
+
+    Raises
+    ------
+    ValueError
+        If ``w`` or ``h`` is not positive.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> block(ax, 1.5, 1.0, "plant", w=2.0, h=1.0).get_xy()
+    (0.5, 0.5)
+    >>> plt.close(fig)
+    """
+    import matplotlib.pyplot as plt
+
+    from ._validate import as_positive
+
+    w, h = as_positive(w, "w"), as_positive(h, "h")
+    rect = plt.Rectangle((x - w / 2, y - h / 2), w, h, fill=False, lw=2, edgecolor=color)
+    ax.add_patch(rect)
+    ax.text(x, y, text, ha="center", va="center", fontsize=12)
+    return rect
+
+
+def block_arrow(ax, p: ArrayLike, q: ArrayLike, text: str = "", dy: float = 0.18):
+    """A signal of a block diagram: an arrow from point ``p`` to point ``q``, labelled above its middle.
+
+    Unlike :func:`arrow`, it joins two points (not a point and a vector), in
+    black, and its label is text on the diagram rather than a legend entry.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2D axes, in data coordinates.
+    p, q : array_like
+        The tail and the head, (x, y).
+    text : str, optional
+        The signal's name (mathtext allowed); none by default.
+    dy : float, optional
+        How far above the middle of the arrow the name goes.
+
+    Returns
+    -------
+    matplotlib.text.Annotation
+        The arrow.
+
+    Raises
+    ------
+    ValueError
+        If ``p`` or ``q`` is not a pair of numbers.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> block_arrow(ax, (0, 1), (2, 1), "$f$").xy
+    (2.0, 1.0)
+    >>> ax.texts[-1].get_text()
+    '$f$'
+    >>> plt.close(fig)
+    """
+    from ._validate import as_vector
+
+    p, q = as_vector(p, 2, "p"), as_vector(q, 2, "q")
+    artist = ax.annotate("", xy=tuple(q.tolist()), xytext=tuple(p.tolist()), arrowprops=dict(arrowstyle="-|>", lw=1.6))
+    if text:
+        ax.text((p[0] + q[0]) / 2, (p[1] + q[1]) / 2 + dy, text, ha="center", fontsize=11)
+    return artist

@@ -78,3 +78,175 @@ def test_a_comparison_row_refuses_a_tolerance_that_is_not_a_non_negative_number(
 def test_check_refuses_an_expected_value_that_is_not_finite():
     with pytest.raises(ValueError, match="expected must be finite"):
         check(1.0, float("nan"))
+
+
+# --- self_check and the expected answers in robolib.answers ---------------------------------
+
+import json
+import re
+from pathlib import Path
+
+from robolib import answers
+from robolib.checks import NO_ANSWER, compare_printed, parse_printed, self_check
+from robolib.checks import Comparison
+
+NOTEBOOKS = sorted((Path(__file__).resolve().parent.parent / "notebooks").glob("*.ipynb"))
+
+
+def _cells(path, kind):
+    return ["".join(cell["source"]) for cell in json.loads(path.read_text())["cells"] if cell["cell_type"] == kind]
+
+
+def _notebook_labels():
+    """{notebook name: the labels of its exercises}, read from the :label: lines of its markdown."""
+    found = {}
+    for path in NOTEBOOKS:
+        labels = []
+        for source in _cells(path, "markdown"):
+            if ":::{exercise}" in source:
+                labels += re.findall(r"^:label:\s*(\S+)", source, flags=re.M)
+        found[path.stem] = labels
+    return found
+
+
+LABELS = list(answers.ANSWERS)
+
+
+def _wrong(value, tol):
+    value = np.asarray(value, dtype=float)
+    return value + 10 * tol + 1.0   # an error well above the tolerance, also for integer answers
+
+
+def test_the_notebooks_are_found():
+    assert len(NOTEBOOKS) >= 8
+
+
+@pytest.mark.parametrize("label", LABELS)
+def test_every_expected_answer_is_finite(label):
+    value, hint, tol = answers.expected(label)
+    assert np.all(np.isfinite(np.asarray(value, dtype=float))), value
+    assert isinstance(hint, str) and tol >= 0
+
+
+@pytest.mark.parametrize("label", LABELS)
+def test_every_label_is_an_exercise_in_exactly_one_notebook(label):
+    exercise = label.split("/")[0]   # "<label>/<part>" for exercises with several answers
+    holders = [name for name, labels in _notebook_labels().items() for _ in range(labels.count(exercise))]
+    assert len(holders) == 1, f"{exercise} is a :label: in {holders}"
+
+
+@pytest.mark.parametrize("label", LABELS)
+def test_self_check_says_correct_for_the_right_answer_and_not_yet_for_a_wrong_one(capsys, label):
+    value, hint, tol = answers.expected(label)
+    assert self_check(label, value) is True
+    assert capsys.readouterr().out.startswith("Correct")
+    assert self_check(label, _wrong(value, tol)) is False
+    out = capsys.readouterr().out
+    assert out.startswith("Not yet") and out.rstrip().endswith(hint)
+
+
+def test_self_check_without_an_answer_asks_for_one(capsys):
+    assert self_check("ex-ch03-reach", None) is None
+    assert capsys.readouterr().out == NO_ANSWER + "\n"
+    assert "None" in NO_ANSWER and NO_ANSWER.startswith("No answer yet")
+
+
+def test_self_check_rejects_an_unknown_label_and_lists_the_chapters_labels():
+    with pytest.raises(ValueError, match="ex-ch03-rech") as info:
+        self_check("ex-ch03-rech", None)   # even before there is an answer
+    message = str(info.value)
+    assert all(label in message for label in answers.labels("ch03"))
+    assert "ex-ch04-" not in message
+    with pytest.raises(TypeError, match="exercise"):
+        self_check(3, 1.0)
+
+
+def test_self_check_takes_an_explicit_tolerance_and_explains_non_numbers(capsys):
+    value, _, _ = answers.expected("ex-vision-pitch")
+    assert not self_check("ex-vision-pitch", value + 0.5)            # the exercise's own tolerance, 1e-3
+    assert self_check("ex-vision-pitch", value + 0.5, tol=1.0)
+    capsys.readouterr()
+    assert not self_check("ex-vision-pitch", "4.4 um")
+    assert "Not a number" in capsys.readouterr().out
+
+
+def test_answers_are_computed_once(monkeypatch):
+    calls = []
+    monkeypatch.setitem(answers.ANSWERS, "ex-test-once", answers.Answer(lambda: calls.append(1) or 2.5, "", 0.1))
+    monkeypatch.setattr(answers, "_computed", {})
+    assert answers.expected("ex-test-once")[0] == 2.5
+    assert answers.expected("ex-test-once")[0] == 2.5
+    assert calls == [1]
+
+
+def test_some_answers_against_independent_references():
+    # the nearest IK solution is the configuration the chapter's goal was made from
+    assert np.allclose(answers.expected("ex-ch04-nearest")[0], np.radians([30, -40, -50, 40, 50, 20]))
+    # the inverse of a rotation is its transpose; Cayley's t is tan(theta / 2)
+    from robolib.transforms import rotx
+
+    assert np.allclose(answers.expected("ex-ch02-inverse-rotation")[0], rotx(np.radians(60)).T)
+    assert np.isclose(answers.expected("ex-ch02-cayley-derivation")[0], np.tan(np.radians(30)))
+    # the PUMA's largest wrist distance, with Craig's dimensions
+    assert np.isclose(answers.expected("ex-ch03-reach")[0], np.sqrt((0.4318 + np.hypot(0.0203, 0.4318)) ** 2 + 0.15005**2))
+    # eq. 4.14-4.28 by hand: (0, 90, 0) and (90, -90, 90) degrees
+    assert np.allclose(np.degrees(answers.expected("ex-ch04-planar")[0]), [[0, 90, 0], [90, -90, 90]])
+    # uniform rods: M11 = 1/3 + 1 + 1/3 + 1 at theta2 = 0
+    assert np.isclose(answers.expected("ex-ch06-rods")[0], 8 / 3)
+
+
+def test_every_self_check_in_the_notebooks_names_an_exercise_of_that_notebook():
+    labels = _notebook_labels()
+    seen = 0
+    for path in NOTEBOOKS:
+        for source in _cells(path, "code"):
+            assert "_EXPECTED" not in source and "def self_check" not in source, path.name
+            for label in re.findall(r'self_check\("([^"]+)"', source):
+                assert label in answers.ANSWERS, (path.name, label)
+                assert label.split("/")[0] in labels[path.stem], (path.name, label)
+                seen += 1
+    assert seen >= len(answers.ANSWERS)
+
+
+# --- the notes' printed numbers --------------------------------------------------------------
+
+
+def test_parse_printed_reads_rows_and_decimals():
+    values, decimals = parse_printed(" 0.866 -0.5 0; 0.5 0.866 0 ")
+    assert values.tolist() == [[0.866, -0.5, 0.0], [0.5, 0.866, 0.0]]
+    assert decimals.tolist() == [[3, 1, 0], [1, 3, 0]]
+    values, decimals = parse_printed("-1.34 22.32 30.0 0.0")
+    assert values.shape == (4,) and decimals.tolist() == [2, 2, 1, 1]
+
+
+def test_parse_printed_rejects_bad_text():
+    with pytest.raises(TypeError, match="text"):
+        parse_printed([1.0, 2.0])
+    with pytest.raises(ValueError, match="equal length"):
+        parse_printed("1 2; 3")
+    with pytest.raises(ValueError):
+        parse_printed("1 two")
+
+
+def test_compare_printed_gives_one_row_when_all_agree_to_the_finest_precision():
+    table = compare_printed(Comparison(), "R", "0.866 -0.5 0; 0.5 0.866 0; 0 0 1", [[0.8663, -0.5, 0], [0.5, 0.8663, 0], [0, 0, 1]])
+    assert [row[0] for row in table.rows] == ["R"] and table.rows[0][4] is True
+    assert table.rows[0][5] == "agrees (within 0.001)"
+
+
+def test_compare_printed_splits_rows_by_precision_and_names_the_entries():
+    table = compare_printed(Comparison(), "M", "0.87 -0.43; 0.5 0.750", [[0.866, -0.433], [0.5, 0.75]])
+    assert [row[0] for row in table.rows] == ["M, entries 22 (3 d.p.)", "M, entries 11 12 (2 d.p.)", "M, entries 21 (1 d.p.)"]
+    assert table.all_agree
+    table = compare_printed(Comparison(), "v", "1.25 2.0", [1.2504, 2.2])
+    assert table.disagreements() == ["v, entries 2 (1 d.p.)"]
+
+
+def test_compare_printed_splits_a_transform_into_r_and_p_and_shows_long_vectors_as_columns():
+    T = np.eye(4)
+    T[:3, 3] = [11.0, -3.0, 9.0]
+    table = compare_printed(Comparison(), "T", "1 0 0 11.0; 0 1 0 -3.0; 0 0 1 9.0; 0 0 0 1", T)
+    assert [row[0] for row in table.rows] == ["T: R", "T: p"] and table.all_agree
+    table = compare_printed(Comparison(), "V", "-1.34 22.32 30.0 0.0", [-1.34, 22.32, 30.0, 1e-13])
+    assert table.rows[0][1].shape == (4, 1) and table.all_agree
+    assert table.rows[0][2][3, 0] == 0.0   # ours rounded to 12 decimals: no machine noise in the table

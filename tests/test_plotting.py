@@ -1,0 +1,54 @@
+"""Tests of the small drawing helpers in robolib.plotting."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from robolib.plotting import arrow, block, block_arrow  # noqa: E402
+
+
+@pytest.fixture
+def ax():
+    fig, ax = plt.subplots()
+    yield ax
+    plt.close(fig)
+
+
+def test_arrow_goes_from_start_to_start_plus_vec_and_labels_the_legend(ax):
+    a = arrow(ax, np.array([1.0, 2.0, 5.0]), [0.5, -1.0, 7.0], "tab:purple", label="V")
+    assert a.xy == (1.5, 1.0) and a.xyann == (1.0, 2.0)
+    assert a.arrow_patch is not None and a.get_annotation_clip() is False
+    assert [t.get_text() for t in ax.legend().get_texts()] == ["V"]
+
+
+def test_arrow_without_label_adds_no_legend_entry_and_passes_arrowprops(ax):
+    arrow(ax, [0, 0], [1, 1], "k", connectionstyle="arc3,rad=0.2")
+    assert ax.get_legend_handles_labels() == ([], [])
+    with pytest.raises(ValueError, match="2 components"):
+        arrow(ax, [0], [1, 1], "k")
+
+
+def test_block_is_a_rectangle_centred_on_its_text(ax):
+    rect = block(ax, 4.0, 1.0, "plant", w=2.0, h=1.0, color="0.3")
+    assert rect.get_xy() == (3.0, 0.5) and rect.get_width() == 2.0 and rect.get_height() == 1.0
+    assert not rect.get_fill()
+    text = ax.texts[-1]
+    assert text.get_text() == "plant" and text.get_position() == (4.0, 1.0)
+    with pytest.raises(ValueError, match="w"):
+        block(ax, 0, 0, "x", w=0)
+
+
+def test_block_arrow_joins_two_points_and_names_the_signal_above_its_middle(ax):
+    a = block_arrow(ax, (2.0, 1.0), (4.0, 1.0), "$f'$", dy=0.2)
+    assert a.xy == (4.0, 1.0) and a.xyann == (2.0, 1.0)
+    assert ax.texts[-1].get_text() == "$f'$"
+    assert np.allclose(ax.texts[-1].get_position(), (3.0, 1.2))
+    n = len(ax.texts)
+    block_arrow(ax, (0, 0), (0, 1))
+    assert len(ax.texts) == n + 1   # the arrow only, no label
+    with pytest.raises(ValueError, match="p"):
+        block_arrow(ax, (0, 0, 0), (1, 1))

@@ -11,7 +11,7 @@ UV_VERSION := 0.13.15
 CHROMIUM := /usr/bin/chromium
 NOTEBOOKS := $(wildcard notebooks/*.ipynb)
 
-.PHONY: venv book test unit lockcheck nbval browser lab serve bench execute lock clean
+.PHONY: venv book slides test unit lockcheck nbval browser lab serve bench execute lock clean
 
 # Fast when nothing changed; rebuilds .venv when the interpreter differs from the one that made it.
 venv:
@@ -24,8 +24,18 @@ book: venv
 	@echo "Open _build/html/index.html (or run 'make serve')."
 
 # Everything CI runs: the lock on every supported Python, unit tests, strict nbval,
-# the book build and the browser test.
-test: lockcheck unit nbval book browser
+# the book build, the lecture decks and the browser tests.
+test: lockcheck unit nbval book slides browser
+
+# One static reveal.js deck per chapter in _build/slides/, working offline; reveal.js from npm, pinned.
+REVEAL := book/slides/node_modules/.package-lock.json
+$(REVEAL): book/slides/package-lock.json
+	@command -v npm >/dev/null || { echo "make slides needs npm (Node.js): apt-get install npm"; exit 1; }
+	cd book/slides && npm ci --no-audit --no-fund --loglevel=error
+
+slides: venv $(REVEAL)
+	$(BIN)/python tools/build_slides.py
+	@echo "Open _build/slides/<chapter>.slides.html (or serve _build/slides)."
 
 # Asks the package index whether requirements.txt installs on 3.11.0, 3.12 and 3.13.
 lockcheck: venv

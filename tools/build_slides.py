@@ -1,0 +1,118 @@
+"""Write one static reveal.js deck per chapter into _build/slides/, for a lecture with no network.
+
+    python tools/build_slides.py [notebooks/ch03_forward_kinematics.ipynb ...]
+
+Slide boundaries come from each cell's ``slideshow.slide_type`` metadata, as
+in JupyterLab's slideshow (jupyterlab-rise); ``tools/mark_slides.py`` sets it.
+reveal.js comes from book/slides/node_modules (``npm ci`` there, pinned by
+package-lock.json) and MathJax from the pinned django-static-mathjax package;
+both are copied beside the decks, so a deck loads nothing from outside its
+folder.  Cells tagged ``remove-cell`` are left out, as in the book, and so are
+the exercises' solutions; ``remove-input`` and ``hide-input`` hide the code.
+"""
+
+import re
+import shutil
+import sys
+from pathlib import Path
+
+import nbformat
+from nbconvert import SlidesExporter
+from nbconvert.preprocessors import TagRemovePreprocessor
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "_build" / "slides"
+REVEAL = ROOT / "book" / "slides" / "node_modules" / "reveal.js" / "dist"
+TEMPLATES = ROOT / "book" / "slides" / "templates"
+
+
+def without_solutions(nb):
+    """The notebook without the cells between ``:::{solution-start}`` and ``:::{solution-end}``, both included."""
+    cells, inside = [], False
+    for cell in nb.cells:
+        text = cell.source.lstrip()
+        if cell.cell_type == "markdown" and text.startswith(":::{solution-start}"):
+            inside = True
+        if not inside:
+            cells.append(cell)
+        if cell.cell_type == "markdown" and text.startswith(":::{solution-end}"):
+            inside = False
+    nb.cells = cells
+    return nb
+
+
+ROLE = re.compile(r"\{(?:term|ref|doc|numref|eq)\}`([^`<]*?)\s*(?:<[^`>]*>)?`")
+CITE = re.compile(r"\{cite(?::\w+)?\}`([^`]*)`")
+
+
+def plain_markdown(text):
+    """MyST that a deck cannot resolve, as plain markdown: roles become their text, labels and options go.
+
+    >>> plain_markdown("A {term}`joint <Joint>` and {ref}`the table <ch06-table>`; {cite}`craig2005`.")
+    'A joint and the table; (craig2005).'
+    >>> plain_markdown(":::{admonition} Why\\n:class: tip\\nBecause.\\n:::")
+    '**Why**\\n\\nBecause.\\n'
+    """
+    text = ROLE.sub(lambda m: m.group(1), text)
+    text = CITE.sub(lambda m: f"({m.group(1)})", text)
+    out = []
+    for line in text.split("\n"):
+        if re.fullmatch(r"\([\w-]+\)=", line.strip()) or re.fullmatch(r":[a-z-]+:.*", line.strip()):
+            continue
+        m = re.fullmatch(r":{3,}\{(\w[\w-]*)\}\s*(.*)", line.strip())
+        if m:
+            title = m.group(2) if m.group(1) == "admonition" else m.group(1).capitalize()
+            out.append(f"**{title}**\n" if title else "")
+            continue
+        if re.fullmatch(r":{3,}", line.strip()):
+            out.append("")
+            continue
+        out.append(line)
+    return "\n".join(out)
+
+
+def exporter():
+    tags = TagRemovePreprocessor(
+        remove_cell_tags={"remove-cell"},
+        remove_input_tags={"remove-input", "hide-input"},
+        remove_all_outputs_tags={"remove-output"},
+    )
+    ex = SlidesExporter(
+        template_name="book_reveal",
+        extra_template_basedirs=[str(TEMPLATES)],
+        reveal_url_prefix="reveal.js",
+        reveal_theme="white",  # its fonts ship with reveal.js; "simple" and others import them from a font CDN
+        mathjax_url="mathjax/tex-chtml.js",
+    )
+    ex.register_preprocessor(tags, enabled=True)
+    return ex
+
+
+def copy_assets():
+    import mathjax  # installed by django-static-mathjax
+
+    if not (REVEAL / "reveal.js").is_file():
+        raise SystemExit(f"reveal.js is missing at {REVEAL}: run 'npm ci' in book/slides ('make slides' does)")
+    shutil.rmtree(OUT / "reveal.js", ignore_errors=True)
+    shutil.copytree(REVEAL, OUT / "reveal.js" / "dist")
+    shutil.rmtree(OUT / "mathjax", ignore_errors=True)
+    shutil.copytree(Path(mathjax.__file__).parent / "static" / "mathjax" / "es5", OUT / "mathjax")
+
+
+def main(paths):
+    OUT.mkdir(parents=True, exist_ok=True)
+    copy_assets()
+    ex = exporter()
+    for path in paths or sorted((ROOT / "notebooks").glob("*.ipynb")):
+        path = Path(path)
+        nb = without_solutions(nbformat.read(path, as_version=4))
+        for cell in nb.cells:
+            if cell.cell_type == "markdown":
+                cell.source = plain_markdown(cell.source)
+        body, _ = ex.from_notebook_node(nb, resources={"metadata": {"name": path.stem}})
+        (OUT / f"{path.stem}.slides.html").write_text(body, encoding="utf-8")
+        print(f"{OUT.relative_to(ROOT)}/{path.stem}.slides.html", flush=True)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

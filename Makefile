@@ -11,7 +11,7 @@ UV_VERSION := 0.13.15
 CHROMIUM := /usr/bin/chromium
 NOTEBOOKS := $(wildcard notebooks/*.ipynb)
 
-.PHONY: venv book slides test unit lockcheck nbval browser lab serve bench execute lock clean
+.PHONY: venv book slides student test unit lockcheck nbval browser lab serve bench execute lock clean
 
 # Fast when nothing changed; rebuilds .venv when the interpreter differs from the one that made it.
 venv:
@@ -32,6 +32,10 @@ REVEAL := book/slides/node_modules/.package-lock.json
 $(REVEAL): book/slides/package-lock.json
 	@command -v npm >/dev/null || { echo "make slides needs npm (Node.js): apt-get install npm"; exit 1; }
 	cd book/slides && npm ci --no-audit --no-fund --loglevel=error
+
+# The notebooks without their solutions, ready to hand out, in _build/student/.
+student: venv
+	$(BIN)/python tools/student_edition.py
 
 slides: venv $(REVEAL)
 	$(BIN)/python tools/build_slides.py

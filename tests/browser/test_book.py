@@ -9,12 +9,10 @@ kernel-free slider that does not change its picture when moved.
 Run `make book` first; `make test` does.
 """
 
-import functools
-import http.server
-import threading
 from pathlib import Path
 
 import pytest
+from conftest import serve
 
 ROOT = Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"
@@ -25,19 +23,10 @@ CHAPTERS = [p for p in PAGES if p.startswith("notebooks/")]
 pytestmark = pytest.mark.skipif(not HTML.joinpath("index.html").exists(), reason="the book is not built: run `make book`")
 
 
-class QuietHandler(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args):
-        pass
-
-
 @pytest.fixture(scope="session")
 def base_url():
-    handler = functools.partial(QuietHandler, directory=str(HTML))
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    yield f"http://127.0.0.1:{server.server_address[1]}/"
-    server.shutdown()
+    with serve(HTML) as url:
+        yield url
 
 
 class PageVisit:

@@ -7,13 +7,11 @@ slides (no boundaries in the cell metadata), or a walk with the arrow keys
 that does not reach the last slide.
 """
 
-import functools
-import http.server
 import re
-import threading
 from pathlib import Path
 
 import pytest
+from conftest import serve
 
 ROOT = Path(__file__).resolve().parents[2]
 SLIDES = ROOT / "_build" / "slides"
@@ -21,19 +19,12 @@ NOTEBOOKS = sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb"))
 RAW_MYST = re.compile(r"\{(term|ref|doc|cite|numref)\}`|:::\{|^\([\w-]+\)=$", re.M)
 
 
-class QuietHandler(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args):
-        pass
-
-
 @pytest.fixture(scope="module")
 def slides_url():
     if not SLIDES.is_dir():
         pytest.fail("the decks are not built: run `make slides` (make test does)")
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(QuietHandler, directory=str(SLIDES)))
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    yield f"http://127.0.0.1:{server.server_address[1]}/"
-    server.shutdown()
+    with serve(SLIDES) as url:
+        yield url
 
 
 @pytest.mark.parametrize("name", NOTEBOOKS)

@@ -47,7 +47,7 @@ lockcheck: venv
 
 unit: venv
 	$(BIN)/python -m pytest tests --ignore=tests/browser --doctest-modules robolib tools/check_lock.py \
-	    book/_ext/launch_config.py -q
+	    tools/student_edition.py tools/build_slides.py tools/mark_slides.py book/_ext/launch_config.py -q
 
 nbval: venv
 	$(BIN)/python -m pytest --nbval --nbval-current-env --nbval-cell-timeout=300 \

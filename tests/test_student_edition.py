@@ -27,6 +27,7 @@ def test_student_edition_has_no_solution_and_its_self_checks_say_no_answer_yet(p
     sources = [cell.source for cell in nb.cells]
     assert not any(":::{solution" in s for s in sources), f"{path.stem}: a solution marker is left"
     assert not any("assert self_check(" in s for s in sources), f"{path.stem}: a solution cell is left"
+    assert not any("folded away" in s for s in sources), f"{path.stem}: the text still promises folded solutions"
     exercises = [cell for cell in nb.cells if student.is_exercise_cell(cell)]
     n_exercises = sum(cell.cell_type == "markdown" and cell.source.lstrip().startswith(":::{exercise}")
                       for cell in original.cells)

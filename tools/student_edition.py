@@ -11,6 +11,7 @@ answers are not in any cell but computed in ``robolib.answers``, so the
 self-checks still work and say "No answer yet" until an answer is put in.
 """
 
+import re
 import sys
 from pathlib import Path
 
@@ -28,11 +29,23 @@ def is_exercise_cell(cell):
     return cell.cell_type == "code" and "self_check(" in cell.source and "assert" not in cell.source
 
 
+# The book's sentence about the folded solutions, which this edition has none of.
+FOLDED = re.compile(r"(;|\s)\s*[Tt]he solutions are folded away(?:\s+below\s+each\s+exercise)?\.")
+
+
 def student_edition(nb):
+    """The notebook without solutions, its exercise cells' outputs cleared.
+
+    >>> nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("Run it.  The solutions are folded away.")])
+    >>> student_edition(nb).cells[0].source
+    'Run it.'
+    """
     nb = without_solutions(nb)
     for cell in nb.cells:
         if is_exercise_cell(cell):
             cell.outputs, cell.execution_count = [], None
+        elif cell.cell_type == "markdown":
+            cell.source = FOLDED.sub(lambda m: "." if m.group(1) == ";" else "", cell.source)
     return nb
 
 

@@ -790,12 +790,15 @@ def _polish(arm, q, T):
 
 
 def nearest_solution(
-    solutions: Sequence[ArrayLike] | ArrayLike, q_current: ArrayLike, weights: ArrayLike | None = None
+    solutions: Sequence[ArrayLike] | ArrayLike,
+    q_current: ArrayLike,
+    weights: ArrayLike | None = None,
+    revolute: ArrayLike | None = None,
 ) -> tuple[np.ndarray, int] | tuple[None, None]:
     """The solution closest to ``q_current``, and its index (Craig Section 4.2, "multiple solutions").
 
-    Distance is sum_i w_i |wrap(q_i - q_current_i)| with angles compared
-    modulo 2 pi; ``weights`` default to 1.  Craig suggests weighting the big
+    Distance is sum_i w_i |d_i|, where d_i = q_i - q_current_i, wrapped into
+    (-pi, pi] for a revolute joint; ``weights`` default to 1.  Craig suggests weighting the big
     proximal joints more than the wrist, since moving them costs more.
     Returns ``(q, index)``, or ``(None, None)`` when ``solutions`` is empty.
 
@@ -807,6 +810,10 @@ def nearest_solution(
         The current configuration, rad.
     weights : array_like, shape (n,), optional
         Non-negative weight per joint, dimensionless; default all 1.
+    revolute : array_like of bool, shape (n,), optional
+        Which joints are revolute, and so compared modulo 2 pi; a prismatic
+        joint's difference, in m, is not wrapped.  Default: every joint is
+        revolute (``[link.is_revolute for link in arm.links]`` says it for an arm).
 
     Returns
     -------
@@ -825,7 +832,8 @@ def nearest_solution(
 
     Warnings
     --------
-    Every joint is compared modulo 2 pi, so use it for revolute joints only.
+    Without ``revolute``, every joint is compared modulo 2 pi: pass it for an
+    arm with prismatic joints.
 
     Examples
     --------
@@ -849,6 +857,14 @@ def nearest_solution(
     w = np.ones(Q.shape[1]) if weights is None else as_vector(weights, Q.shape[1], "weights")
     if np.any(w < 0):
         raise ValueError(f"weights must be >= 0, got {w.tolist()}")
-    cost = np.abs(_wrap(Q - q_current)) @ w
+    d = Q - q_current
+    if revolute is not None:
+        rev = np.asarray(revolute)
+        if rev.shape != (Q.shape[1],) or rev.dtype != bool:
+            raise ValueError(f"revolute must be {Q.shape[1]} booleans, one per joint, got {revolute!r}")
+        d = np.where(rev, _wrap(d), d)
+    else:
+        d = _wrap(d)
+    cost = np.abs(d) @ w
     k = int(np.argmin(cost))
     return Q[k], k

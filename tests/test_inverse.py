@@ -342,3 +342,14 @@ def test_a_four_decimal_target_gives_the_same_solutions_singly_and_in_a_batch_an
         assert np.min(np.max(np.abs(batch[0][ok[0]] - s), axis=1)) < 1e-9
     result = ik_numeric(arm, T, q + 0.05, orth_tol=1e-3)
     assert result.converged
+
+
+def test_nearest_solution_does_not_wrap_a_prismatic_joint():
+    from robolib.inverse import nearest_solution
+
+    # joint 2 is prismatic: 6.3 m away is far, though 6.3 is nearly 2 pi
+    sols = [[0.0, 6.3], [0.5, 0.2]]
+    assert nearest_solution(sols, [0.0, 0.0])[1] == 0  # all treated as angles: 6.3 rad wraps to 0.017
+    assert nearest_solution(sols, [0.0, 0.0], revolute=[True, False])[1] == 1
+    with pytest.raises(ValueError, match="revolute must be 2 booleans"):
+        nearest_solution(sols, [0.0, 0.0], revolute=[1, 0])

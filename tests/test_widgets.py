@@ -75,3 +75,24 @@ def test_arm_drawing_names_an_unknown_frames_choice():
     with pytest.raises(ValueError, match='frames must be None, "tool" or "all"'):
         ArmDrawing(ax, planar_2link(1, 1), [0, 0], frames="every")
     plt.close(fig)
+
+
+def test_scrubber_closes_its_figure_when_a_check_fails():
+    import pytest
+
+    fig, ax = plt.subplots()
+    with pytest.raises(ValueError, match="alt must describe"):
+        scrubber(fig, lambda v: None, [0.0, 1.0], "x", alt="")
+    assert not plt.fignum_exists(fig.number)
+
+
+def test_threshold_scrubber_takes_a_whole_float_level_and_names_a_bad_one():
+    import numpy as np
+    import pytest
+
+    from robolib.widgets.vision import threshold_scrubber
+
+    img = (np.add.outer(np.arange(8), np.arange(16)) * 8).astype(np.uint8)
+    assert threshold_scrubber(img, [100.0, 120]).html.count("data:image/png") >= 2
+    with pytest.raises(ValueError, match="whole gray levels"):
+        threshold_scrubber(img, [100.5, 120])

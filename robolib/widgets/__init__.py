@@ -184,16 +184,18 @@ def scrubber(
     import matplotlib.pyplot as plt
 
     values = list(values)
-    if len(values) < 2:
-        raise ValueError(f"values must hold at least 2 parameter values, got {len(values)}")
-    if not alt:
-        raise ValueError("alt must describe the picture for readers who cannot see it, got an empty string")
-    box = _common_box(fig, update, values)
-    frames = []
-    for v in values:
-        update(v)
-        frames.append("data:image/png;base64," + base64.b64encode(figure_to_png(fig, dpi, box)).decode("ascii"))
-    plt.close(fig)
+    try:
+        if len(values) < 2:
+            raise ValueError(f"values must hold at least 2 parameter values, got {len(values)}")
+        if not alt:
+            raise ValueError("alt must describe the picture for readers who cannot see it, got an empty string")
+        box = _common_box(fig, update, values)
+        frames = []
+        for v in values:
+            update(v)
+            frames.append("data:image/png;base64," + base64.b64encode(figure_to_png(fig, dpi, box)).decode("ascii"))
+    finally:
+        plt.close(fig)  # also when a check fails, so that no figure is left open in the notebook
     start = len(values) // 2 if initial is None else int(np.argmin([abs(v - initial) for v in values]))
     labels = [fmt.format(v) for v in values]
     # A content hash, not a random id, so the same input gives the same HTML.

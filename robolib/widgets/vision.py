@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import vision as vis
+from .._validate import as_scalar
 from . import scrubber
 
 __all__ = [
@@ -247,7 +248,7 @@ def threshold_scrubber(image: ArrayLike, values: Sequence[int] | None = None, al
     image : array_like
         A ``uint8`` gray image, shape (h, w).
     values : sequence of int, optional
-        The thresholds, Python or numpy integers, at least 2; default 0, 16,
+        The thresholds, whole gray levels (100.0 counts as 100), at least 2; default 0, 16,
         ..., 240, 255 and Otsu's threshold.
     alt : str, optional
         Alt text; by default a description of the two panels.
@@ -260,8 +261,9 @@ def threshold_scrubber(image: ArrayLike, values: Sequence[int] | None = None, al
     Raises
     ------
     TypeError, ValueError
-        As :class:`ThresholdExplorer`; ``ValueError`` for fewer than 2 values;
-        ``TypeError`` for a threshold that is not an integer (even 100.0).
+        As :class:`ThresholdExplorer`; ``ValueError`` for fewer than 2 values or
+        a threshold that is not a whole gray level from 0 to 255 (100.0 is 100);
+        ``TypeError`` for a threshold that is not a number.
 
     Examples
     --------
@@ -286,6 +288,13 @@ def threshold_scrubber(image: ArrayLike, values: Sequence[int] | None = None, al
     ex = ThresholdExplorer(image)
     if values is None:
         values = sorted(set(range(0, 256, 16)) | {255, ex.otsu})
+    levels = []
+    for v in values:
+        x = as_scalar(v, "values")
+        if x != int(x) or not 0 <= x <= 255:
+            raise ValueError(f"values must be whole gray levels from 0 to 255, got {v!r}")
+        levels.append(int(x))  # 100.0 is the gray level 100
+    values = levels
     fig = Figure(figsize=(9.6, 3.4), dpi=72)
     FigureCanvasAgg(fig)
     ax_i, ax_h = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1.15, 1]})

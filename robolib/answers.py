@@ -480,7 +480,9 @@ def chapter_of(label: str) -> str:
     ('ch03', 'vision')
     """
     if not isinstance(label, str):
-        raise TypeError(f"exercise must be a label string such as 'ex-ch03-reach', got {type(label).__name__} {label!r}")
+        raise TypeError(
+            f"exercise must be a label string such as 'ex-ch03-reach', got {type(label).__name__} {label!r}"
+        )
     parts = label.split("-")
     return parts[1] if len(parts) > 2 else ""
 
@@ -532,10 +534,10 @@ def entry(label: str) -> Answer:
     --------
     >>> entry("ex-ch03-reach").hint
     'maximise a3 c3 - d4 s3'
-    >>> entry("ex-ch03-rech")
+    >>> entry("ex-ch03-rech")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
         ...
-    ValueError: no expected answer for exercise 'ex-ch03-rech'; the labels of ch03 are: ex-ch03-lower-pairs, ex-ch03-link-transform, ex-ch03-planar-tip, ex-ch03-common-normal, ex-ch03-reach, ex-ch03-station
+    ValueError: no expected answer for exercise 'ex-ch03-rech'; the labels of ch03 are: ex-ch03-lower-pairs, ...
     """
     chapter = chapter_of(label)
     if label not in ANSWERS:

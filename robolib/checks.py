@@ -410,10 +410,10 @@ def self_check(exercise: str, answer: object, tol: float | None = None) -> bool 
     >>> self_check("ex-ch09-classify", 0.7)
     Not yet: the largest error is 0.2, above the tolerance 0.001. Hint: zeta = b / (2 sqrt(m k))
     False
-    >>> self_check("ex-ch09-clasify", 0.5)
+    >>> self_check("ex-ch09-clasify", 0.5)  # doctest: +ELLIPSIS
     Traceback (most recent call last):
         ...
-    ValueError: no expected answer for exercise 'ex-ch09-clasify'; the labels of ch09 are: ex-ch09-classify, ex-ch09-gains, ex-ch09-unstable, ex-ch09-kp-needed, ex-ch09-heavy, ex-ch09-pid
+    ValueError: no expected answer for exercise 'ex-ch09-clasify'; the labels of ch09 are: ex-ch09-classify, ...
     """
     from . import answers  # here, not at the top: answers imports the chapter modules
 

@@ -127,8 +127,14 @@ def as_float_list(x, n, name):
     return out
 
 
-def as_joint_array(q, n, name="q"):
-    """Joint values of shape ``(n,)`` or a batch ``(m, n)``; returns ``(q2d, batched)``."""
+def as_joint_array(q, n, name="q", check=True):
+    """Joint values of shape ``(n,)`` or a batch ``(m, n)``; returns ``(q2d, batched)``.
+
+    ``check=False`` only reshapes, for callers in a loop that validated ``q`` already.
+    """
+    if not check:
+        arr = np.asarray(q, dtype=float)
+        return (arr, True) if arr.ndim == 2 else (arr[None, :], False)
     arr = as_float_array(q, name)
     if arr.ndim == 1 and arr.shape == (n,):
         return check_finite(arr[None, :], name), False

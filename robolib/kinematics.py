@@ -518,15 +518,6 @@ def _single_frames(arm, q, keep_all):
     return np.array([[xx, yx, zx, px], [xy, yy, zy, py], [xz, yz, zz, pz], [0.0, 0.0, 0.0, 1.0]])
 
 
-def _joints(arm, q, check):
-    """``q`` as a batch (m, n) and whether it was one; validated unless the caller already has."""
-    if check:
-        check_arm(arm)
-        return as_joint_array(q, arm.n)
-    q2 = np.asarray(q, dtype=float)
-    return (q2, True) if q2.ndim == 2 else (q2[None, :], False)
-
-
 def link_frames(arm: SerialArm, q: ArrayLike, check: bool = True) -> np.ndarray:
     """Every ^0_i T, i = 1..n (and ^0_T T last when the arm has a tool) (Craig eq. 3.13).
 
@@ -573,7 +564,9 @@ def link_frames(arm: SerialArm, q: ArrayLike, check: bool = True) -> np.ndarray:
     >>> bool(np.allclose(frames[-1], fk(arm, q))), link_frames(arm, np.zeros((5, 3))).shape
     (True, (5, 4, 4, 4))
     """
-    q2, batched = _joints(arm, q, check)
+    if check:
+        check_arm(arm)
+    q2, batched = as_joint_array(q, arm.n, check=check)
     if not batched:
         frames = _single_frames(arm, q2[0], keep_all=True)
         if arm.tool is not None:
@@ -634,7 +627,9 @@ def fk(arm: SerialArm, q: ArrayLike, check: bool = True) -> np.ndarray:
     >>> fk(arm, np.radians([[30, 40, 30], [0, 0, 0]]))[:, :2, 3].round(4).tolist()
     [[0.1121, 0.1932], [0.25, 0.0]]
     """
-    q2, batched = _joints(arm, q, check)
+    if check:
+        check_arm(arm)
+    q2, batched = as_joint_array(q, arm.n, check=check)
     if not batched:
         T = _single_frames(arm, q2[0], keep_all=False)
         return T @ arm.tool if arm.tool is not None else T

@@ -289,10 +289,7 @@ def jacobian(arm: SerialArm, q: ArrayLike, frame: str = "base", check: bool = Tr
         raise ValueError(f'frame must be "base" or "tool", got {frame!r}')
     if check:
         check_arm(arm)
-        q2, batched = as_joint_array(q, arm.n)
-    else:  # the caller has validated arm and q (an iterative solver's inner loop)
-        q2 = np.asarray(q, dtype=float)
-        q2, batched = (q2, True) if q2.ndim == 2 else (q2[None, :], False)
+    q2, batched = as_joint_array(q, arm.n, check=check)
     if not batched:
         # One configuration: the columns on Python floats (numpy's per-call overhead dominates here).
         Ts = link_frames(arm, q2[0], check=False)

@@ -21,6 +21,9 @@ from nbconvert import SlidesExporter
 from nbconvert.preprocessors import TagRemovePreprocessor
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "book" / "_ext"))
+from offline_assets import mathjax_source  # noqa: E402  (the book's MathJax, found in one place)
+
 OUT = ROOT / "_build" / "slides"
 REVEAL = ROOT / "book" / "slides" / "node_modules" / "reveal.js" / "dist"
 TEMPLATES = ROOT / "book" / "slides" / "templates"
@@ -89,14 +92,12 @@ def exporter():
 
 
 def copy_assets():
-    import mathjax  # installed by django-static-mathjax
-
     if not (REVEAL / "reveal.js").is_file():
         raise SystemExit(f"reveal.js is missing at {REVEAL}: run 'npm ci' in book/slides ('make slides' does)")
     shutil.rmtree(OUT / "reveal.js", ignore_errors=True)
     shutil.copytree(REVEAL, OUT / "reveal.js" / "dist")
     shutil.rmtree(OUT / "mathjax", ignore_errors=True)
-    shutil.copytree(Path(mathjax.__file__).parent / "static" / "mathjax" / "es5", OUT / "mathjax")
+    shutil.copytree(mathjax_source(), OUT / "mathjax")
 
 
 def main(paths):

@@ -19,7 +19,8 @@ def launch_theme_options(options, repository_url, hub_url):
 
     >>> opts = {"repository_url": "", "use_repository_button": False,
     ...         "launch_buttons": {"binderhub_url": "https://mybinder.org", "jupyterhub_url": ""}}
-    >>> launch_theme_options(opts, "", "")["launch_buttons"], launch_theme_options(opts, "", "")["use_repository_button"]
+    >>> hidden = launch_theme_options(opts, "", "")
+    >>> hidden["launch_buttons"], hidden["use_repository_button"]
     ({}, False)
     >>> launch_theme_options(opts, "https://github.com/a/b", "")["launch_buttons"]
     {'binderhub_url': 'https://mybinder.org'}
@@ -45,10 +46,23 @@ def launch_theme_options(options, repository_url, hub_url):
     return options
 
 
+def book_urls(repository_url, hub_url, environ=os.environ):
+    """The repository and hub URLs the build uses: the environment's if set, else the configured ones.
+
+    >>> book_urls("https://github.com/a/b/", "", environ={})
+    ('https://github.com/a/b', '')
+    >>> book_urls("", "", environ={"BOOK_JUPYTERHUB_URL": "https://hub.example.edu"})
+    ('', 'https://hub.example.edu')
+    """
+    repository = environ.get("BOOK_REPOSITORY_URL", repository_url or "").strip().rstrip("/")
+    hub = environ.get("BOOK_JUPYTERHUB_URL", hub_url or "").strip()
+    return repository, hub
+
+
 def _config_inited(app, config):
     options = dict(config.html_theme_options or {})
-    repository = os.environ.get("BOOK_REPOSITORY_URL", options.get("repository_url", "")).strip().rstrip("/")
-    hub = os.environ.get("BOOK_JUPYTERHUB_URL", (options.get("launch_buttons") or {}).get("jupyterhub_url", "")).strip()
+    launch = options.get("launch_buttons") or {}
+    repository, hub = book_urls(options.get("repository_url"), launch.get("jupyterhub_url"))
     config.html_theme_options = launch_theme_options(options, repository, hub)
 
 

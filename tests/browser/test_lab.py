@@ -40,7 +40,7 @@ def test_notebook_opens_rendered_and_unmodified(browser, lab, name):
         assert "jp-mod-dirty" not in (tab.get_attribute("class") or ""), f"{name} is marked modified on opening"
         cells = page.locator(".jp-MarkdownCell").count()
         rendered = page.locator(".jp-MarkdownCell .myst")  # jupyterlab-myst's output; the source editor is hidden
-        wait_until(lambda: rendered.count() == cells, 30, f"{name}: {cells - rendered.count()} markdown cells not rendered by MyST")
+        wait_until(lambda: rendered.count() == cells, 30, f"{name}: not every markdown cell rendered by MyST in 30 s")
         text = "\n".join(rendered.all_text_contents())
         raw = sorted(set(m.group(0) for m in RAW_MYST.finditer(text)))
         assert not raw, f"{name}: raw MyST in the rendered markdown: {raw}"

@@ -57,14 +57,16 @@ def test_internal_links_resolve(page):
 
 
 def _repository():
-    """The repository the book was built against, as book/_ext/launch_config.py chose it ('' when unset)."""
-    import os
+    """The repository and hub the book was built against, as book/_ext/launch_config.py chose them ('' when unset)."""
+    import sys
 
     import yaml
 
+    sys.path.insert(0, str(HTML.parents[1] / "book" / "_ext"))
+    from launch_config import book_urls
+
     config = yaml.safe_load((HTML.parents[1] / "_config.yml").read_text())
-    url = os.environ.get("BOOK_REPOSITORY_URL", config["repository"]["url"]).strip().rstrip("/")
-    hub = os.environ.get("BOOK_JUPYTERHUB_URL", config["launch_buttons"]["jupyterhub_url"]).strip()
+    url, hub = book_urls(config["repository"]["url"], config["launch_buttons"]["jupyterhub_url"])
     return url, hub, config["repository"]["branch"]
 
 

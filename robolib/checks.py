@@ -12,18 +12,22 @@ student calls on an exercise answer: it looks the expected value up in
 from __future__ import annotations
 
 import html
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from ._validate import as_nonnegative
 
-__all__ = ["Comparison", "compare", "check", "self_check", "parse_printed", "compare_printed", "fmt", "fmt_diff"]
+__all__ = ["Comparison", "Row", "compare", "printed_tol", "check", "self_check", "parse_printed", "compare_printed", "fmt", "fmt_diff"]
 
 
 #: Differences below this are rounding noise, whose last bits vary between machines;
 #: they are shown as "< 1e-12" so that stored notebook outputs stay the same everywhere.
 NOISE = 1e-12
+
+#: The label of a value the notes print.
+NOTES = "the notes"
 
 
 def fmt(value: ArrayLike, digits: int = 4) -> str:
@@ -99,63 +103,101 @@ def fmt_diff(diff: float) -> str:
     return f"< {NOISE:g}" if diff < NOISE else f"{diff:.2e}"
 
 
-class Comparison:
-    """Rows of (quantity, the notes' value, ours, max |difference|, verdict).
+class Row(NamedTuple):
+    """One row of a :class:`Comparison`."""
 
-    Renders as an HTML table in a notebook and as aligned text elsewhere.
-    ``all_agree`` says whether every row is within its tolerance.  A worked
-    example ends with one (see :func:`compare`).
+    quantity: str
+    source: str  # where the reference value comes from: "the notes", "given", "by hand", "scipy", ...
+    reference: np.ndarray
+    by: str  # what computed the other value: "robolib", "sympy", ...
+    ours: np.ndarray
+    diff: float
+    agrees: bool
+    verdict: str
+
+
+class Comparison:
+    """Rows of (quantity, a reference value, ours, max |difference|, verdict).
+
+    Each row says what its two values are: ``source`` names where the
+    reference comes from ("the notes" by default; "given" for an input the
+    notes state, "by hand", "scipy", ...) and ``by`` what computed the other
+    ("robolib" by default).  Only a row whose source is "the notes" is an
+    agreement with the notes; :meth:`agreements` counts them.  Renders as an
+    HTML table in a notebook and as aligned text elsewhere.
 
     Parameters
     ----------
     title : str, optional
         A caption for the table.
+    source, by : str, optional
+        The labels of the rows that do not give their own.
 
     Attributes
     ----------
     title : str
-    rows : list of tuple
-        (quantity, printed array, our array, max |difference|, agrees, verdict), one per :meth:`add`.
+    rows : list of Row
+        One per :meth:`add`.
 
     Examples
     --------
     >>> table = Comparison("Example 2.1")
-    >>> table = table.add("x", 1.2346, 1.23456789, tol=5e-4)
-    >>> table = table.add("y", [0.5, 0.5], [0.5, 0.52], tol=5e-4, note="a misprint")
-    >>> table.all_agree, table.disagreements()
-    (False, ['y'])
+    >>> table = table.add("x", 1.2346, 1.23456789, tol=5e-5)
+    >>> table = table.add("y", [0.5, 0.5], [0.5, 0.52], tol=5e-5, note="a misprint")
+    >>> table = table.add("z", 2.0, 2.0 + 1e-9, tol=1e-6, source="by hand")
+    >>> table.all_agree, table.disagreements(), table.agreements()
+    (False, ['y'], 1)
     >>> print(table)
     Example 2.1
-    x: max |diff| = 3.21e-05, agrees (within 0.0005)
-      notes:   1.2346
-      robolib: 1.2346
-    y: max |diff| = 2.00e-02, differs (beyond 0.0005): a misprint
-      notes:   [0.5000, 0.5000]
-      robolib: [0.5000, 0.5200]
+    x: max |diff| = 3.21e-05, agrees (within 5e-05)
+      the notes: 1.2346
+      robolib:   1.2346
+    y: max |diff| = 2.00e-02, differs (beyond 5e-05): a misprint
+      the notes: [0.5000, 0.5000]
+      robolib:   [0.5000, 0.5200]
+    z: max |diff| = 1.00e-09, agrees (within 1e-06)
+      by hand: 2.0000
+      robolib: 2.0000
     >>> table._repr_html_().startswith('<table class="robolib-comparison"><caption>Example 2.1</caption>')
     True
     """
 
-    def __init__(self, title: str = ""):
+    def __init__(self, title: str = "", source: str = NOTES, by: str = "robolib"):
         self.title = title
-        self.rows = []
+        self.source = _label(source, "source")
+        self.by = _label(by, "by")
+        self.rows: list[Row] = []
 
-    def add(self, quantity: str, printed: ArrayLike, ours: ArrayLike, tol: float, note: str = "") -> Comparison:
-        """Add a row: the notes' value against ours, agreeing when max |printed - ours| <= ``tol``.
+    def add(
+        self,
+        quantity: str,
+        printed: ArrayLike,
+        ours: ArrayLike,
+        tol: float,
+        note: str = "",
+        source: str | None = None,
+        by: str | None = None,
+    ) -> Comparison:
+        """Add a row: a reference value against ours, agreeing when max |printed - ours| <= ``tol``.
 
         Parameters
         ----------
         quantity : str
             What is compared, e.g. ``"^0_3 T, Fig. 3.8 arm"``.
         printed : array_like
-            The value the notes print (any shape, in robolib's units).
+            The reference value (any shape, in robolib's units): what the
+            notes print, unless ``source`` says otherwise.
         ours : array_like
-            robolib's value, the same shape.
+            The value computed here, the same shape.
         tol : float
-            The tolerance: the rounding of the printed digits (5e-4 for four
-            decimals).  It is not checked; a NaN difference never agrees.
+            The tolerance.  For a value the notes print rounded it is half a
+            unit of the last printed digit (5e-5 for four decimals); for one
+            their program printed, which truncates, one unit (see
+            :func:`printed_tol`).  A NaN difference never agrees.
         note : str, optional
             Appended to the verdict, e.g. the cause of a disagreement.
+        source, by : str, optional
+            What the two values are; the table's labels by default.
 
         Returns
         -------
@@ -165,7 +207,8 @@ class Comparison:
         Raises
         ------
         ValueError
-            If ``printed`` and ``ours`` have different shapes (or are empty).
+            If ``printed`` and ``ours`` have different shapes (or are empty),
+            ``tol`` is negative or not finite, or a label is empty.
         TypeError, ValueError
             numpy's own errors when a value is not numeric.
 
@@ -176,19 +219,21 @@ class Comparison:
         >>> Comparison().add("v", [1.0, 2.0], [1.0, 2.0, 3.0], tol=1e-3)
         Traceback (most recent call last):
             ...
-        ValueError: v: the notes' value has shape (2,), ours (3,)
+        ValueError: v: the value from the notes has shape (2,), robolib's (3,)
         """
         tol = as_nonnegative(tol, "tol")
+        source = self.source if source is None else _label(source, "source")
+        by = self.by if by is None else _label(by, "by")
         printed_arr = np.asarray(printed, dtype=float)
         ours_arr = np.asarray(ours, dtype=float)
         if printed_arr.shape != ours_arr.shape:
-            raise ValueError(f"{quantity}: the notes' value has shape {printed_arr.shape}, ours {ours_arr.shape}")
+            raise ValueError(f"{quantity}: the value from {source} has shape {printed_arr.shape}, {by}'s {ours_arr.shape}")
         diff = float(np.max(np.abs(printed_arr - ours_arr)))
-        agrees = diff <= tol
+        agrees = diff <= tol + NOISE  # a value exactly half a unit off is not lost to rounding noise
         verdict = f"agrees (within {tol:g})" if agrees else f"differs (beyond {tol:g})"
         if note:
             verdict += f": {note}"
-        self.rows.append((quantity, printed_arr, ours_arr, diff, agrees, verdict))
+        self.rows.append(Row(quantity, source, printed_arr, by, ours_arr, diff, agrees, verdict))
         return self
 
     @property
@@ -200,7 +245,18 @@ class Comparison:
         >>> Comparison().add("a", 1.0, 1.0001, tol=1e-3).all_agree
         True
         """
-        return all(row[4] for row in self.rows)
+        return all(row.agrees for row in self.rows)
+
+    def agreements(self, source: str = NOTES) -> int:
+        """How many rows whose reference comes from ``source`` agree.
+
+        Examples
+        --------
+        >>> table = compare("a", 1.0, 1.0, 1e-3).add("b", 2.0, 2.0, 1e-3, source="given")
+        >>> table.agreements(), table.agreements("given")
+        (1, 1)
+        """
+        return sum(row.agrees and row.source == source for row in self.rows)
 
     def disagreements(self) -> list[str]:
         """The quantities whose difference is beyond tolerance, in the order they were added.
@@ -214,32 +270,85 @@ class Comparison:
         >>> compare("a", 1.0, 1.0, 1e-3).add("b", 2.0, 2.5, 1e-3).disagreements()
         ['b']
         """
-        return [row[0] for row in self.rows if not row[4]]
+        return [row.quantity for row in self.rows if not row.agrees]
 
     def __repr__(self):
         lines = [self.title] if self.title else []
-        for quantity, printed, ours, diff, _, verdict in self.rows:
-            lines.append(f"{quantity}: max |diff| = {fmt_diff(diff)}, {verdict}")
-            lines.append("  notes:   " + fmt(printed).replace("\n", "\n           "))
-            lines.append("  robolib: " + fmt(ours).replace("\n", "\n           "))
+        for row in self.rows:
+            width = max(len(row.source), len(row.by)) + 2
+            lines.append(f"{row.quantity}: max |diff| = {fmt_diff(row.diff)}, {row.verdict}")
+            for label, value in [(row.source, row.reference), (row.by, row.ours)]:
+                lines.append(f"  {label + ':':<{width}}" + fmt(value).replace("\n", "\n" + " " * (width + 2)))
         return "\n".join(lines)
 
     def _repr_html_(self):
-        def cell(arr):
-            return "<pre>" + html.escape(fmt(arr)) + "</pre>"
+        one_pair = len({(row.source, row.by) for row in self.rows}) <= 1
+        heads = (self.rows[0].source, self.rows[0].by) if self.rows and one_pair else ("reference", "computed")
 
-        head = "<tr><th>quantity</th><th>the notes</th><th>robolib</th><th>max |diff|</th><th>verdict</th></tr>"
+        def cell(label, arr):
+            named = "" if one_pair else f"<em>{html.escape(label)}</em>"
+            return f"<td>{named}<pre>{html.escape(fmt(arr))}</pre></td>"
+
+        head = (f"<tr><th>quantity</th><th>{html.escape(heads[0])}</th><th>{html.escape(heads[1])}</th>"
+                "<th>max |diff|</th><th>verdict</th></tr>")
         body = "".join(
-            f"<tr><td>{html.escape(q)}</td><td>{cell(p)}</td><td>{cell(o)}</td>"
-            f"<td>{html.escape(fmt_diff(d))}</td><td>{'&#10004; ' if ok else '&#10008; '}{html.escape(v)}</td></tr>"
-            for q, p, o, d, ok, v in self.rows
+            f"<tr><td>{html.escape(r.quantity)}</td>{cell(r.source, r.reference)}{cell(r.by, r.ours)}"
+            f"<td>{html.escape(fmt_diff(r.diff))}</td>"
+            f"<td>{'&#10004; ' if r.agrees else '&#10008; '}{html.escape(r.verdict)}</td></tr>"
+            for r in self.rows
         )
         caption = f"<caption>{html.escape(self.title)}</caption>" if self.title else ""
         return f'<table class="robolib-comparison">{caption}<thead>{head}</thead><tbody>{body}</tbody></table>'
 
 
+def _label(label, name):
+    if not isinstance(label, str) or not label.strip():
+        raise ValueError(f"{name} must be a non-empty label such as 'the notes' or 'by hand', got {label!r}")
+    return label
+
+
+def printed_tol(decimals: int, truncated: bool = False) -> float:
+    """The book's tolerance for a value printed with ``decimals`` digits after the point.
+
+    A value the notes round agrees when it is within half a unit of its last
+    printed digit; a value their program printed, which truncates, when it is
+    within one unit.
+
+    Parameters
+    ----------
+    decimals : int
+        Digits after the decimal point (0 or more).
+    truncated : bool, optional
+        True for the output of the notes' program.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        If ``decimals`` is not a non-negative whole number.
+
+    Examples
+    --------
+    >>> printed_tol(4), printed_tol(4, truncated=True), printed_tol(0)
+    (5e-05, 0.0001, 0.5)
+    """
+    if isinstance(decimals, bool) or not isinstance(decimals, (int, np.integer)) or decimals < 0:
+        raise ValueError(f"decimals must be a whole number >= 0, got {decimals!r}")
+    return (1.0 if truncated else 0.5) * 10.0 ** -int(decimals)
+
+
 def compare(
-    quantity: str, printed: ArrayLike, ours: ArrayLike, tol: float, note: str = "", title: str = ""
+    quantity: str,
+    printed: ArrayLike,
+    ours: ArrayLike,
+    tol: float,
+    note: str = "",
+    title: str = "",
+    source: str = NOTES,
+    by: str = "robolib",
 ) -> Comparison:
     """A one-row :class:`Comparison`; call ``.add`` on it for more rows.
 
@@ -249,6 +358,8 @@ def compare(
         As :meth:`Comparison.add`.
     title : str, optional
         The table's caption.
+    source, by : str, optional
+        What the two values are, and the table's labels for later rows.
 
     Returns
     -------
@@ -270,12 +381,16 @@ def compare(
     True
     >>> print(table)
     R(30 deg): max |diff| = 2.54e-05, agrees (within 0.0005)
-      notes:   [[0.8660, -0.5000],
-                [0.5000, 0.8660]]
-      robolib: [[0.8660, -0.5000],
-                [0.5000, 0.8660]]
+      the notes: [[0.8660, -0.5000],
+                  [0.5000, 0.8660]]
+      robolib:   [[0.8660, -0.5000],
+                  [0.5000, 0.8660]]
+    >>> print(compare("tip x", 1.7, 1.7, 1e-9, source="by hand", by="sympy"))
+    tip x: max |diff| = < 1e-12, agrees (within 1e-09)
+      by hand: 1.7000
+      sympy:   1.7000
     """
-    return Comparison(title).add(quantity, printed, ours, tol, note)
+    return Comparison(title, source, by).add(quantity, printed, ours, tol, note)
 
 
 def check(answer: object, expected: ArrayLike, tol: float = 1e-3, hint: str = "") -> bool:
@@ -471,16 +586,20 @@ def parse_printed(text: str) -> tuple[np.ndarray, np.ndarray]:
     return values, decimals
 
 
-def compare_printed(table: Comparison, quantity: str, text: str, ours: ArrayLike) -> Comparison:
+def compare_printed(
+    table: Comparison, quantity: str, text: str, ours: ArrayLike, truncated: bool = False, source: str = NOTES
+) -> Comparison:
     """Add rows to ``table`` comparing a value typed as the notes print it with ours.
 
-    Each entry's tolerance is one unit of its last printed digit (an entry
-    written ``0`` counts with the finest precision of the others).  If every
-    entry agrees to the finest precision there is one row; otherwise one row
-    per precision, naming the entries it holds (``11 23`` for row 1 column 1
-    and row 2 column 3).  A transform (4 columns) is compared as its ``R`` and
-    ``p``; vectors longer than 3 are shown as columns.  ``ours`` is rounded
-    to 12 decimals, the last bits of floating point varying between machines.
+    Each entry's tolerance follows the book's rule (:func:`printed_tol`):
+    half a unit of its last printed digit, or one unit with ``truncated``
+    for the output of the notes' program.  An entry written ``0`` counts
+    with the finest precision of the others.  If every entry agrees to the
+    finest precision there is one row; otherwise one row per precision,
+    naming the entries it holds (``11 23`` for row 1 column 1 and row 2
+    column 3).  A transform (4 columns) is compared as its ``R`` and ``p``;
+    vectors longer than 3 are shown as columns.  ``ours`` is rounded to 12
+    decimals, the last bits of floating point varying between machines.
 
     Parameters
     ----------
@@ -489,9 +608,13 @@ def compare_printed(table: Comparison, quantity: str, text: str, ours: ArrayLike
     quantity : str
         What is compared.
     text : str
-        The notes' value, as :func:`parse_printed` reads it.
+        The printed value, as :func:`parse_printed` reads it.
     ours : array_like
-        robolib's value, the same shape (for a transform, the top 3 rows or all 4).
+        The value computed here, the same shape (for a transform, the top 3 rows or all 4).
+    truncated : bool, optional
+        True when the notes' program printed the value, truncating it.
+    source : str, optional
+        Where the printed value comes from; "the notes" by default.
 
     Returns
     -------
@@ -510,32 +633,41 @@ def compare_printed(table: Comparison, quantity: str, text: str, ours: ArrayLike
     >>> c = np.cos(np.radians(30))
     >>> table = compare_printed(Comparison(), "R", "0.866 -0.5; 0.5 0.866", [[c, -0.5], [0.5, c]])
     >>> print(table)
-    R: max |diff| = 2.54e-05, agrees (within 0.001)
-      notes:   [[0.8660, -0.5000],
-                [0.5000, 0.8660]]
-      robolib: [[0.8660, -0.5000],
-                [0.5000, 0.8660]]
+    R: max |diff| = 2.54e-05, agrees (within 0.0005)
+      the notes: [[0.8660, -0.5000],
+                  [0.5000, 0.8660]]
+      robolib:   [[0.8660, -0.5000],
+                  [0.5000, 0.8660]]
     >>> compare_printed(Comparison(), "v", "1.25 2.0", [1.2504, 2.2]).disagreements()
     ['v, entries 2 (1 d.p.)']
+    >>> compare_printed(Comparison(), "x", "0.8660", [0.86609]).all_agree  # rounded: 0.8661
+    False
+    >>> compare_printed(Comparison(), "x", "0.8660", [0.86609], truncated=True).all_agree
+    True
     """
     values, decimals = parse_printed(text)
     ours = np.round(np.asarray(ours, dtype=float), 12)
+    args = (truncated, source)
     if values.ndim == 2 and values.shape[1] == 4:  # a transform: its R and its p apart
         for part, cols in [("R", slice(0, 3)), ("p", 3)]:
-            _compare_values(table, f"{quantity}: {part}", values[:3, cols], decimals[:3, cols], ours[:3, cols])
+            _compare_values(table, f"{quantity}: {part}", values[:3, cols], decimals[:3, cols], ours[:3, cols], *args)
         return table
-    return _compare_values(table, quantity, values, decimals, ours)
+    return _compare_values(table, quantity, values, decimals, ours, *args)
 
 
-def _compare_values(table, quantity, values, decimals, ours):
+def _compare_values(table, quantity, values, decimals, ours, truncated, source):
     # One row if every entry agrees to the finest printed precision, else one row per precision
     column = lambda x: x[:, None] if x.ndim == 1 and x.size > 3 else x  # long lists as columns: narrow tables
+    if values.shape != ours.shape:
+        return table.add(quantity, values, ours, 0.0, source=source)  # raises, naming both shapes
     decimals = np.where(decimals == 0, decimals.max(), decimals)
     finest = decimals.max()
-    if np.all(np.abs(values - ours) <= 10.0**-finest):
-        return table.add(quantity, column(values), column(ours), 10.0**-finest)
+    tol = lambda d: printed_tol(int(d), truncated)
+    if np.all(np.abs(values - ours) <= tol(finest)):
+        return table.add(quantity, column(values), column(ours), tol(finest), source=source)
     for d in sorted(set(decimals.ravel().tolist()), reverse=True):
         mask = decimals == d
         names = " ".join("".join(str(i) for i in idx) for idx in np.argwhere(mask) + 1)
-        table.add(f"{quantity}, entries {names} ({d} d.p.)", column(values[mask]), column(ours[mask]), 10.0**-d)
+        quantity_d = f"{quantity}, entries {names} ({d} d.p.)"
+        table.add(quantity_d, column(values[mask]), column(ours[mask]), tol(d), source=source)
     return table

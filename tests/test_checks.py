@@ -88,7 +88,7 @@ from pathlib import Path
 
 from robolib import answers
 from robolib.checks import NO_ANSWER, compare_printed, parse_printed, self_check
-from robolib.checks import Comparison
+from robolib.checks import Comparison, printed_tol
 
 NOTEBOOKS = sorted((Path(__file__).resolve().parent.parent / "notebooks").glob("*.ipynb"))
 
@@ -230,13 +230,13 @@ def test_parse_printed_rejects_bad_text():
 
 def test_compare_printed_gives_one_row_when_all_agree_to_the_finest_precision():
     table = compare_printed(Comparison(), "R", "0.866 -0.5 0; 0.5 0.866 0; 0 0 1", [[0.8663, -0.5, 0], [0.5, 0.8663, 0], [0, 0, 1]])
-    assert [row[0] for row in table.rows] == ["R"] and table.rows[0][4] is True
-    assert table.rows[0][5] == "agrees (within 0.001)"
+    assert [row.quantity for row in table.rows] == ["R"] and table.rows[0].agrees is True
+    assert table.rows[0].verdict == "agrees (within 0.0005)"
 
 
 def test_compare_printed_splits_rows_by_precision_and_names_the_entries():
     table = compare_printed(Comparison(), "M", "0.87 -0.43; 0.5 0.750", [[0.866, -0.433], [0.5, 0.75]])
-    assert [row[0] for row in table.rows] == ["M, entries 22 (3 d.p.)", "M, entries 11 12 (2 d.p.)", "M, entries 21 (1 d.p.)"]
+    assert [row.quantity for row in table.rows] == ["M, entries 22 (3 d.p.)", "M, entries 11 12 (2 d.p.)", "M, entries 21 (1 d.p.)"]
     assert table.all_agree
     table = compare_printed(Comparison(), "v", "1.25 2.0", [1.2504, 2.2])
     assert table.disagreements() == ["v, entries 2 (1 d.p.)"]
@@ -246,7 +246,44 @@ def test_compare_printed_splits_a_transform_into_r_and_p_and_shows_long_vectors_
     T = np.eye(4)
     T[:3, 3] = [11.0, -3.0, 9.0]
     table = compare_printed(Comparison(), "T", "1 0 0 11.0; 0 1 0 -3.0; 0 0 1 9.0; 0 0 0 1", T)
-    assert [row[0] for row in table.rows] == ["T: R", "T: p"] and table.all_agree
+    assert [row.quantity for row in table.rows] == ["T: R", "T: p"] and table.all_agree
     table = compare_printed(Comparison(), "V", "-1.34 22.32 30.0 0.0", [-1.34, 22.32, 30.0, 1e-13])
-    assert table.rows[0][1].shape == (4, 1) and table.all_agree
-    assert table.rows[0][2][3, 0] == 0.0   # ours rounded to 12 decimals: no machine noise in the table
+    assert table.rows[0].reference.shape == (4, 1) and table.all_agree
+    assert table.rows[0].ours[3, 0] == 0.0   # ours rounded to 12 decimals: no machine noise in the table
+
+
+def test_rows_say_what_their_values_are_and_only_the_notes_rows_count_as_agreements():
+    table = Comparison("t").add("a", 1.0, 1.0, 1e-3).add("b", 2.0, 2.0, 1e-3, source="given")
+    table.add("c", 3.0, 3.0, 1e-3, source="by hand", by="sympy")
+    assert [(r.source, r.by) for r in table.rows] == [("the notes", "robolib"), ("given", "robolib"), ("by hand", "sympy")]
+    assert table.agreements() == 1 and table.agreements("by hand") == 1
+    assert "  given:   2.0000" in repr(table)
+    html = table._repr_html_()
+    assert "<th>reference</th><th>computed</th>" in html and "<em>given</em>" in html
+    one_pair = compare("a", 1.0, 1.0, 1e-3, source="scipy")._repr_html_()
+    assert "<th>scipy</th><th>robolib</th>" in one_pair and "<em>" not in one_pair
+    with pytest.raises(ValueError, match="source must be a non-empty label"):
+        Comparison().add("a", 1.0, 1.0, 1e-3, source="")
+
+
+@pytest.mark.parametrize("decimals, truncated, tol", [(4, False, 5e-5), (4, True, 1e-4), (1, False, 0.05), (0, True, 1.0)])
+def test_printed_tol_is_half_a_unit_when_rounded_and_one_unit_when_truncated(decimals, truncated, tol):
+    assert printed_tol(decimals, truncated) == tol
+
+
+@pytest.mark.parametrize("bad", [-1, 1.5, True, "4"])
+def test_printed_tol_names_a_bad_number_of_decimals(bad):
+    with pytest.raises(ValueError, match="decimals must be a whole number"):
+        printed_tol(bad)
+
+
+def test_compare_printed_applies_the_rule_at_its_edges():
+    # 0.25 printed to one decimal as 0.3 is exactly half a unit off: it agrees; 0.2499 does not
+    assert compare_printed(Comparison(), "x", "0.3", [0.25]).all_agree
+    assert not compare_printed(Comparison(), "x", "0.3", [0.2499]).all_agree
+    # a truncating program prints 0.86609 as 0.8660: within one unit, not within half
+    assert not compare_printed(Comparison(), "x", "0.8660", [0.86609]).all_agree
+    assert compare_printed(Comparison(), "x", "0.8660", [0.86609], truncated=True).all_agree
+    assert compare_printed(Comparison(), "x", "1.0", [1.0], source="given").rows[0].source == "given"
+    with pytest.raises(ValueError, match="shape"):
+        compare_printed(Comparison(), "x", "1.0 2.0", [1.0])

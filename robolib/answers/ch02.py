@@ -1,0 +1,80 @@
+"""The expected answers of the exercises of Chapter 2 (spatial descriptions); see :mod:`robolib.answers`."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import Answer
+
+deg = np.radians
+
+def _ch02_inverse_rotation():
+    from ..transforms import rotx
+
+    return np.linalg.inv(rotx(deg(60)))  # the numeric inverse, not the transpose the exercise is about
+
+
+def _ch02_map_point():
+    from ..transforms import roty, transform, transform_point
+
+    return transform_point(transform(roty(deg(90)), [1, 0, 2]), [1, 1, 0])
+
+
+def _ch02_invert():
+    from ..transforms import inverse
+
+    return inverse(np.array([[0, -1, 0, 3], [1, 0, 0, 1], [0, 0, 1, -2], [0, 0, 0, 1.0]]))
+
+
+def _ch02_fixed():
+    from ..transforms import rotx, roty
+
+    return roty(deg(90)) @ rotx(deg(90))
+
+
+def _ch02_moving():
+    from ..transforms import rotx, roty
+
+    return rotx(deg(90)) @ roty(deg(90))
+
+
+def _ch02_gimbal():
+    from ..transforms import fixed_xyz, to_fixed_xyz
+
+    return np.degrees(to_fixed_xyz(fixed_xyz(*deg([40, 90, 10]))))
+
+
+def _ch02_angle_axis():
+    from ..transforms import rotx, rotz, to_angle_axis
+
+    return to_angle_axis(rotz(deg(90)) @ rotx(deg(90)))
+
+
+def _ch02_cayley_t():
+    from ..transforms import rotz, to_cayley
+
+    return to_cayley(rotz(deg(60)))[2]
+
+
+ANSWERS: dict[str, Answer] = {
+    "ex-ch02-inverse-rotation": Answer(
+        _ch02_inverse_rotation,
+        "the inverse of a rotation matrix is its transpose (eq. 2.7)",
+        1e-3,
+    ),
+    "ex-ch02-map-point": Answer(_ch02_map_point, "rotate first, then add the origin of {B}", 1e-3),
+    "ex-ch02-invert": Answer(_ch02_invert, "the new translation is -R^T p, not -p", 1e-3),
+    "ex-ch02-fixed-moving/fixed": Answer(_ch02_fixed, "turns about fixed axes multiply on the left", 1e-3),
+    "ex-ch02-fixed-moving/moving": Answer(_ch02_moving, "turns about moving axes multiply on the right", 1e-3),
+    "ex-ch02-gimbal": Answer(
+        _ch02_gimbal, "at beta = 90 degrees only gamma - alpha is seen; Craig sets alpha = 0", 1e-3
+    ),
+    "ex-ch02-angle-axis/axis": Answer(
+        lambda: _ch02_angle_axis()[0], "the antisymmetric part of R is 2 sin(theta) [K]x", 1e-3
+    ),
+    "ex-ch02-angle-axis/angle": Answer(
+        lambda: np.degrees(_ch02_angle_axis()[1]), "the trace of R is 1 + 2 cos(theta)", 1e-3
+    ),
+    "ex-ch02-cayley-derivation": Answer(_ch02_cayley_t, "t = tan(theta / 2)", 1e-3),
+    # Chapter 3
+}

@@ -41,9 +41,10 @@ def _ch01_det(theta2_deg):
     return np.linalg.det(jacobian(_ch01_arm(), deg([30, theta2_deg]))[:2])
 
 
-def _ch01_singular():
+def _ch01_best_pose():
     grid = np.arange(0, 181)
-    return grid[np.array([abs(_ch01_det(g)) < 1e-9 for g in grid])].astype(float)
+    dets = np.array([abs(_ch01_det(g)) for g in grid])
+    return np.array([float(grid[np.argmax(dets)]), dets.max()])
 
 
 ANSWERS: dict[str, Answer] = {
@@ -57,7 +58,9 @@ ANSWERS: dict[str, Answer] = {
     "ex-ch01-two-solutions": Answer(
         _ch01_elbow, "use cos(theta2) = (x^2 + y^2 - l1^2 - l2^2) / (2 l1 l2)", 1e-2
     ),
-    "ex-ch01-singular": Answer(_ch01_singular, "det J = l1 l2 sin(theta2)", 1e-2),
     "ex-ch01-jacobian": Answer(lambda: _ch01_det(30), "det J = l1 l2 sin(theta2), with l1 = 1 and l2 = 0.7", 1e-2),
+    "ex-ch01-best-pose": Answer(
+        _ch01_best_pose, "|det J| = l1 l2 |sin(theta2)| is largest where |sin(theta2)| = 1", 1e-2
+    ),
     # Chapter 2
 }

@@ -1,0 +1,36 @@
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import pytest
+
+from robolib.figures.overview import CHAPTERS, USES, draw_chapter_map
+
+
+def test_every_chapter_gets_a_box_taught_ones_solid_and_every_use_an_arrow():
+    fig, ax = plt.subplots()
+    boxes = draw_chapter_map(ax)
+    assert set(boxes) == set(CHAPTERS)
+    for key, (_, _, taught) in CHAPTERS.items():
+        assert (boxes[key].get_linestyle() == "-") is taught
+    arrows = [t for t in ax.texts if isinstance(t, matplotlib.text.Annotation)]
+    labels = sorted(t.get_text() for t in ax.texts if not isinstance(t, matplotlib.text.Annotation))
+    assert len(arrows) == len(USES) and labels == sorted(label for label, _, _ in CHAPTERS.values())
+    ends = {(a.xy, a.xyann) for a in arrows}
+    assert ends == {(CHAPTERS[b][1], CHAPTERS[a][1]) for a, b in USES}
+    plt.close(fig)
+
+
+def test_the_map_fits_its_boxes():
+    fig, ax = plt.subplots()
+    draw_chapter_map(ax)
+    x0, x1 = ax.get_xlim()
+    assert x0 < min(x for _, (x, _), _ in CHAPTERS.values()) - 1.6 and x1 > max(x for _, (x, _), _ in CHAPTERS.values()) + 1.6
+    plt.close(fig)
+
+
+def test_an_arrow_to_a_missing_chapter_is_named():
+    fig, ax = plt.subplots()
+    with pytest.raises(ValueError, match="chapter '12'"):
+        draw_chapter_map(ax, uses=[("1", "12")])
+    plt.close(fig)

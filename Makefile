@@ -11,7 +11,7 @@ UV_VERSION := 0.13.15
 CHROMIUM := /usr/bin/chromium
 NOTEBOOKS := $(wildcard notebooks/*.ipynb)
 
-.PHONY: venv book slides student test unit lockcheck nbval browser lab serve bench execute lock clean
+.PHONY: venv book slides student test unit lockcheck nbval browser lab serve bench mutants mutants-lock execute lock clean
 
 # Fast when nothing changed; rebuilds .venv when the interpreter differs from the one that made it.
 venv:
@@ -74,6 +74,18 @@ serve:
 
 bench: venv
 	$(BIN)/python bench/run.py
+
+# Mutation testing of the core modules (slow; not part of make test): kill rates in bench/mutants.json.
+mutants: venv
+	$(BIN)/python -m pip install --quiet -r tools/mutants.txt
+	$(BIN)/python bench/mutants.py $(MODULES)
+
+# Re-resolve tools/mutants.txt (mutmut and what it needs) within the book's lock.
+mutants-lock: venv
+	$(BIN)/python -m pip install --quiet "uv==$(UV_VERSION)"
+	grep -v -e '^-e' -e 'file://' requirements.txt > $(VENV)/constraints.txt
+	$(BIN)/uv pip compile --quiet tools/mutants.in -c $(VENV)/constraints.txt --universal --python-version 3.11 \
+	    --fork-strategy fewest --custom-compile-command "make mutants-lock" -o tools/mutants.txt
 
 # Re-resolve requirements.txt from requirements.in: one version of each package for
 # every supported Python and platform, keeping today's pins where they still fit.

@@ -185,4 +185,4 @@ def integrate(
         ys.append(y)
         if after_step is not None:
             after_step(i)
-    return np.array(ys, dtype=float)
+    return np.array(ys)  # every state is a list of Python floats

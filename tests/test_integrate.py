@@ -60,3 +60,14 @@ def test_bad_input_is_rejected(kwargs, word):
     args = {"deriv": oscillator, "y0": [1.0, 0.0], "steps": 3, "h": 0.1, **kwargs}
     with pytest.raises(ValueError, match=word):
         integrate(**args)
+
+
+def test_euler_asks_for_the_acceleration_once_at_the_start_of_the_step():
+    calls = []
+    euler_step(lambda i, stage, y: calls.append((i, stage)) or [y[1], 0.0], 7, [0.0, 1.0], 0.1)
+    assert calls == [(7, 0)]
+
+
+def test_zero_steps_give_the_initial_state_alone():
+    ys = integrate(lambda i, stage, y: [y[1], -1.0], [1, 2], 0, 0.1)
+    assert ys.shape == (1, 2) and ys.dtype == float and ys.tolist() == [[1.0, 2.0]]

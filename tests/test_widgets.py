@@ -96,3 +96,17 @@ def test_threshold_scrubber_takes_a_whole_float_level_and_names_a_bad_one():
     assert threshold_scrubber(img, [100.0, 120]).html.count("data:image/png") >= 2
     with pytest.raises(ValueError, match="whole gray levels"):
         threshold_scrubber(img, [100.5, 120])
+
+
+@pytest.mark.parametrize("module, view", [("kinematics", "ArmView"), ("dynamics", "EllipseView"),
+                                          ("dynamics", "TorqueView")])
+def test_a_view_names_a_starting_pose_of_the_wrong_length_before_drawing(module, view):
+    import importlib
+
+    from robolib.models import planar_2link
+
+    widgets = importlib.import_module(f"robolib.widgets.{module}")
+    before = plt.get_fignums()
+    with pytest.raises(ValueError, match=r"q0 must have shape \(2,\)"):
+        getattr(widgets, view)(planar_2link(1.0, 0.7), [0.1, 0.2, 0.3])
+    assert plt.get_fignums() == before   # nothing half-drawn is left open

@@ -21,7 +21,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validate import check_arm
+from .._validate import as_vector, check_arm
 
 from ..dynamics import simulate
 from ..kinematics import SerialArm, fk, link_frames
@@ -138,7 +138,7 @@ class EllipseView:
     ):
         _check_planar(arm)
         self.arm = arm
-        self.q = np.zeros(arm.n) if q0 is None else np.asarray(q0, dtype=float)
+        self.q = np.zeros(arm.n) if q0 is None else as_vector(q0, arm.n, "q0")
         reach = _reach(arm)
         self.reach = reach
         # Typical singular values of a planar arm's J are of the order of its reach (m/rad).
@@ -434,7 +434,7 @@ class TorqueView:
         from matplotlib.collections import LineCollection
 
         _check_planar(arm)
-        self.arm, self.q0 = arm, np.asarray(q0, dtype=float)
+        self.arm, self.q0 = arm, as_vector(q0, arm.n, "q0")
         self.duration, self.dt, self.gravity = float(duration), float(dt), tuple(gravity)
         self.every = max(1, int(round(strobe / dt)))
         self.fig, (self.ax, self.ax_q) = _figure(figsize, 2, width_ratios=[1.0, 1.15])

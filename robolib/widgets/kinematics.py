@@ -22,7 +22,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validate import check_arm
+from .._validate import as_vector, check_arm
 
 from ..inverse import ik_planar3, ik_puma560, is_puma560_like
 from ..kinematics import SerialArm, fk
@@ -99,7 +99,7 @@ def _style_3d(ax, center, radius, elev=22, azim=-58):
 def _default_q(arm, q0):
     """``q0``, or zeros moved into the joint limits where zero is outside them."""
     if q0 is not None:
-        return np.asarray(q0, dtype=float)
+        return as_vector(q0, arm.n, "q0")
     lim = arm.qlim
     return np.clip(np.zeros(arm.n), lim[:, 0], lim[:, 1])
 

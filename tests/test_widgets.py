@@ -110,3 +110,19 @@ def test_a_view_names_a_starting_pose_of_the_wrong_length_before_drawing(module,
     with pytest.raises(ValueError, match=r"q0 must have shape \(2,\)"):
         getattr(widgets, view)(planar_2link(1.0, 0.7), [0.1, 0.2, 0.3])
     assert plt.get_fignums() == before   # nothing half-drawn is left open
+
+
+def test_a_scrubber_carries_a_png_still_of_its_first_picture_for_formats_without_javascript():
+    fig, ax = plt.subplots(figsize=(4, 3))
+    (line,) = ax.plot([0, 1], [0, 0])
+    s = scrubber(fig, lambda v: line.set_ydata([0, v]), [0, 0.5, 1], "slope", alt="a line")
+    assert s._repr_png_().startswith(b"\x89PNG") and s._repr_png_() == s.still
+    frames = json.loads(re.search(r'robolib-scrubber-data">(.*?)</script>', s.html).group(1))["frames"]
+    import base64
+    import io
+
+    from PIL import Image
+
+    still = Image.open(io.BytesIO(s.still))
+    start = Image.open(io.BytesIO(base64.b64decode(frames[1].split(",", 1)[1])))
+    assert still.width == start.width and still.height > start.height   # the frame, with the note below it

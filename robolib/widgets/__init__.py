@@ -85,30 +85,39 @@ class Scrubber:
     """The HTML of a kernel-free slider; displays itself in a notebook.
 
     Made by :func:`scrubber`.  Jupyter shows it through ``_repr_html_``;
-    its plain ``repr`` is one fixed sentence, so that stored notebook
-    outputs do not hold megabytes of base64 or change between machines.
+    the PNG still (one frame with a line saying where the slider is) is what
+    a format without JavaScript shows, such as the PDF of the book.  Its
+    plain ``repr`` is one fixed sentence, so that stored notebook outputs do
+    not hold megabytes of base64 or change between machines.
 
     Parameters
     ----------
     html_text : str
         The complete, self-contained HTML.
+    still : bytes, optional
+        A PNG of the picture the slider starts at.
 
     Attributes
     ----------
     html : str
+    still : bytes or None
 
     Examples
     --------
     >>> s = Scrubber("<div>frames</div>")
-    >>> s._repr_html_(), repr(s)
-    ('<div>frames</div>', 'Scrubber (a slider that works without a kernel; shown as HTML)')
+    >>> s._repr_html_(), s._repr_png_(), repr(s)
+    ('<div>frames</div>', None, 'Scrubber (a slider that works without a kernel; shown as HTML)')
     """
 
-    def __init__(self, html_text: str):
+    def __init__(self, html_text: str, still: bytes | None = None):
         self.html = html_text
+        self.still = still
 
     def _repr_html_(self):
         return self.html
+
+    def _repr_png_(self):
+        return self.still
 
     def __repr__(self):
         return "Scrubber (a slider that works without a kernel; shown as HTML)"
@@ -194,10 +203,11 @@ def scrubber(
         for v in values:
             update(v)
             frames.append("data:image/png;base64," + base64.b64encode(figure_to_png(fig, dpi, box)).decode("ascii"))
+        start = len(values) // 2 if initial is None else int(np.argmin([abs(v - initial) for v in values]))
+        labels = [fmt.format(v) for v in values]
+        still = _still(fig, update, values[start], f"{label} = {labels[start]}", dpi, box)
     finally:
         plt.close(fig)  # also when a check fails, so that no figure is left open in the notebook
-    start = len(values) // 2 if initial is None else int(np.argmin([abs(v - initial) for v in values]))
-    labels = [fmt.format(v) for v in values]
     # A content hash, not a random id, so the same input gives the same HTML.
     uid = "scrub-" + hashlib.sha1(("".join(frames) + label + "".join(labels)).encode()).hexdigest()[:10]
     label_html = html.escape(label)
@@ -219,7 +229,24 @@ def scrubber(
 }})();</script>
 </div>"""
     )
-    return Scrubber(text)
+    return Scrubber(text, still)
+
+
+#: The line under a scrubber's still frame, where the book has no JavaScript (the PDF).
+STILL_NOTE = "A still of an interactive slider, at {}.\nMove it in the HTML book or in JupyterLab."
+
+
+def _still(fig, update, value, setting, dpi, box):
+    from matplotlib.transforms import Bbox
+
+    update(value)
+    height = fig.get_size_inches()[1]
+    note = fig.text((box.x0 + 0.05) / fig.get_size_inches()[0], (box.y0 - 0.12) / height, STILL_NOTE.format(setting),
+                    ha="left", va="top", fontsize=9, style="italic", color="0.3")
+    try:
+        return figure_to_png(fig, dpi, Bbox.from_extents(box.x0, box.y0 - 0.5, box.x1, box.y1))
+    finally:
+        note.remove()
 
 
 

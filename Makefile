@@ -11,7 +11,7 @@ UV_VERSION := 0.13.15
 CHROMIUM := /usr/bin/chromium
 NOTEBOOKS := $(wildcard notebooks/*.ipynb)
 
-.PHONY: venv book slides student test unit lockcheck nbval browser lab serve bench mutants mutants-lock execute lock clean
+.PHONY: venv book pdf slides student test unit lockcheck nbval browser lab serve bench mutants mutants-lock execute lock clean
 
 # Fast when nothing changed; rebuilds .venv when the interpreter differs from the one that made it.
 venv:
@@ -25,7 +25,22 @@ book: venv
 
 # Everything CI runs: the lock on every supported Python, unit tests, strict nbval,
 # the book build, the lecture decks and the browser tests.
-test: lockcheck unit nbval book slides browser
+test: lockcheck unit nbval book slides pdf browser
+
+# The whole book as one PDF, _build/latex/book.pdf, with Jupyter Book's LaTeX builder (xelatex), then
+# a check that every page is in it.  Debian's TeX is installed when missing, as chromium is for the browser test.
+TEX_PACKAGES := latexmk texlive-xetex texlive-latex-extra texlive-fonts-recommended texlive-plain-generic \
+    fonts-freefont-otf poppler-utils
+LATEXMK := /usr/bin/latexmk
+$(LATEXMK):
+	@if [ "$$(id -u)" = 0 ]; then apt-get update -qq && apt-get install -y -qq $(TEX_PACKAGES); \
+	else echo "make pdf needs Debian's TeX: run 'sudo apt-get install $(TEX_PACKAGES)'"; exit 1; fi
+
+pdf: venv $(LATEXMK)
+	rm -rf _build/latex && mkdir -p _build
+	$(BIN)/jupyter-book build --all --builder pdflatex . > _build/pdf.log 2>&1 || { tail -40 _build/pdf.log; exit 1; }
+	$(BIN)/python -m pytest tests/pdf -q
+	@echo "The PDF is _build/latex/book.pdf."
 
 # One static reveal.js deck per chapter in _build/slides/, working offline; reveal.js from npm, pinned.
 REVEAL := book/slides/node_modules/.package-lock.json
@@ -46,8 +61,9 @@ lockcheck: venv
 	$(BIN)/python tools/check_lock.py requirements.txt
 
 unit: venv
-	$(BIN)/python -m pytest tests --ignore=tests/browser --doctest-modules robolib tools/check_lock.py \
-	    tools/student_edition.py tools/build_slides.py tools/mark_slides.py book/_ext/launch_config.py -q
+	$(BIN)/python -m pytest tests --ignore=tests/browser --ignore=tests/pdf --doctest-modules robolib tools/check_lock.py \
+	    tools/student_edition.py tools/build_slides.py tools/mark_slides.py book/_ext/launch_config.py \
+	    book/_ext/tagged_math.py bench/mutants.py -q
 
 nbval: venv
 	$(BIN)/python -m pytest --nbval --nbval-current-env --nbval-cell-timeout=300 \

@@ -36,7 +36,11 @@ launch_buttons:
   colab_url: "https://colab.research.google.com"
   thebe: false
 
+# make pdf: xelatex for the Unicode in the text (θ, °, ₁); Sphinx's own LaTeX class, since Jupyter Book's
+# needs bbm.sty, which only Debian's 500 MB texlive-fonts-extra has.
 latex:
+  latex_engine: xelatex
+  use_jupyterbook_latex: false
   latex_documents:
     targetname: book.tex
 
@@ -52,6 +56,7 @@ sphinx:
     tagged_math: book/_ext
     launch_config: book/_ext
   config:
+    latex_use_xindy: false  # make pdf: no index, so no xindy to install
     html_show_copyright: false
     html_last_updated_fmt: null
     nb_render_image_options: {}

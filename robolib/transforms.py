@@ -1029,6 +1029,9 @@ def cayley(s: ArrayLike) -> np.ndarray:
     """Cayley's formula: R = (I - S)^-1 (I + S), S = skew(s) (Craig eq. 2.56-2.58).
 
     Every 3-vector ``s`` gives a rotation; its angle is 2 atan(|s|) about s.
+    It is computed as I + 2 (S + S^2) / (1 + |s|^2), the same matrix written
+    with basic arithmetic only, so that it is the same to the last bit on
+    every machine.
 
     Parameters
     ----------
@@ -1059,7 +1062,11 @@ def cayley(s: ArrayLike) -> np.ndarray:
     [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
     """
     S = skew(s)
-    return np.linalg.solve(np.eye(3) - S, np.eye(3) + S)
+    s = np.asarray(s, dtype=float)
+    # (I - S)^-1 (I + S) = I + 2 (S + S S) / (1 + s.s), with S S = s s^T - (s.s) I: written with
+    # +, -, * and / only (no BLAS, no solver), so that the result is the same to the last bit everywhere
+    ss = s[0] * s[0] + s[1] * s[1] + s[2] * s[2]
+    return np.eye(3) + 2.0 / (1.0 + ss) * (S + (np.outer(s, s) - ss * np.eye(3)))
 
 
 def to_cayley(R: ArrayLike, tol: float = ROTATION_TOL) -> np.ndarray:

@@ -182,11 +182,11 @@ def test_answers_are_computed_once(monkeypatch):
 def test_some_answers_against_independent_references():
     # the nearest IK solution is the configuration the chapter's goal was made from
     assert np.allclose(answers.expected("ex-ch04-nearest")[0], np.radians([30, -40, -50, 40, 50, 20]))
-    # the inverse of a rotation is its transpose; Cayley's t is tan(theta / 2)
+    # the inverse of a rotation is its transpose; Z-Y-Z angles become Z-X-Z ones with alpha + 90, gamma - 90
     from robolib.transforms import rotx
 
     assert np.allclose(answers.expected("ex-ch02-inverse-rotation")[0], rotx(np.radians(60)).T)
-    assert np.isclose(answers.expected("ex-ch02-cayley-derivation")[0], np.tan(np.radians(30)))
+    assert np.allclose(answers.expected("ex-ch02-zxz")[0], [120.0, 40.0, -40.0])  # Z-Y-Z (30, 40, 50) = Z-X-Z (30 + 90, 40, 50 - 90)
     # the PUMA's largest wrist distance, with Craig's dimensions
     assert np.isclose(answers.expected("ex-ch03-reach")[0], np.sqrt((0.4318 + np.hypot(0.0203, 0.4318)) ** 2 + 0.15005**2))
     # eq. 4.14-4.28 by hand: (0, 90, 0) and (90, -90, 90) degrees

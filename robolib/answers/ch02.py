@@ -38,10 +38,10 @@ def _ch02_moving():
     return rotx(deg(90)) @ roty(deg(90))
 
 
-def _ch02_gimbal():
+def _ch02_gimbal(beta_degrees):
     from ..transforms import fixed_xyz, to_fixed_xyz
 
-    return np.degrees(to_fixed_xyz(fixed_xyz(*deg([40, 90, 10]))))
+    return np.degrees(to_fixed_xyz(fixed_xyz(*deg([40, beta_degrees, 10]))))
 
 
 def _ch02_angle_axis():
@@ -50,10 +50,13 @@ def _ch02_angle_axis():
     return to_angle_axis(rotz(deg(90)) @ rotx(deg(90)))
 
 
-def _ch02_cayley_t():
-    from ..transforms import rotz, to_cayley
+def _ch02_zxz():
+    # scipy's intrinsic "ZXZ" angles (turns about the moving z, x, z): a reference independent of robolib's formulas
+    from scipy.spatial.transform import Rotation
 
-    return to_cayley(rotz(deg(60)))[2]
+    from ..transforms import euler_zyz
+
+    return Rotation.from_matrix(euler_zyz(*deg([30, 40, 50]))).as_euler("ZXZ", degrees=True)
 
 
 ANSWERS: dict[str, Answer] = {
@@ -66,8 +69,13 @@ ANSWERS: dict[str, Answer] = {
     "ex-ch02-invert": Answer(_ch02_invert, "the new translation is -R^T p, not -p", 1e-3),
     "ex-ch02-fixed-moving/fixed": Answer(_ch02_fixed, "turns about fixed axes multiply on the left", 1e-3),
     "ex-ch02-fixed-moving/moving": Answer(_ch02_moving, "turns about moving axes multiply on the right", 1e-3),
-    "ex-ch02-gimbal": Answer(
-        _ch02_gimbal, "at beta = 90 degrees only gamma - alpha is seen; Craig sets alpha = 0", 1e-3
+    "ex-ch02-gimbal/plus": Answer(
+        lambda: _ch02_gimbal(90), "at beta = 90 degrees only gamma - alpha is seen; Craig sets alpha = 0", 1e-3
+    ),
+    "ex-ch02-gimbal/minus": Answer(
+        lambda: _ch02_gimbal(-90),
+        "put beta = -90 degrees into eq. 2.64: which combination of gamma and alpha is left? Then alpha = 0",
+        1e-3,
     ),
     "ex-ch02-angle-axis/axis": Answer(
         lambda: _ch02_angle_axis()[0], "the antisymmetric part of R is 2 sin(theta) [K]x", 1e-3
@@ -75,6 +83,11 @@ ANSWERS: dict[str, Answer] = {
     "ex-ch02-angle-axis/angle": Answer(
         lambda: np.degrees(_ch02_angle_axis()[1]), "the trace of R is 1 + 2 cos(theta)", 1e-3
     ),
-    "ex-ch02-cayley-derivation": Answer(_ch02_cayley_t, "t = tan(theta / 2)", 1e-3),
+    "ex-ch02-zxz": Answer(
+        _ch02_zxz,
+        "(alpha, beta, gamma) in degrees; beta from r33 as in eq. 2.74, alpha from the third column, "
+        "gamma from the third row",
+        1e-3,
+    ),
     # Chapter 3
 }

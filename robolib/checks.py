@@ -114,6 +114,7 @@ class Row(NamedTuple):
     diff: float
     agrees: bool
     verdict: str
+    digits: int = 4  # decimals shown
 
 
 class Comparison:
@@ -177,6 +178,7 @@ class Comparison:
         note: str = "",
         source: str | None = None,
         by: str | None = None,
+        digits: int = 4,
     ) -> Comparison:
         """Add a row: a reference value against ours, agreeing when max |printed - ours| <= ``tol``.
 
@@ -198,6 +200,8 @@ class Comparison:
             Appended to the verdict, e.g. the cause of a disagreement.
         source, by : str, optional
             What the two values are; the table's labels by default.
+        digits : int, optional
+            Decimals shown for both values (see :func:`fmt`).
 
         Returns
         -------
@@ -233,7 +237,7 @@ class Comparison:
         verdict = f"agrees (within {tol:g})" if agrees else f"differs (beyond {tol:g})"
         if note:
             verdict += f": {note}"
-        self.rows.append(Row(quantity, source, printed_arr, by, ours_arr, diff, agrees, verdict))
+        self.rows.append(Row(quantity, source, printed_arr, by, ours_arr, diff, agrees, verdict, int(digits)))
         return self
 
     @property
@@ -278,21 +282,22 @@ class Comparison:
             width = max(len(row.source), len(row.by)) + 2
             lines.append(f"{row.quantity}: max |diff| = {fmt_diff(row.diff)}, {row.verdict}")
             for label, value in [(row.source, row.reference), (row.by, row.ours)]:
-                lines.append(f"  {label + ':':<{width}}" + fmt(value).replace("\n", "\n" + " " * (width + 2)))
+                text = fmt(value, row.digits)
+                lines.append(f"  {label + ':':<{width}}" + text.replace("\n", "\n" + " " * (width + 2)))
         return "\n".join(lines)
 
     def _repr_html_(self):
         one_pair = len({(row.source, row.by) for row in self.rows}) <= 1
         heads = (self.rows[0].source, self.rows[0].by) if self.rows and one_pair else ("reference", "computed")
 
-        def cell(label, arr):
+        def cell(label, arr, digits):
             named = "" if one_pair else f"<em>{html.escape(label)}</em>"
-            return f"<td>{named}<pre>{html.escape(fmt(arr))}</pre></td>"
+            return f"<td>{named}<pre>{html.escape(fmt(arr, digits))}</pre></td>"
 
         head = (f"<tr><th>quantity</th><th>{html.escape(heads[0])}</th><th>{html.escape(heads[1])}</th>"
                 "<th>max |diff|</th><th>verdict</th></tr>")
         body = "".join(
-            f"<tr><td>{html.escape(r.quantity)}</td>{cell(r.source, r.reference)}{cell(r.by, r.ours)}"
+            f"<tr><td>{html.escape(r.quantity)}</td>{cell(r.source, r.reference, r.digits)}{cell(r.by, r.ours, r.digits)}"
             f"<td>{html.escape(fmt_diff(r.diff))}</td>"
             f"<td>{'&#10004; ' if r.agrees else '&#10008; '}{html.escape(r.verdict)}</td></tr>"
             for r in self.rows
@@ -317,7 +322,8 @@ def printed_tol(decimals: int, truncated: bool = False) -> float:
     Parameters
     ----------
     decimals : int
-        Digits after the decimal point (0 or more).
+        Digits after the decimal point; negative for a value printed in
+        tens, hundreds ... (``1.5E2`` has -1).
     truncated : bool, optional
         True for the output of the notes' program.
 
@@ -328,15 +334,15 @@ def printed_tol(decimals: int, truncated: bool = False) -> float:
     Raises
     ------
     ValueError
-        If ``decimals`` is not a non-negative whole number.
+        If ``decimals`` is not a whole number.
 
     Examples
     --------
-    >>> printed_tol(4), printed_tol(4, truncated=True), printed_tol(0)
-    (5e-05, 0.0001, 0.5)
+    >>> printed_tol(4), printed_tol(4, truncated=True), printed_tol(0), printed_tol(-1)
+    (5e-05, 0.0001, 0.5, 5.0)
     """
-    if isinstance(decimals, bool) or not isinstance(decimals, (int, np.integer)) or decimals < 0:
-        raise ValueError(f"decimals must be a whole number >= 0, got {decimals!r}")
+    if isinstance(decimals, bool) or not isinstance(decimals, (int, np.integer)):
+        raise ValueError(f"decimals must be a whole number, got {decimals!r}")
     return (1.0 if truncated else 0.5) * 10.0 ** -int(decimals)
 
 
@@ -557,7 +563,9 @@ def parse_printed(text: str) -> tuple[np.ndarray, np.ndarray]:
     values : numpy.ndarray
         The numbers: 1-D for a single row, else 2-D.
     decimals : numpy.ndarray
-        The number of digits after the decimal point of each, same shape.
+        The number of digits after the decimal point of each, same shape; for
+        E-notation, the mantissa's decimals minus the exponent (``-6.32E-4``
+        has 2 + 4 = 6).
 
     Raises
     ------
@@ -573,6 +581,8 @@ def parse_printed(text: str) -> tuple[np.ndarray, np.ndarray]:
     ([[0.866, -0.5, 0.0], [0.5, 0.866, 0.0]], [[3, 1, 0], [1, 3, 0]])
     >>> parse_printed("-1.34 22.32 30.0")[0].tolist()
     [-1.34, 22.32, 30.0]
+    >>> parse_printed("-6.32E-4 2.1635e-4 1.5E2")[1].tolist()
+    [6, 8, -1]
     """
     if not isinstance(text, str):
         raise TypeError(f"text must be a string of numbers, got {type(text).__name__} {text!r}")
@@ -580,14 +590,25 @@ def parse_printed(text: str) -> tuple[np.ndarray, np.ndarray]:
     if len({len(row) for row in rows}) != 1:
         raise ValueError(f"text must have rows of equal length, got {[len(row) for row in rows]} entries in {text!r}")
     values = np.array([[float(x) for x in row] for row in rows])
-    decimals = np.array([[len(x.partition(".")[2]) for x in row] for row in rows])
+    decimals = np.array([[_decimals(x) for x in row] for row in rows])
     if len(rows) == 1:
         values, decimals = values[0], decimals[0]
     return values, decimals
 
 
+def _decimals(entry):
+    mantissa, _, exponent = entry.lower().partition("e")
+    return len(mantissa.partition(".")[2]) - (int(exponent) if exponent else 0)
+
+
 def compare_printed(
-    table: Comparison, quantity: str, text: str, ours: ArrayLike, truncated: bool = False, source: str = NOTES
+    table: Comparison,
+    quantity: str,
+    text: str,
+    ours: ArrayLike,
+    truncated: bool = False,
+    source: str = NOTES,
+    by: str | None = None,
 ) -> Comparison:
     """Add rows to ``table`` comparing a value typed as the notes print it with ours.
 
@@ -598,7 +619,8 @@ def compare_printed(
     finest precision there is one row; otherwise one row per precision,
     naming the entries it holds (``11 23`` for row 1 column 1 and row 2
     column 3).  A transform (4 columns) is compared as its ``R`` and ``p``;
-    vectors longer than 3 are shown as columns.  ``ours`` is rounded to 12
+    vectors longer than 3 are shown as columns.  Both values are shown to
+    the printed precision (4 decimals at least).  ``ours`` is rounded to 12
     decimals, the last bits of floating point varying between machines.
 
     Parameters
@@ -615,6 +637,8 @@ def compare_printed(
         True when the notes' program printed the value, truncating it.
     source : str, optional
         Where the printed value comes from; "the notes" by default.
+    by : str, optional
+        What computed ``ours``; the table's label by default.
 
     Returns
     -------
@@ -647,7 +671,7 @@ def compare_printed(
     """
     values, decimals = parse_printed(text)
     ours = np.round(np.asarray(ours, dtype=float), 12)
-    args = (truncated, source)
+    args = (truncated, source, by)
     if values.ndim == 2 and values.shape[1] == 4:  # a transform: its R and its p apart
         for part, cols in [("R", slice(0, 3)), ("p", 3)]:
             _compare_values(table, f"{quantity}: {part}", values[:3, cols], decimals[:3, cols], ours[:3, cols], *args)
@@ -655,19 +679,20 @@ def compare_printed(
     return _compare_values(table, quantity, values, decimals, ours, *args)
 
 
-def _compare_values(table, quantity, values, decimals, ours, truncated, source):
+def _compare_values(table, quantity, values, decimals, ours, truncated, source, by):
     # One row if every entry agrees to the finest printed precision, else one row per precision
     column = lambda x: x[:, None] if x.ndim == 1 and x.size > 3 else x  # long lists as columns: narrow tables
     if values.shape != ours.shape:
-        return table.add(quantity, values, ours, 0.0, source=source)  # raises, naming both shapes
+        return table.add(quantity, values, ours, 0.0, source=source, by=by)  # raises, naming both shapes
     decimals = np.where(decimals == 0, decimals.max(), decimals)
     finest = decimals.max()
     tol = lambda d: printed_tol(int(d), truncated)
+    shown = max(4, int(finest))
     if np.all(np.abs(values - ours) <= tol(finest)):
-        return table.add(quantity, column(values), column(ours), tol(finest), source=source)
+        return table.add(quantity, column(values), column(ours), tol(finest), source=source, by=by, digits=shown)
     for d in sorted(set(decimals.ravel().tolist()), reverse=True):
         mask = decimals == d
         names = " ".join("".join(str(i) for i in idx) for idx in np.argwhere(mask) + 1)
         quantity_d = f"{quantity}, entries {names} ({d} d.p.)"
-        table.add(quantity_d, column(values[mask]), column(ours[mask]), tol(d), source=source)
+        table.add(quantity_d, column(values[mask]), column(ours[mask]), tol(d), source=source, by=by, digits=shown)
     return table

@@ -271,7 +271,7 @@ def test_printed_tol_is_half_a_unit_when_rounded_and_one_unit_when_truncated(dec
     assert printed_tol(decimals, truncated) == tol
 
 
-@pytest.mark.parametrize("bad", [-1, 1.5, True, "4"])
+@pytest.mark.parametrize("bad", [1.5, True, "4", None])
 def test_printed_tol_names_a_bad_number_of_decimals(bad):
     with pytest.raises(ValueError, match="decimals must be a whole number"):
         printed_tol(bad)
@@ -287,3 +287,18 @@ def test_compare_printed_applies_the_rule_at_its_edges():
     assert compare_printed(Comparison(), "x", "1.0", [1.0], source="given").rows[0].source == "given"
     with pytest.raises(ValueError, match="shape"):
         compare_printed(Comparison(), "x", "1.0 2.0", [1.0])
+
+
+def test_parse_printed_reads_e_notation_as_the_mantissas_decimals_plus_the_exponent():
+    values, decimals = parse_printed("9.012e-2 -6.32E-4 1.5E2 3")
+    assert values.tolist() == [0.09012, -0.000632, 150.0, 3.0] and decimals.tolist() == [5, 6, -1, 0]
+    table = compare_printed(Comparison(), "x", "-6.32E-4", [-0.0006324])
+    assert table.all_agree and "within 5e-06" in table.rows[0].verdict
+    assert not compare_printed(Comparison(), "x", "-6.32E-4", [-0.0006326]).all_agree
+
+
+def test_compare_printed_passes_its_by_label_and_shows_the_printed_precision():
+    table = compare_printed(Comparison(), "v", "0.04325 1.54325", [0.043251, 1.543249], by="sympy")
+    row = table.rows[0]
+    assert row.by == "sympy" and row.digits == 5 and "0.04325" in repr(table)
+    assert Comparison().add("x", 1.0, 1.0, 1e-3).rows[0].digits == 4

@@ -10,8 +10,6 @@ deg = np.radians
 
 _G_PLANE = (0.0, -9.81, 0.0)
 _L_LINKS = np.array([0.3, 0.25, 0.2])  # the notes' three steel cylinders, radius 2 cm
-_Z3 = np.zeros(3)
-_F_HAND = np.array([8.6602, 5.0, 0.0])
 
 
 def _ch06_masses():
@@ -26,8 +24,20 @@ def _ch06_aluminium():
     return np.array([m, m * (3 * r**2 + L**2) / 12])
 
 
-def _ch06_parallel_axis():
-    return _ch06_masses()[0] * (3 * 0.02**2 + 4 * 0.3**2) / 12
+def _ch06_arm3():
+    from ..dynamics import cylinder_inertia
+    from ..models import planar_3link
+
+    masses = _ch06_masses()
+    inertias = [cylinder_inertia(m, 0.02, L, axis="x") for m, L in zip(masses, _L_LINKS)]
+    return planar_3link(*_L_LINKS, m=masses, com=[(L / 2, 0, 0) for L in _L_LINKS], inertia=inertias)
+
+
+def _ch06_last_link():
+    from ..dynamics import cylinder_inertia, parallel_axis
+
+    m3 = _ch06_masses()[2]
+    return np.diag(parallel_axis(cylinder_inertia(m3, 0.02, 0.2, axis="x"), m3, [0.1, 0.0, 0.0]))
 
 
 def _ch06_holding():
@@ -37,36 +47,17 @@ def _ch06_holding():
     return newton_euler(planar_2link(0.4, 0.3, 1.5, 1.5), deg([30, 45]), [0, 0], [0, 0], gravity=_G_PLANE)
 
 
-def _ch06_first_step():
-    from ..dynamics import cylinder_inertia, newton_euler
-    from ..models import planar_3link
+def _ch06_spin_up():
+    from ..dynamics import newton_euler
 
-    masses = _ch06_masses()
-    inertias = [cylinder_inertia(m, 0.02, L, axis="x") for m, L in zip(masses, _L_LINKS)]
-    arm3 = planar_3link(*_L_LINKS, m=masses, com=[(L / 2, 0, 0) for L in _L_LINKS], inertia=inertias)
-    _, trace = newton_euler(
-        arm3, deg([30, 80, 0]), [3.0, 2.0, 4.0], [4.0, 5.0, 7.0], gravity=_G_PLANE, f_tip=_F_HAND, trace=True
-    )
+    _, trace = newton_euler(_ch06_arm3(), deg([60, 0, 0]), [2.0, 0, 0], [-3.0, 0, 0], gravity=_G_PLANE, trace=True)
     return trace.vdot_c[0]
 
 
-def _ch06_static_by_hand():
-    from ..dynamics import newton_euler
-    from ..models import planar_3link
+def _ch06_static_split():
+    from ..dynamics import gravity_terms
 
-    q_notes = np.array([30.0, 80.0, 0.0]) * (22 / 7) / 180  # the notes' pi = 22/7
-    arm_notes = planar_3link(
-        *_L_LINKS,
-        m=[2.965, 2.471, 1.977],
-        com=[(L / 2, 0, 0) for L in _L_LINKS],
-        inertia=[
-            np.diag([5.93e-4, 2.253e-2, 2.253e-2]),
-            np.diag([4.94e-4, 1.31e-2, 1.31e-2]),
-            np.diag([3.95e-4, 6.78e-3, 6.78e-3]),
-        ],
-    )
-    _, trace = newton_euler(arm_notes, q_notes, _Z3, _Z3, gravity=_G_PLANE, f_tip=_F_HAND, trace=True)
-    return np.array([trace.n[1][2], trace.n[0][2]])
+    return gravity_terms(_ch06_arm3(), deg([30, 80, 0]), _G_PLANE)
 
 
 def _ch06_rods():
@@ -96,14 +87,42 @@ def _ch06_euler_step():
 
 
 ANSWERS: dict[str, Answer] = {
-    "ex-ch06-aluminium": Answer(_ch06_aluminium, "", 1e-5),
-    "ex-ch06-parallel-axis": Answer(_ch06_parallel_axis, "", 1e-6),
-    "ex-ch06-holding": Answer(_ch06_holding, "", 1e-3),
-    "ex-ch06-first-step": Answer(_ch06_first_step, "", 1e-3),
-    "ex-ch06-static-by-hand": Answer(_ch06_static_by_hand, "", 5e-3),
-    "ex-ch06-rods": Answer(_ch06_rods, "", 1e-3),
-    "ex-ch06-euler-step": Answer(
-        _ch06_euler_step, "simulate each step and compare the drift with 0.01 * 3 * 9.81", 1e-9
+    "ex-ch06-aluminium": Answer(
+        _ch06_aluminium,
+        "m = pi R^2 L rho with R = 0.015 m; across the axis I_zz = m (3 R^2 + L^2) / 12 (m R^2 / 2 is about the axis)",
+        1e-5,
     ),
-    # Chapter 9
+    "ex-ch06-last-link": Answer(
+        _ch06_last_link,
+        "move the centre-of-mass tensor 0.1 m along x3 with (6.26): I_yy and I_zz gain m d^2, I_xx does not change",
+        1e-6,
+    ),
+    "ex-ch06-holding": Answer(
+        _ch06_holding,
+        "at rest V = 0 and M qdd = 0, so tau = G of (6.62), with c12 = cos(theta1 + theta2) = cos 75 deg",
+        1e-3,
+    ),
+    "ex-ch06-spin-up": Answer(
+        _ch06_spin_up,
+        "in frame {1}: R^T (0, 9.81, 0), plus omegadot x P_C along y1 (negative: it slows), "
+        "plus omega x (omega x P_C) = -omega^2 (0.15, 0, 0)",
+        1e-3,
+    ),
+    "ex-ch06-static-split": Answer(
+        _ch06_static_split,
+        "newton_euler with zero rates and accelerations and no f_tip gives G; "
+        "the hand's share is J^T F in the tool frame",
+        1e-3,
+    ),
+    "ex-ch06-rods": Answer(
+        _ch06_rods,
+        "each rod adds m |v_C|^2 / 2 + (m l^2 / 12) omega^2 / 2 to the kinetic energy; M is its Hessian in the rates",
+        1e-3,
+    ),
+    "ex-ch06-euler-step": Answer(
+        _ch06_euler_step,
+        "simulate with each step, largest first, and keep the first whose largest |E - E(0)| "
+        "is below 0.01 * 3 * 9.81 J",
+        1e-9,
+    ),
 }

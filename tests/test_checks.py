@@ -293,7 +293,7 @@ def test_parse_printed_reads_e_notation_as_the_mantissas_decimals_plus_the_expon
     values, decimals = parse_printed("9.012e-2 -6.32E-4 1.5E2 3")
     assert values.tolist() == [0.09012, -0.000632, 150.0, 3.0] and decimals.tolist() == [5, 6, -1, 0]
     table = compare_printed(Comparison(), "x", "-6.32E-4", [-0.0006324])
-    assert table.all_agree and "within 5e-06" in table.rows[0].verdict
+    assert table.all_agree and "within 5e-07" in table.rows[0].verdict
     assert not compare_printed(Comparison(), "x", "-6.32E-4", [-0.0006326]).all_agree
 
 

@@ -622,12 +622,27 @@ def draw_lower_pairs(fig) -> np.ndarray:
     return axes
 
 
-def draw_link_parameters(ax, a: float = 0.6, alpha: float = np.radians(50), half: float = 0.9):
-    """Two skew joint axes, their common normal (length a) and the twist alpha, on a 3D axes.
+def draw_link_parameters(
+    ax,
+    a: float = 0.8,
+    alpha: float = np.radians(50),
+    half: float = 0.7,
+    d: float = 0.6,
+    theta: float = np.radians(60),
+    a_next: float = 0.8,
+    alpha_next: float = np.radians(-40),
+):
+    r"""Two consecutive links on a 3D axes: axes i-1, i and i+1 with a_{i-1}, alpha_{i-1}, d_i and theta_i.
 
-    Axis i-1 is the z axis of frame {i-1}; axis i passes through (a, 0, 0)
+    Axis i-1 is the z axis of frame {i-1}.  Axis i passes through (a, 0, 0)
     with direction Rx(alpha) z, as Craig's convention makes it (modified DH:
-    a_{i-1} and alpha_{i-1} are measured along and about x_{i-1}).
+    a_{i-1} and alpha_{i-1} are measured along and about X_{i-1}); frame {i}
+    sits on axis i, d along it from X_{i-1} and turned by theta about it, and
+    axis i+1 is a_next along X_i, twisted by alpha_next about X_i.  The
+    common normals X_{i-1} and X_i are red, the offset d_i along axis i is a
+    dashed blue segment, the twist an arc about X_{i-1} between a dotted copy
+    of Z_{i-1} and Z_i, and the joint angle an arc about Z_i between a
+    dotted copy of X_{i-1} and X_i.
 
     Parameters
     ----------
@@ -639,6 +654,12 @@ def draw_link_parameters(ax, a: float = 0.6, alpha: float = np.radians(50), half
         The link twist alpha_{i-1}, in rad.
     half : float, optional
         Half the drawn length of each joint axis, in m.
+    d : float, optional
+        The link offset d_i, in m.
+    theta : float, optional
+        The joint angle theta_i, in rad.
+    a_next, alpha_next : float, optional
+        The next link's length a_i (m) and twist alpha_i (rad), which place axis i+1.
 
     Returns
     -------
@@ -651,31 +672,52 @@ def draw_link_parameters(ax, a: float = 0.6, alpha: float = np.radians(50), half
     >>> import matplotlib.pyplot as plt
     >>> fig = plt.figure()
     >>> ax = draw_link_parameters(fig.add_subplot(projection="3d"))
-    >>> len(ax.lines), [t.get_text() for t in ax.texts]  # two axes, the normal, a guide line, the arc
-    (5, ['$a_{i-1}$', '$\\\\alpha_{i-1}$'])
+    >>> sorted(t.get_text() for t in ax.texts if t.get_text().startswith("$") and not t.get_text().startswith(r"$\{"))
+    ['$\\alpha_{i-1}$', '$\\theta_i$', '$a_i$', '$a_{i-1}$', '$d_i$']
     >>> plt.close(fig)
     """
-    z_prev = np.array([0.0, 0.0, 1.0])
-    z_next = np.array([0.0, -np.sin(alpha), np.cos(alpha)])
-    foot = np.array([a, 0.0, 0.0])
-    for p, d, name, color in (
-        (np.zeros(3), z_prev, r"axis $i-1$ ($\hat Z_{i-1}$)", "0.3"),
-        (foot, z_next, r"axis $i$ ($\hat Z_i$)", "tab:blue"),
+    from .kinematics import link_transform
+
+    T_i = link_transform(alpha, a, d, theta)
+    x_prev, z_prev = np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0])
+    o_i, x_i, z_i = T_i[:3, 3], T_i[:3, 0], T_i[:3, 2]
+    foot = a * x_prev  # where X_{i-1} meets axis i
+    next_foot = o_i + a_next * x_i  # where X_i meets axis i+1
+    z_next = T_i[:3, :3] @ np.array([0.0, -np.sin(alpha_next), np.cos(alpha_next)])
+    for p, u, name, color, ls in (
+        (np.zeros(3), z_prev, r"axis $i-1$", "0.3", "-"),
+        (foot + 0.5 * d * z_i, z_i, r"axis $i$", "tab:blue", "-"),
+        (next_foot, z_next, r"axis $i+1$", "tab:green", "-"),
     ):
-        pts = np.array([p - half * d, p + half * d])
-        ax.plot(*pts.T, color=color, lw=3, label=name)
-    ax.plot([0, a], [0, 0], [0, 0], color="tab:red", lw=3, label=r"common normal ($\hat X_{i-1}$)")
-    ax.text(a / 2, 0.0, -0.16, r"$a_{i-1}$", color="tab:red", fontsize=14, ha="center")
-    # the twist: the angle from a copy of z_{i-1} at the foot to z_i, about x_{i-1}
-    ax.plot(*np.array([foot, foot + 0.6 * z_prev]).T, ":", color="0.3", lw=2)
+        pts = np.array([p - half * u, p + half * u])
+        ax.plot(*pts.T, color=color, lw=2.5, ls=ls, label=name)
+        ax.text(*(p + 1.05 * half * u), name, color=color, fontsize=10)
+    ax.plot(*np.array([np.zeros(3), foot]).T, color="tab:red", lw=3, label=r"common normals $\hat X_{i-1}$, $\hat X_i$")
+    ax.plot(*np.array([o_i, next_foot]).T, color="tab:red", lw=3)
+    ax.plot(*np.array([foot, o_i]).T, "--", color="tab:blue", lw=3.5, label=r"offset $d_i$ along $\hat Z_i$")
+    ax.text(*(foot / 2 + [0, 0, -0.15]), r"$a_{i-1}$", color="tab:red", fontsize=14, ha="center")
+    ax.text(*((o_i + next_foot) / 2 + 0.08 * z_i), r"$a_i$", color="tab:red", fontsize=14, ha="center")
+    ax.text(*(foot + 0.5 * d * z_i - 0.14 * x_prev), r"$d_i$", color="tab:blue", fontsize=14)
+    # the twist: from a copy of Z_{i-1} at the foot to Z_i, about X_{i-1}
+    ax.plot(*np.array([foot, foot + 0.55 * z_prev]).T, ":", color="0.3", lw=2)
     t = np.linspace(0, alpha, 30)
-    arc = foot + 0.45 * np.stack([np.zeros_like(t), -np.sin(t), np.cos(t)], axis=1)
-    ax.plot(*arc.T, color="tab:purple", lw=2)
-    mid = foot + 0.55 * np.array([0.0, -np.sin(alpha / 2), np.cos(alpha / 2)])
-    ax.text(*mid, r"$\alpha_{i-1}$", color="tab:purple", fontsize=14)
-    ax.scatter(*foot, color="k", s=20)
-    ax.scatter(0, 0, 0, color="k", s=20)
-    set_axes_equal(ax, (a / 2, 0, 0), 0.75)
+    arc = foot + 0.4 * np.stack([np.zeros_like(t), -np.sin(t), np.cos(t)], axis=1)
+    ax.plot(*arc.T, color="tab:purple", lw=2, label=r"twist $\alpha_{i-1}$ about $\hat X_{i-1}$")
+    ax.text(*(foot + 0.5 * np.array([0.0, -np.sin(alpha / 2), np.cos(alpha / 2)])), r"$\alpha_{i-1}$",
+            color="tab:purple", fontsize=14)
+    # the joint angle: from a copy of X_{i-1} at o_i to X_i, about Z_i
+    y_i0 = np.cross(z_i, x_prev)  # X_{i-1} turned 90 degrees about Z_i
+    ax.plot(*np.array([o_i, o_i + 0.45 * x_prev]).T, ":", color="tab:red", lw=2)
+    t = np.linspace(0, theta, 30)
+    arc = o_i + 0.35 * (np.cos(t)[:, None] * x_prev + np.sin(t)[:, None] * y_i0)
+    ax.plot(*arc.T, "-.", color="tab:orange", lw=2.2, label=r"joint angle $\theta_i$ about $\hat Z_i$")
+    mid = o_i + 0.45 * (np.cos(theta / 2) * x_prev + np.sin(theta / 2) * y_i0)
+    ax.text(*mid, r"$\theta_i$", color="tab:orange", fontsize=14)
+    for p in (np.zeros(3), foot, o_i, next_foot):
+        ax.scatter(*p, color="k", s=18)
+    ax.text(*(np.zeros(3) + [-0.05, 0, -0.12]), r"$\{i-1\}$", fontsize=11)
+    ax.text(*(o_i + 0.2 * z_i - 0.25 * x_i), r"$\{i\}$", fontsize=11)
+    set_axes_equal(ax, np.mean([np.zeros(3), foot, o_i, next_foot], axis=0), 0.75)
     ax.set_axis_off()
     return ax
 

@@ -368,3 +368,21 @@ def test_random_configurations_refuses_a_fractional_count():
 
     with pytest.raises(ValueError, match="whole number"):
         random_configurations(planar_2link(1, 1), 2.5)
+
+
+@settings(max_examples=50, deadline=None)
+@given(angles, angles, angles)
+def test_the_frame_assignment_example_table_places_the_tool_where_the_sketch_does(t1, t2, t3):
+    """Chapter 3's worked frame assignment: the table read off common normals against the arm's geometry."""
+    from robolib.figures.dh import offset_arm_geometry
+    from robolib.kinematics import common_normal
+
+    a2, L3, e = 0.35, 0.30, 0.10
+    up, side = np.array([0.0, 0.0, 1.0]), np.array([0.0, -1.0, 0.0])
+    a1, alpha1, *_ = common_normal([0, 0, 0], up, [0, 0, 0], side)            # axes 1 and 2 meet
+    a2m, alpha2, foot2, foot3, _ = common_normal([0, 0, 0], side, [a2, -e, 0], side)  # parallel: through {1}
+    assert (a1, a2m) == (0.0, pytest.approx(a2)) and np.isclose(alpha1, np.pi / 2) and alpha2 == 0.0
+    arm = SerialArm([Link(0, 0, 0), Link(alpha1, a1, 0), Link(alpha2, a2m, 0)],
+                    tool=tf.transform(np.eye(3), [L3, 0, e]))
+    tip = offset_arm_geometry([t1, t2, t3], a2, L3, e)["tip"]
+    assert np.allclose(fk(arm, [t1, t2, t3])[:3, 3], tip, atol=1e-12)

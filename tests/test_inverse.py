@@ -353,3 +353,27 @@ def test_nearest_solution_does_not_wrap_a_prismatic_joint():
     assert nearest_solution(sols, [0.0, 0.0], revolute=[True, False])[1] == 1
     with pytest.raises(ValueError, match="revolute must be 2 booleans"):
         nearest_solution(sols, [0.0, 0.0], revolute=[1, 0])
+
+
+def test_numeric_is_the_damped_least_squares_loop_written_out():
+    # The loop the chapter writes out: (J^T J + lambda^2 I) dq = J^T e, lambda x 0.3 on success and x 4 on failure
+    from robolib.inverse import pose_error
+    from robolib.velocity import jacobian
+
+    q0 = np.radians([10, -60, -20, 30, 70, -40])
+    T = fk(PUMA_FREE, np.radians([30, -40, -50, 40, 50, 20]))
+    q, lam, steps = q0.copy(), 1e-2, 0
+    e = pose_error(T, fk(PUMA_FREE, q))
+    while np.linalg.norm(e) > 1e-10 and steps < 200:
+        steps += 1
+        J = jacobian(PUMA_FREE, q)
+        dq = np.linalg.solve(J.T @ J + lam**2 * np.eye(6), J.T @ e)
+        e_new = pose_error(T, fk(PUMA_FREE, q + dq))
+        if np.linalg.norm(e_new) < np.linalg.norm(e):
+            q, e, lam = q + dq, e_new, max(0.3 * lam, 1e-9)
+        else:
+            lam *= 4
+    result = ik_numeric(PUMA_FREE, T, q0)
+    assert result.converged and result.iterations == steps
+    assert angle_gap(result.q, q) < 1e-12
+    assert np.allclose(fk(PUMA_FREE, result.q), T, atol=1e-9)

@@ -48,7 +48,7 @@ ANSWERS: dict[str, Answer] = {
     "ex-vision-pitch": Answer(
         lambda: np.sqrt((25.4 / 16) * (25.4 / 4) / 520_000) * 1000,
         "the pitch is the square root of the area per pixel, in micrometres",
-        1e-3,
+        5e-3,  # asked to two decimals: half a unit of the last
     ),
     "ex-vision-pitch/rate": Answer(lambda: 520_000 * 30, "every site is read 30 times a second", 0.5),
     "ex-vision-otsu": Answer(_vision_otsu, "maximise omega0 omega1 (mu0 - mu1)^2; with a tie, take the first", 1e-3),

@@ -187,8 +187,8 @@ def test_some_answers_against_independent_references():
 
     assert np.allclose(answers.expected("ex-ch02-inverse-rotation")[0], rotx(np.radians(60)).T)
     assert np.allclose(answers.expected("ex-ch02-zxz")[0], [120.0, 40.0, -40.0])  # Z-Y-Z (30, 40, 50) = Z-X-Z (30 + 90, 40, 50 - 90)
-    # the PUMA's largest wrist distance, with Craig's dimensions
-    assert np.isclose(answers.expected("ex-ch03-reach")[0], np.sqrt((0.4318 + np.hypot(0.0203, 0.4318)) ** 2 + 0.15005**2))
+    # the PUMA's largest wrist distance, with Craig's dimensions but a forearm d4 = 0.5 m
+    assert np.isclose(answers.expected("ex-ch03-reach")[0], np.sqrt((0.4318 + np.hypot(0.0203, 0.5)) ** 2 + 0.15005**2))
     # eq. 4.14-4.28 by hand: (0, 90, 0) and (90, -90, 90) degrees
     assert np.allclose(np.degrees(answers.expected("ex-ch04-planar")[0]), [[0, 90, 0], [90, -90, 90]])
     # uniform rods: M11 = 1/3 + 1 + 1/3 + 1 at theta2 = 0

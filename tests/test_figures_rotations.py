@@ -65,3 +65,25 @@ def test_angle_axis_accuracy_shows_the_textbook_formula_failing_near_pi():
     assert np.all(errors[("robolib", True)][1] < 1e-9) and np.all(errors[("robolib", False)][1] < 1e-9)
     assert len(axes[0].lines) == 4  # theta and K error per method
     plt.close(fig)
+
+
+def test_draw_frames_and_point_names_every_axis_so_it_reads_without_colour():
+    from robolib.figures.rotations import draw_frames_and_point, draw_general_mapping
+
+    fig = plt.figure()
+    ax = fig.add_subplot(projection="3d")
+    T = transform(rotz(np.radians(30)), [2.0, 0.5, 0.0])
+    draw_frames_and_point(ax, {"U": (np.eye(4), (0, 0, 0)), "A": (T, (0, 0, 0))}, [1.0, 1.0, 1.0])
+    texts = [t.get_text() for t in ax.texts]
+    for letter in "xyz":
+        assert texts.count(letter) == 2   # one per frame
+    # the letter y of {A} sits beyond the tip of A's y axis, (-sin 30, cos 30, 0) from its origin
+    y_A = [t for t in ax.texts if t.get_text() == "y"][1]
+    np.testing.assert_allclose([*y_A.get_position(), y_A._z], T[:3, 3] + 1.15 * T[:3, 1], atol=1e-12)
+    plt.close(fig)
+
+    fig = plt.figure()
+    ax = fig.add_subplot(projection="3d")
+    draw_general_mapping(ax, T, [1.0, 2.0, 3.0])
+    assert sorted(t.get_text() for t in ax.texts if len(t.get_text()) == 1) == sorted("xyzxyzP")
+    plt.close(fig)

@@ -265,8 +265,15 @@ def angle_axis_accuracy(axes, K: ArrayLike, gaps: ArrayLike, methods: dict) -> d
     return errors
 
 
+def _axis_letters(ax, T, length: float, size: int = 10) -> list:
+    """Write x, y, z just beyond the arrow tips of frame ``T`` on 3D axes, so the axes read without colour."""
+    T = np.asarray(T, dtype=float)
+    return [ax.text(*(T[:3, 3] + 1.15 * length * T[:3, i]), name, color=color, fontsize=size)
+            for i, (name, color) in enumerate(zip("xyz", AXIS_COLORS))]
+
+
 def draw_frames_and_point(ax, frames: dict, P: ArrayLike, title: str = "", length: float = 1.0) -> dict:
-    """Frames in 3D, each labelled ``{name}``, and a grey arrow from the origin to the point ``P``.
+    """Frames in 3D, each labelled ``{name}`` and its axes x, y, z, and a grey arrow from the origin to the point ``P``.
 
     Parameters
     ----------
@@ -300,6 +307,7 @@ def draw_frames_and_point(ax, frames: dict, P: ArrayLike, title: str = "", lengt
     drawn = {}
     for name, (T, offset) in frames.items():
         draw_frame(ax, T, length=length)
+        _axis_letters(ax, T, length)
         drawn[name] = label3d(ax, T, name, offset)
     drawn["P"] = ax.quiver(0, 0, 0, *P, color="0.4", arrow_length_ratio=0.08)
     ax.scatter(*P, color="k")
@@ -342,6 +350,7 @@ def draw_general_mapping(ax, T_A_B: ArrayLike, P_A: ArrayLike) -> list:
     T_A_B, P_A = np.asarray(T_A_B, dtype=float), np.asarray(P_A, dtype=float)
     for T, name, offset in [(np.eye(4), "A", (0.5, -0.5, -0.4)), (T_A_B, "B", (0.5, -0.6, -0.3))]:
         draw_frame(ax, T, length=1.5)
+        _axis_letters(ax, T, 1.5)
         label3d(ax, T, name, offset)
     o_B = T_A_B[:3, 3]
     arrows = [((0, 0, 0), o_B, "0.55", "--", "$^A P_{BORG}$: the origin of {B}"),

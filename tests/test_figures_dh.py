@@ -44,6 +44,17 @@ def test_the_chain_takes_names_and_hides_an_empty_one():
     plt.close("all")
 
 
+def test_each_label_stands_label_offset_off_the_middle_of_its_segment():
+    ax = _ax()
+    texts = draw_dh_chain(ax, puma560(), np.zeros(6), axes=False, label_offset=0.01)
+    a2_mid, d3_mid = np.array([0.4318 / 2, 0, 0]), np.array([0.4318, 0.15005 / 2, 0])
+    assert np.allclose(texts[0].get_position_3d(), a2_mid + [0, -0.01, 0])  # a length: off along -Z_2 = -Y_0
+    assert np.allclose(texts[1].get_position_3d(), d3_mid + [0.01, 0, 0])   # an offset: off along X_{i-1}
+    with pytest.raises(ValueError, match="label_offset"):
+        draw_dh_chain(_ax(), puma560(), np.zeros(6), label_offset=-0.1)
+    plt.close("all")
+
+
 def test_the_chain_rejects_a_bad_arm():
     with pytest.raises(TypeError, match="arm"):
         draw_dh_chain(_ax(), "PUMA", np.zeros(6))

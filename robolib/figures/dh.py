@@ -27,7 +27,7 @@ STEPS = (
 
 
 def draw_dh_chain(ax, arm, q: ArrayLike, names: dict[str, str] | None = None, axes: bool = True,
-                  frames: bool = False, frame_length: float = 0.08) -> list:
+                  frames: bool = False, frame_length: float = 0.08, label_offset: float = 0.04) -> list:
     """Draw ``arm`` at ``q`` as its chain of link lengths and offsets, each labelled.
 
     For each link i the length a_{i-1} is a solid red segment along
@@ -53,6 +53,10 @@ def draw_dh_chain(ax, arm, q: ArrayLike, names: dict[str, str] | None = None, ax
         Draw the link frames too.
     frame_length : float, optional
         The length of the frame arrows and half the drawn length of each axis, m.
+    label_offset : float, optional
+        How far each label stands off the middle of its segment, m (>= 0):
+        along -Z_{i-1} for a length, along X_{i-1} for an offset.  A
+        magnified view needs a smaller one.
 
     Returns
     -------
@@ -64,7 +68,8 @@ def draw_dh_chain(ax, arm, q: ArrayLike, names: dict[str, str] | None = None, ax
     TypeError
         If ``arm`` is not a SerialArm.
     ValueError
-        If ``q`` has the wrong shape or ``frame_length`` is not positive.
+        If ``q`` has the wrong shape, ``frame_length`` is not positive or
+        ``label_offset`` is negative.
 
     Examples
     --------
@@ -81,6 +86,7 @@ def draw_dh_chain(ax, arm, q: ArrayLike, names: dict[str, str] | None = None, ax
 
     check_arm(arm, "arm")
     frame_length = as_positive(frame_length, "frame_length")
+    label_offset = as_nonnegative(label_offset, "label_offset")
     Ts = link_frames(arm, q)
     names = {} if names is None else dict(names)
     texts = []
@@ -101,7 +107,7 @@ def draw_dh_chain(ax, arm, q: ArrayLike, names: dict[str, str] | None = None, ax
             ax.plot(*np.array([start, end]).T, style, color=color, lw=3)
             label = names.get(key, f"${key[0]}_{{{key[1:]}}}$")
             if label:
-                at = (start + end) / 2 + 0.04 * offset / max(np.linalg.norm(offset), 1e-12)
+                at = (start + end) / 2 + label_offset * offset / max(np.linalg.norm(offset), 1e-12)
                 texts.append(ax.text(*at, label, color=color, fontsize=13))
         if frames:
             draw_frame(ax, T, "", length=frame_length)
@@ -258,7 +264,7 @@ def draw_assignment_step(ax, step: int, q: ArrayLike, a2: float, L3: float, e: f
         label(foot + 0.22 * reach * x3 + [0, 0, 0.05 * reach], "$X_3$", color="tab:red")
         label(foot + 0.22 * reach * g["z2"], "$Z_3$", color="tab:blue")
         label(foot + [0, 0, 0.06 * reach], "{3}")
-        label([0.05 * reach, 0, -0.12 * reach], "{0}", alpha=0.7)
+        label([-0.14 * reach, 0, -0.06 * reach], "{0}", alpha=0.7)
         ax.plot(*np.array([foot, foot + L3 * x3, g["tip"]]).T, ":", color="tab:orange", lw=2.5)
         label(g["tip"] + [0, 0, -0.12 * reach], "$(L_3, 0, e)$ in {3}",
               color="tab:orange")

@@ -34,3 +34,19 @@ def test_an_arrow_to_a_missing_chapter_is_named():
     with pytest.raises(ValueError, match="chapter '12'"):
         draw_chapter_map(ax, uses=[("1", "12")])
     plt.close(fig)
+
+
+def test_the_legend_tells_the_two_box_styles_apart_by_line_style():
+    fig, ax = plt.subplots()
+    draw_chapter_map(ax)
+    handles = ax.get_legend().get_patches()
+    # a legend copies its handles' dash pattern but reports every patch as "solid"
+    assert [h._dash_pattern[1] is None for h in handles] == [True, False]
+    assert handles[0].get_facecolor() != handles[1].get_facecolor()
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [
+        "a chapter of this book", "named only, not taught"]
+    plt.close(fig)
+    fig, ax = plt.subplots()
+    draw_chapter_map(ax, legend=False)
+    assert ax.get_legend() is None
+    plt.close(fig)

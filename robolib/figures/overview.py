@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from matplotlib.patches import FancyBboxPatch
+from matplotlib.patches import FancyBboxPatch, Patch
 
 __all__ = ["CHAPTERS", "USES", "draw_chapter_map"]
 
@@ -22,6 +22,9 @@ CHAPTERS: dict[str, tuple[str, tuple[float, float], bool]] = {
     "11": ("11  Force and hybrid control", (3.0, -3.0), False),
 }
 
+#: the fill of a taught chapter's box; the untaught ones are white
+TAUGHT_FILL = "#dbe9f6"
+
 #: (a, b): chapter a is used by chapter b
 USES: list[tuple[str, str]] = [
     ("1", "2"), ("2", "3"), ("2", "V"), ("3", "4"), ("3", "5"), ("4", "7"), ("5", "6"),
@@ -29,7 +32,8 @@ USES: list[tuple[str, str]] = [
 ]
 
 
-def draw_chapter_map(ax, chapters=None, uses=None, width: float = 3.2, height: float = 0.5) -> dict:
+def draw_chapter_map(ax, chapters=None, uses=None, width: float = 3.2, height: float = 0.5,
+                     legend: bool = True) -> dict:
     """Draw the chapters as boxes and "is used by" as arrows on ``ax``.
 
     Parameters
@@ -42,6 +46,9 @@ def draw_chapter_map(ax, chapters=None, uses=None, width: float = 3.2, height: f
         The arrows, from the chapter used to the chapter using it; :data:`USES` by default.
     width, height : float, optional
         The size of a box, in data units.
+    legend : bool, optional
+        True (the default) adds a legend in the upper left that says what
+        the two box styles mean, so that the map reads without its colours.
 
     Returns
     -------
@@ -60,6 +67,8 @@ def draw_chapter_map(ax, chapters=None, uses=None, width: float = 3.2, height: f
     >>> boxes = draw_chapter_map(ax)
     >>> sorted(boxes) == sorted(CHAPTERS), len(ax.texts), boxes["7"].get_linestyle()  # 12 labels, 13 arrows
     (True, 25, '--')
+    >>> [t.get_text() for t in ax.get_legend().get_texts()]
+    ['a chapter of this book', 'named only, not taught']
     >>> draw_chapter_map(ax, uses=[("1", "12")])
     Traceback (most recent call last):
         ...
@@ -73,7 +82,7 @@ def draw_chapter_map(ax, chapters=None, uses=None, width: float = 3.2, height: f
     patches = {}
     for key, (label, (x, y), taught) in chapters.items():
         patches[key] = FancyBboxPatch((x - width / 2, y - height / 2), width, height, boxstyle="round,pad=0.05",
-                                      facecolor="#dbe9f6" if taught else "white",
+                                      facecolor=TAUGHT_FILL if taught else "white",
                                       edgecolor="0.25", linestyle="-" if taught else "--", lw=1.5)
         ax.add_patch(patches[key])
         ax.text(x, y, label, ha="center", va="center", fontsize=11)
@@ -83,6 +92,12 @@ def draw_chapter_map(ax, chapters=None, uses=None, width: float = 3.2, height: f
                                     patchB=patches[b], shrinkA=2, shrinkB=2))
     xs = [x for _, (x, _), _ in chapters.values()]
     ys = [y for _, (_, y), _ in chapters.values()]
+    if legend:
+        handles = [Patch(facecolor=TAUGHT_FILL, edgecolor="0.25", linestyle="-", lw=1.5,
+                         label="a chapter of this book"),
+                   Patch(facecolor="white", edgecolor="0.25", linestyle="--", lw=1.5,
+                         label="named only, not taught")]
+        ax.legend(handles=handles, loc="upper left", frameon=False, fontsize=10)
     ax.set(xlim=(min(xs) - width / 2 - 0.2, max(xs) + width / 2 + 0.2),
            ylim=(min(ys) - height - 0.2, max(ys) + height - 0.1), aspect="equal")
     ax.axis("off")

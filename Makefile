@@ -73,7 +73,13 @@ $(CHROMIUM):
 	@if [ "$$(id -u)" = 0 ]; then apt-get update -qq && apt-get install -y -qq chromium; \
 	else echo "The browser test needs Debian's chromium: run 'sudo apt-get install chromium'"; exit 1; fi
 
-browser: venv $(CHROMIUM)
+# axe-core, for the accessibility test only (never shipped in the book): pinned in its package-lock.json.
+AXE := tests/browser/axe/node_modules/.package-lock.json
+$(AXE): tests/browser/axe/package-lock.json
+	@command -v npm >/dev/null || { echo "The accessibility test needs npm (Node.js): apt-get install npm"; exit 1; }
+	cd tests/browser/axe && npm ci --no-audit --no-fund --loglevel=error
+
+browser: venv $(CHROMIUM) $(AXE)
 	$(BIN)/python -m pytest tests/browser -q
 
 # Re-execute notebooks in place in fresh kernels and store their outputs (NB=notebooks/x.ipynb for one).

@@ -60,9 +60,11 @@ sphinx:
     html_show_copyright: false
     html_last_updated_fmt: null
     nb_render_image_options: {}
+    nb_merge_streams: true  # a print split across output blocks shows as one block
     myst_heading_anchors: 3
     bibtex_reference_style: author_year
     html_static_path: [book/assets]
     html_css_files: [book.css]
+    html_js_files: [a11y.js]
     html_context:
       default_mode: auto

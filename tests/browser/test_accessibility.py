@@ -1,0 +1,65 @@
+"""WCAG 2.1 AA in the built book: axe-core on every page in light and dark mode, and the keyboard.
+
+A page fails on any violation of impact "serious" or "critical" under the
+WCAG 2.1 A and AA rules; bench/accessibility.py reports the moderate and
+minor ones.  Run `make book` first; `make test` does.
+"""
+
+from pathlib import Path
+
+import pytest
+from axe_pages import FAILING, MODES, axe_violations, html_pages, open_in_mode
+from conftest import serve
+
+HTML = Path(__file__).resolve().parents[2] / "_build" / "html"
+pytestmark = pytest.mark.skipif(not HTML.joinpath("index.html").exists(), reason="the book is not built: run `make book`")
+
+
+@pytest.fixture(scope="module")
+def base_url():
+    with serve(HTML) as url:
+        yield url
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("path", html_pages(HTML) if HTML.exists() else [])
+def test_no_serious_or_critical_wcag_violation(browser, base_url, path, mode):
+    context, page = open_in_mode(browser, base_url + path, mode)
+    try:
+        bad = [v for v in axe_violations(page) if v["impact"] in FAILING]
+    finally:
+        context.close()
+    assert not bad, "\n".join(f"{v['impact']} {v['id']} ({v['help']}): {v['targets'][:3]}" for v in bad)
+
+
+def test_equations_carry_assistive_mathml_for_screen_readers(browser, base_url):
+    context, page = open_in_mode(browser, base_url + "notebooks/ch02_spatial_descriptions.html", "light")
+    try:
+        page.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=20000)
+        page.evaluate("() => MathJax.startup.promise")
+        equations = page.locator("mjx-container").count()
+        mathml = page.locator("mjx-container mjx-assistive-mml math").count()
+    finally:
+        context.close()
+    assert equations > 20 and mathml == equations
+
+
+def test_the_keyboard_reaches_the_first_explorer_and_the_arrow_keys_move_it(browser, base_url):
+    context, page = open_in_mode(browser, base_url + "notebooks/ch03_forward_kinematics.html", "light")
+    try:
+        slider = page.locator(".robolib-scrubber input[type=range]").first
+        for presses in range(1, 1000):
+            page.keyboard.press("Tab")
+            if slider.evaluate("el => el === document.activeElement"):
+                break
+        else:
+            pytest.fail("1000 presses of Tab never reached the first explorer's slider")
+        root = page.locator(".robolib-scrubber").first
+        before = (slider.input_value(), root.locator("img").get_attribute("src"))
+        page.keyboard.press("ArrowRight")
+        after = (slider.input_value(), root.locator("img").get_attribute("src"))
+        assert int(after[0]) == int(before[0]) + 1 and after[1] != before[1], (before[0], after[0])
+        page.keyboard.press("ArrowLeft")
+        assert slider.input_value() == before[0]
+    finally:
+        context.close()

@@ -25,18 +25,25 @@ __all__ = [
     "block",
     "block_arrow",
     "AXIS_COLORS",
+    "PALETTE",
 ]
 
 #: x, y, z axes are drawn red, green, blue, as in most robotics software.
 AXIS_COLORS = ("tab:red", "tab:green", "tab:blue")
+
+#: The book's line colours: Okabe and Ito's palette, told apart by readers with any common colour-vision
+#: deficiency (yellow, the faintest on white, last).
+PALETTE = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#F0E442")
 
 
 def use_book_style() -> None:
     """Large, readable defaults for lecture screens and the HTML book.
 
     Sets matplotlib's global ``rcParams``: a 6.4 x 4.4 inch figure at 96 dpi,
-    12 pt text, a light grid, and tight bounding boxes when saving.  Every
-    chapter notebook calls it in its first cell.
+    12 pt text, a light grid, tight bounding boxes when saving, and a cycle
+    of colour-blind-safe line colours (:data:`PALETTE`).  Colour is never the
+    only difference between curves: the chapters also give them their own
+    line styles or markers.  Every chapter notebook calls it in its first cell.
 
     Examples
     --------
@@ -44,9 +51,12 @@ def use_book_style() -> None:
     >>> with mpl.rc_context():  # the doctest leaves the global style as it was
     ...     use_book_style()
     ...     print(mpl.rcParams["font.size"], mpl.rcParams["axes.grid"], mpl.rcParams["savefig.bbox"])
+    ...     print(mpl.rcParams["axes.prop_cycle"].by_key()["color"][:2])
     12.0 True tight
+    ['#0072B2', '#D55E00']
     """
     import matplotlib as mpl
+    from cycler import cycler
 
     mpl.rcParams.update(
         {
@@ -58,6 +68,7 @@ def use_book_style() -> None:
             "axes.titlesize": 13,
             "legend.fontsize": 10,
             "savefig.bbox": "tight",
+            "axes.prop_cycle": cycler(color=list(PALETTE)),
         }
     )
 

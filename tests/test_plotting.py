@@ -52,3 +52,15 @@ def test_block_arrow_joins_two_points_and_names_the_signal_above_its_middle(ax):
     assert len(ax.texts) == n + 1   # the arrow only, no label
     with pytest.raises(ValueError, match="p"):
         block_arrow(ax, (0, 0, 0), (1, 1))
+
+
+def test_the_book_style_cycles_through_the_colour_blind_safe_palette():
+    import matplotlib as mpl
+
+    from robolib.plotting import PALETTE, use_book_style
+
+    with mpl.rc_context():
+        use_book_style()
+        colours = mpl.rcParams["axes.prop_cycle"].by_key()["color"]
+    assert colours == list(PALETTE) and len(set(PALETTE)) == len(PALETTE) == 8
+    assert "#0072B2" in PALETTE and "tab:green" not in colours   # Okabe-Ito, not matplotlib's default red/green pair

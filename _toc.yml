@@ -20,3 +20,4 @@ parts:
       - file: book/errata
       - file: book/glossary
       - file: book/references
+      - file: book/accessibility

@@ -19,7 +19,10 @@ from numpy.typing import ArrayLike
 
 from ._validate import as_nonnegative
 
-__all__ = ["Comparison", "Row", "compare", "printed_tol", "check", "self_check", "parse_printed", "compare_printed", "fmt", "fmt_diff"]
+__all__ = [
+    "Comparison", "Row", "compare", "printed_tol", "check", "self_check", "parse_printed", "compare_printed",
+    "fmt", "fmt_diff",
+]
 
 
 #: Differences below this are rounding noise, whose last bits vary between machines;
@@ -231,7 +234,9 @@ class Comparison:
         printed_arr = np.asarray(printed, dtype=float)
         ours_arr = np.asarray(ours, dtype=float)
         if printed_arr.shape != ours_arr.shape:
-            raise ValueError(f"{quantity}: the value from {source} has shape {printed_arr.shape}, {by}'s {ours_arr.shape}")
+            raise ValueError(
+                f"{quantity}: the value from {source} has shape {printed_arr.shape}, {by}'s {ours_arr.shape}"
+            )
         diff = float(np.max(np.abs(printed_arr - ours_arr)))
         agrees = diff <= tol + NOISE  # a value exactly half a unit off is not lost to rounding noise
         verdict = f"agrees (within {tol:g})" if agrees else f"differs (beyond {tol:g})"
@@ -297,7 +302,8 @@ class Comparison:
         head = (f"<tr><th>quantity</th><th>{html.escape(heads[0])}</th><th>{html.escape(heads[1])}</th>"
                 "<th>max |diff|</th><th>verdict</th></tr>")
         body = "".join(
-            f"<tr><td>{html.escape(r.quantity)}</td>{cell(r.source, r.reference, r.digits)}{cell(r.by, r.ours, r.digits)}"
+            f"<tr><td>{html.escape(r.quantity)}</td>"
+            f"{cell(r.source, r.reference, r.digits)}{cell(r.by, r.ours, r.digits)}"
             f"<td>{html.escape(fmt_diff(r.diff))}</td>"
             f"<td>{'&#10004; ' if r.agrees else '&#10008; '}{html.escape(r.verdict)}</td></tr>"
             for r in self.rows

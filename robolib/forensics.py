@@ -100,7 +100,7 @@ def search(inputs: dict, printed: ArrayLike, n: int, tol: float = 1e-3) -> list:
     >>> found = search({"A": A, "B": B}, (A @ typo)[:3], 1)
     >>> found
     [[(('B', 2, 3), 40.0)]]
-    >>> np.allclose(apply_slips({"A": A, "B": B}, found[0]), A @ typo)
+    >>> np.allclose(apply_slips({"A": A, "B": B}, found[0]), A @ typo, rtol=0)
     True
     """
     inputs = {name: np.asarray(M, dtype=float) for name, M in inputs.items()}

@@ -208,10 +208,10 @@ def is_puma560_like(arm: SerialArm) -> bool:
     table = arm.dh_table()
     alpha, a, d, theta = table.T
     return bool(
-        np.allclose(alpha, _PUMA_ALPHA, atol=1e-12)
-        and np.allclose(a[[0, 1, 4, 5]], 0.0, atol=1e-12)
-        and np.allclose(d[[0, 1, 4, 5]], 0.0, atol=1e-12)
-        and np.allclose(theta, 0.0, atol=1e-12)
+        np.allclose(alpha, _PUMA_ALPHA, atol=1e-12, rtol=0)
+        and np.allclose(a[[0, 1, 4, 5]], 0.0, atol=1e-12, rtol=0)
+        and np.allclose(d[[0, 1, 4, 5]], 0.0, atol=1e-12, rtol=0)
+        and np.allclose(theta, 0.0, atol=1e-12, rtol=0)
         and a[2] > 0
     )
 

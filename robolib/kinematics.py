@@ -113,7 +113,7 @@ def link_transform(alpha: float, a: float, d: float, theta: float) -> np.ndarray
     >>> screw_z = transform(rotz(0.5), [0.0, 0.0, 0.1])   # Rz(theta) Dz(d)
     >>> bool(np.allclose(link_transform(0.3, 0.2, 0.1, 0.5), screw_x @ screw_z, rtol=0, atol=1e-15))
     True
-    >>> bool(np.allclose(link_transform(0.3, 0.2, 0.1, 0.5), screw_z @ screw_x))   # standard DH
+    >>> bool(np.allclose(link_transform(0.3, 0.2, 0.1, 0.5), screw_z @ screw_x, rtol=0))   # standard DH
     False
     """
     alpha, a = as_scalar(alpha, "alpha"), as_scalar(a, "a")
@@ -561,7 +561,7 @@ def link_frames(arm: SerialArm, q: ArrayLike, check: bool = True) -> np.ndarray:
     >>> frames = link_frames(arm, q)
     >>> frames.shape, frames[:, :2, 3].round(4).tolist()
     ((4, 4, 4), [[0.0, 0.0], [0.0866, 0.05], [0.1208, 0.144], [0.1121, 0.1932]])
-    >>> bool(np.allclose(frames[-1], fk(arm, q))), link_frames(arm, np.zeros((5, 3))).shape
+    >>> bool(np.allclose(frames[-1], fk(arm, q), rtol=0)), link_frames(arm, np.zeros((5, 3))).shape
     (True, (5, 4, 4, 4))
     """
     if check:

@@ -327,7 +327,7 @@ def draw_arm(
         for T, name in zip(all_T, names):
             draw_frame(ax, T, "", length)
             for group in groups:
-                if np.allclose(group[0][:3, 3], T[:3, 3], atol=1e-9 * reach):
+                if np.allclose(group[0][:3, 3], T[:3, 3], atol=1e-9 * reach, rtol=0):
                     group[1].append(name)
                     break
             else:
@@ -395,7 +395,7 @@ class ArmDrawing:
     >>> drawing = ArmDrawing(ax, arm, [0, 0, 0])
     >>> len(ax.lines)  # links, joints, and the x and y lines of the tool triad
     4
-    >>> bool(np.allclose(drawing.update([0.1, 0.2, 0.3])[-1], fk(arm, [0.1, 0.2, 0.3])[:3, 3]))
+    >>> bool(np.allclose(drawing.update([0.1, 0.2, 0.3])[-1], fk(arm, [0.1, 0.2, 0.3])[:3, 3], rtol=0))
     True
     """
 

@@ -192,7 +192,7 @@ def skew(v: ArrayLike) -> np.ndarray:
     --------
     >>> skew([1, 2, 3]).tolist()
     [[0.0, -3.0, 2.0], [3.0, 0.0, -1.0], [-2.0, 1.0, 0.0]]
-    >>> bool(np.allclose(skew([1, 2, 3]) @ [4, 5, 6], np.cross([1, 2, 3], [4, 5, 6])))
+    >>> bool(np.allclose(skew([1, 2, 3]) @ [4, 5, 6], np.cross([1, 2, 3], [4, 5, 6]), rtol=0))
     True
     """
     x, y, z = as_vector(v, 3, "v")
@@ -552,7 +552,7 @@ def inverse_transform(T: ArrayLike, tol: float = ROTATION_TOL) -> np.ndarray:
            [ 0.,  0.,  1.,  0.],
            [ 0.,  0.,  0.,  1.]])
     >>> T = transform(rotx(0.3) @ rotz(1.1), [0.2, -1.0, 0.5])
-    >>> bool(np.allclose(inverse_transform(T) @ T, np.eye(4), atol=1e-12))
+    >>> bool(np.allclose(inverse_transform(T) @ T, np.eye(4), atol=1e-12, rtol=0))
     True
     """
     T = as_transform(T, "T", tol)
@@ -710,9 +710,9 @@ def fixed_xyz(gamma: float, beta: float, alpha: float) -> np.ndarray:
     Examples
     --------
     >>> R = fixed_xyz(0.3, 0.2, 0.1)
-    >>> bool(np.allclose(R, rotz(0.1) @ roty(0.2) @ rotx(0.3)))
+    >>> bool(np.allclose(R, rotz(0.1) @ roty(0.2) @ rotx(0.3), rtol=0))
     True
-    >>> bool(np.allclose(R, euler_zyx(0.1, 0.2, 0.3)))
+    >>> bool(np.allclose(R, euler_zyx(0.1, 0.2, 0.3), rtol=0))
     True
     """
     return rotz(alpha) @ roty(beta) @ rotx(gamma)
@@ -771,7 +771,7 @@ def to_fixed_xyz(R: ArrayLike, tol: float = ROTATION_TOL) -> tuple[float, float,
     >>> gamma, beta, alpha = to_fixed_xyz(R)
     >>> print(f"{np.degrees(gamma):.6f} {np.degrees(beta):.6f} {np.degrees(alpha) + 0.0:.6f}")
     20.000000 90.000000 0.000000
-    >>> bool(np.allclose(fixed_xyz(gamma, beta, alpha), R, atol=1e-12))
+    >>> bool(np.allclose(fixed_xyz(gamma, beta, alpha), R, atol=1e-12, rtol=0))
     True
 
     At beta = -90 degrees only gamma + alpha = 40 degrees is determined:
@@ -780,7 +780,7 @@ def to_fixed_xyz(R: ArrayLike, tol: float = ROTATION_TOL) -> tuple[float, float,
     >>> gamma, beta, alpha = to_fixed_xyz(R)
     >>> print(f"{np.degrees(gamma):.6f} {np.degrees(beta):.6f} {np.degrees(alpha) + 0.0:.6f}")
     40.000000 -90.000000 0.000000
-    >>> bool(np.allclose(fixed_xyz(gamma, beta, alpha), R, atol=1e-12))
+    >>> bool(np.allclose(fixed_xyz(gamma, beta, alpha), R, atol=1e-12, rtol=0))
     True
     """
     R = as_rotation(R, "R", tol)
@@ -841,7 +841,7 @@ def euler_zyx(alpha: float, beta: float, gamma: float) -> np.ndarray:
 
     Examples
     --------
-    >>> bool(np.allclose(euler_zyx(0.1, 0.2, 0.3), fixed_xyz(0.3, 0.2, 0.1)))
+    >>> bool(np.allclose(euler_zyx(0.1, 0.2, 0.3), fixed_xyz(0.3, 0.2, 0.1), rtol=0))
     True
 
     Rotating about the moving axes: after a quarter turn about Z the moving
@@ -898,7 +898,7 @@ def to_euler_zyx(R: ArrayLike, tol: float = ROTATION_TOL) -> tuple[float, float,
     >>> alpha, beta, gamma = to_euler_zyx(R)
     >>> print(f"{np.degrees(alpha) + 0.0:.6f} {np.degrees(beta):.6f} {np.degrees(gamma):.6f}")
     0.000000 90.000000 20.000000
-    >>> bool(np.allclose(euler_zyx(alpha, beta, gamma), R, atol=1e-12))
+    >>> bool(np.allclose(euler_zyx(alpha, beta, gamma), R, atol=1e-12, rtol=0))
     True
     """
     gamma, beta, alpha = to_fixed_xyz(R, tol)
@@ -945,7 +945,7 @@ def euler_zyz(alpha: float, beta: float, gamma: float) -> np.ndarray:
     Examples
     --------
     >>> R = euler_zyz(0.1, 0.2, 0.3)
-    >>> bool(np.allclose(R, rotz(0.1) @ roty(0.2) @ rotz(0.3)))
+    >>> bool(np.allclose(R, rotz(0.1) @ roty(0.2) @ rotz(0.3), rtol=0))
     True
     """
     return rotz(alpha) @ roty(beta) @ rotz(gamma)
@@ -1001,7 +1001,7 @@ def to_euler_zyz(R: ArrayLike, tol: float = ROTATION_TOL) -> tuple[float, float,
     >>> alpha, beta, gamma = to_euler_zyz(R)
     >>> print(f"{np.degrees(alpha) + 0.0:.6f} {np.degrees(beta) + 0.0:.6f} {np.degrees(gamma):.6f}")
     0.000000 0.000000 40.000000
-    >>> bool(np.allclose(euler_zyz(alpha, beta, gamma), R, atol=1e-12))
+    >>> bool(np.allclose(euler_zyz(alpha, beta, gamma), R, atol=1e-12, rtol=0))
     True
 
     At beta = 180 degrees only gamma - alpha = -20 degrees is determined:
@@ -1010,7 +1010,7 @@ def to_euler_zyz(R: ArrayLike, tol: float = ROTATION_TOL) -> tuple[float, float,
     >>> alpha, beta, gamma = to_euler_zyz(R)
     >>> print(f"{np.degrees(alpha) + 0.0:.6f} {np.degrees(beta):.6f} {np.degrees(gamma):.6f}")
     0.000000 180.000000 -20.000000
-    >>> bool(np.allclose(euler_zyz(alpha, beta, gamma), R, atol=1e-12))
+    >>> bool(np.allclose(euler_zyz(alpha, beta, gamma), R, atol=1e-12, rtol=0))
     True
     """
     R = as_rotation(R, "R", tol)

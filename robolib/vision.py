@@ -965,8 +965,10 @@ def frequency_filter(
 
     >>> img = np.random.default_rng(0).uniform(0, 255, (8, 8))
     >>> lp, hp = frequency_filter(img, 0.3), frequency_filter(img, 0.3, kind="highpass")
-    >>> bool(np.allclose(lp + hp, img)), bool(np.isclose(lp.mean(), img.mean())), bool(abs(hp.mean()) < 1e-9)
-    (True, True, True)
+    >>> bool(np.allclose(lp + hp, img, rtol=0)), bool(np.isclose(lp.mean(), img.mean(), rtol=0))
+    (True, True)
+    >>> bool(abs(hp.mean()) < 1e-9)
+    True
     >>> frequency_filter(np.zeros((8, 8, 3)), 0.3, shape="ideal").shape  # colour: channel by channel
     (8, 8, 3)
     """
@@ -1007,7 +1009,7 @@ def lowpass(image: ArrayLike, cutoff: float, shape: str = "gaussian", order: int
     --------
     >>> img = np.random.default_rng(0).uniform(0, 255, (8, 8))
     >>> smooth = lowpass(img, 0.2)
-    >>> bool(smooth.std() < img.std()), bool(np.isclose(smooth.mean(), img.mean()))  # less varied, same mean
+    >>> bool(smooth.std() < img.std()), bool(np.isclose(smooth.mean(), img.mean(), rtol=0))  # less varied, same mean
     (True, True)
     """
     return frequency_filter(image, cutoff, "lowpass", shape, order)
@@ -1039,7 +1041,7 @@ def highpass(image: ArrayLike, cutoff: float, shape: str = "gaussian", order: in
     Examples
     --------
     >>> img = np.random.default_rng(0).uniform(0, 255, (8, 8))
-    >>> bool(np.allclose(highpass(img, 0.2) + lowpass(img, 0.2), img))
+    >>> bool(np.allclose(highpass(img, 0.2) + lowpass(img, 0.2), img, rtol=0))
     True
     >>> float(np.abs(highpass(np.full((8, 8), 90.0), 0.2)).max().round(9))  # a flat image has no edges
     0.0
@@ -1104,7 +1106,7 @@ def correlate(image: ArrayLike, kernel: ArrayLike, border: str = "reflect101") -
     >>> import cv2
     >>> img = np.random.default_rng(0).uniform(0, 255, (8, 8))
     >>> k = np.array([[0.0, 1.0, 2.0], [0.0, 0.0, 0.0], [-1.0, 0.0, 0.0]])
-    >>> bool(np.allclose(correlate(img, k), cv2.filter2D(img, -1, k, borderType=cv2.BORDER_REFLECT_101)))
+    >>> bool(np.allclose(correlate(img, k), cv2.filter2D(img, -1, k, borderType=cv2.BORDER_REFLECT_101), rtol=0))
     True
     """
     img = as_image(image).astype(float)
@@ -1169,7 +1171,7 @@ def mean_filter(image: ArrayLike, size: int = 3, backend: str = "numpy") -> np.n
     The numpy and OpenCV backends agree:
 
     >>> img = np.random.default_rng(0).integers(0, 256, (8, 8)).astype(np.uint8)
-    >>> bool(np.allclose(mean_filter(img, 5), mean_filter(img, 5, backend="opencv")))
+    >>> bool(np.allclose(mean_filter(img, 5), mean_filter(img, 5, backend="opencv"), rtol=0))
     True
     """
     img = as_image(image).astype(float)
@@ -1277,7 +1279,7 @@ def gaussian_kernel(size: int, sigma: float) -> np.ndarray:
     >>> gaussian_kernel(3, 1.0).round(4).tolist()
     [0.2741, 0.4519, 0.2741]
     >>> import cv2
-    >>> bool(np.allclose(gaussian_kernel(7, 1.5), cv2.getGaussianKernel(7, 1.5).ravel()))
+    >>> bool(np.allclose(gaussian_kernel(7, 1.5), cv2.getGaussianKernel(7, 1.5).ravel(), rtol=0))
     True
     """
     size = _odd_size(size)
@@ -1333,16 +1335,16 @@ def gaussian_filter(image: ArrayLike, sigma: float, size: int | None = None, bac
     Examples
     --------
     >>> img = np.random.default_rng(0).uniform(0, 255, (16, 16))
-    >>> bool(np.allclose(gaussian_filter(img, 1.0), gaussian_filter(img, 1.0, backend="opencv")))
+    >>> bool(np.allclose(gaussian_filter(img, 1.0), gaussian_filter(img, 1.0, backend="opencv"), rtol=0))
     True
 
     OpenCV's default window for a float image is 8 sigma + 1 = 9 taps here, not our 7:
 
     >>> import cv2
     >>> opencv_default = cv2.GaussianBlur(img, (0, 0), 1.0)
-    >>> bool(np.allclose(opencv_default, gaussian_filter(img, 1.0)))
+    >>> bool(np.allclose(opencv_default, gaussian_filter(img, 1.0), rtol=0))
     False
-    >>> bool(np.allclose(opencv_default, gaussian_filter(img, 1.0, size=9)))
+    >>> bool(np.allclose(opencv_default, gaussian_filter(img, 1.0, size=9), rtol=0))
     True
 
     and for a ``uint8`` image 6 sigma + 1, which for sigma = 3 is 19 taps, not 25:
@@ -1402,7 +1404,7 @@ def sobel(image: ArrayLike, backend: str = "numpy") -> tuple[np.ndarray, np.ndar
     >>> gx[2].tolist(), float(np.abs(gy).max())
     ([0.0, 80.0, 80.0, 80.0, 0.0], 0.0)
     >>> ox, oy = sobel(ramp, backend="opencv")
-    >>> bool(np.allclose(ox, gx) and np.allclose(oy, gy))
+    >>> bool(np.allclose(ox, gx, rtol=0) and np.allclose(oy, gy, rtol=0))
     True
     """
     img = as_image(image).astype(float)
@@ -1480,7 +1482,7 @@ def laplacian(image: ArrayLike, backend: str = "numpy") -> np.ndarray:
     >>> img[2, 2] = 1.0
     >>> laplacian(img)[1:4, 1:4].tolist()
     [[0.0, 1.0, 0.0], [1.0, -4.0, 1.0], [0.0, 1.0, 0.0]]
-    >>> bool(np.allclose(laplacian(img), laplacian(img, backend="opencv")))
+    >>> bool(np.allclose(laplacian(img), laplacian(img, backend="opencv"), rtol=0))
     True
     """
     img = as_image(image).astype(float)
@@ -1702,9 +1704,9 @@ def fourier_reconstruct(signal: ArrayLike, n_harmonics: int = 4) -> np.ndarray:
     Examples
     --------
     >>> pixels, values = pixel_row()
-    >>> bool(np.allclose(fourier_reconstruct(values, 8), values))  # N // 2 = 8: every harmonic, exact
+    >>> bool(np.allclose(fourier_reconstruct(values, 8), values, rtol=0))  # N // 2 = 8: every harmonic, exact
     True
-    >>> bool(np.allclose(fourier_reconstruct(values, 0), values.mean()))  # no harmonic: the mean
+    >>> bool(np.allclose(fourier_reconstruct(values, 0), values.mean(), rtol=0))  # no harmonic: the mean
     True
     >>> rebuilt = fourier_reconstruct(values, 4)
     >>> bool(rebuilt[pixels == 136][0] < 250)  # the noise spike is flattened

@@ -181,18 +181,18 @@ def test_answers_are_computed_once(monkeypatch):
 
 def test_some_answers_against_independent_references():
     # the nearest IK solution is the configuration the chapter's goal was made from
-    assert np.allclose(answers.expected("ex-ch04-nearest")[0], np.radians([30, -40, -50, 40, 50, 20]))
+    assert np.allclose(answers.expected("ex-ch04-nearest")[0], np.radians([30, -40, -50, 40, 50, 20]), rtol=0)
     # the inverse of a rotation is its transpose; Z-Y-Z angles become Z-X-Z ones with alpha + 90, gamma - 90
     from robolib.transforms import rotx
 
-    assert np.allclose(answers.expected("ex-ch02-inverse-rotation")[0], rotx(np.radians(60)).T)
-    assert np.allclose(answers.expected("ex-ch02-zxz")[0], [120.0, 40.0, -40.0])  # Z-Y-Z (30, 40, 50) = Z-X-Z (30 + 90, 40, 50 - 90)
+    assert np.allclose(answers.expected("ex-ch02-inverse-rotation")[0], rotx(np.radians(60)).T, rtol=0)
+    assert np.allclose(answers.expected("ex-ch02-zxz")[0], [120.0, 40.0, -40.0], rtol=0)  # Z-Y-Z (30, 40, 50) = Z-X-Z (30 + 90, 40, 50 - 90)
     # the PUMA's largest wrist distance, with Craig's dimensions but a forearm d4 = 0.5 m
-    assert np.isclose(answers.expected("ex-ch03-reach")[0], np.sqrt((0.4318 + np.hypot(0.0203, 0.5)) ** 2 + 0.15005**2))
+    assert np.isclose(answers.expected("ex-ch03-reach")[0], np.sqrt((0.4318 + np.hypot(0.0203, 0.5)) ** 2 + 0.15005**2), rtol=0)
     # eq. 4.14-4.28 by hand: (0, 90, 0) and (90, -90, 90) degrees
-    assert np.allclose(np.degrees(answers.expected("ex-ch04-planar")[0]), [[0, 90, 0], [90, -90, 90]])
+    assert np.allclose(np.degrees(answers.expected("ex-ch04-planar")[0]), [[0, 90, 0], [90, -90, 90]], rtol=0)
     # uniform rods: M11 = 1/3 + 1 + 1/3 + 1 at theta2 = 0
-    assert np.isclose(answers.expected("ex-ch06-rods")[0], 8 / 3)
+    assert np.isclose(answers.expected("ex-ch06-rods")[0], 8 / 3, rtol=0)
 
 
 def test_every_self_check_in_the_notebooks_names_an_exercise_of_that_notebook():

@@ -34,7 +34,7 @@ def reference_free_response(m, b, k, x0, xd0, t):
 def test_roots_solve_the_characteristic_equation(m, b, k):
     ours = ctl.characteristic_roots(m, b, k)
     ref = np.roots([m, b, k]).astype(complex)
-    assert np.allclose(sorted(ours, key=lambda z: (z.real, z.imag)), sorted(ref, key=lambda z: (z.real, z.imag)), atol=1e-6 * (1 + abs(b) + abs(k)))
+    assert np.allclose(sorted(ours, key=lambda z: (z.real, z.imag)), sorted(ref, key=lambda z: (z.real, z.imag)), atol=1e-6 * (1 + abs(b) + abs(k)), rtol=0)
 
 
 def test_classification_of_the_three_damping_cases():
@@ -68,14 +68,14 @@ def test_free_response_matches_solve_ivp(m, b, k, x0, xd0):
     x, xd = ctl.free_response(m, b, k, x0, xd0, t)
     xr, xdr = reference_free_response(m, b, k, x0, xd0, t)
     scale = 1 + abs(x0) + abs(xd0)
-    assert np.allclose(x, xr, atol=1e-7 * scale)
-    assert np.allclose(xd, xdr, atol=1e-6 * scale * (1 + math.sqrt(k / m)))
+    assert np.allclose(x, xr, atol=1e-7 * scale, rtol=0)
+    assert np.allclose(xd, xdr, atol=1e-6 * scale * (1 + math.sqrt(k / m)), rtol=0)
 
 
 @pytest.mark.parametrize("b", [8.0, 8.0 * (1 + 1e-12), 2.0, 20.0])
 def test_free_response_at_the_start_is_the_initial_condition(b):
     x, xd = ctl.free_response(1.0, b, 16.0, 0.7, -0.3, [0.0])
-    assert np.allclose([x[0], xd[0]], [0.7, -0.3])
+    assert np.allclose([x[0], xd[0]], [0.7, -0.3], rtol=0)
 
 
 # ----------------------------------------------------------------------------
@@ -104,7 +104,7 @@ def test_negative_gains_are_fine_when_the_closed_loop_stays_positive():
 def test_critical_gains_give_critical_damping_and_the_stiffness(m, b, k, stiffness):
     kp, kv = ctl.critical_gains(m, b, k, stiffness)
     bp, kpr = b + kv, k + kp
-    assert np.isclose(kpr, stiffness)
+    assert np.isclose(kpr, stiffness, rtol=0)
     assert ctl.classify(m, bp, kpr) == "critically damped"
 
 
@@ -112,8 +112,8 @@ def test_critical_gains_give_critical_damping_and_the_stiffness(m, b, k, stiffne
 @given(pos, nonneg, nonneg, st.floats(0.5, 30), st.floats(0.05, 3))
 def test_gains_for_place_the_natural_frequency_and_damping(m, b, k, wn, zeta):
     kp, kv = ctl.gains_for(m, b, k, wn, zeta)
-    assert np.isclose(ctl.natural_frequency(m, k + kp), wn)
-    assert np.isclose(ctl.damping_ratio(m, b + kv, k + kp), zeta)
+    assert np.isclose(ctl.natural_frequency(m, k + kp), wn, rtol=0)
+    assert np.isclose(ctl.damping_ratio(m, b + kv, k + kp), zeta, rtol=0)
 
 
 # ----------------------------------------------------------------------------
@@ -166,8 +166,8 @@ def test_overdamped_decays_at_the_slow_root():
 def test_pd_simulation_matches_the_closed_form(m, b, k, kp, kv, x0, xd0):
     r = ctl.pd_control(m, b, k, kp, kv, x0=x0, xd0=xd0, duration=2.0, dt=1e-3)
     x, xd = ctl.free_response(m, b + kv, k + kp, x0, xd0, r.t)
-    assert np.allclose(r.x, x, atol=1e-7)
-    assert np.allclose(r.xd, xd, atol=1e-6)
+    assert np.allclose(r.x, x, atol=1e-7, rtol=0)
+    assert np.allclose(r.xd, xd, atol=1e-6, rtol=0)
 
 
 # ----------------------------------------------------------------------------
@@ -201,22 +201,22 @@ def test_trajectory_boundary_conditions_and_derivatives(make):
     q0, qf, tf = np.array([0.2, -1.0]), np.array([1.5, 0.5]), 1.7
     traj = make(q0, qf, tf, qd0=[0.3, 0.0], qdf=[-0.2, 0.1])
     q, qd, qdd = traj(np.array([0.0, tf]))
-    assert np.allclose(q, [q0, qf]) and np.allclose(qd, [[0.3, 0.0], [-0.2, 0.1]])
+    assert np.allclose(q, [q0, qf], rtol=0) and np.allclose(qd, [[0.3, 0.0], [-0.2, 0.1]], rtol=0)
     t = np.linspace(0.1, tf - 0.1, 9)
     h = 1e-5
     qp, _, _ = traj(t + h)
     qm, _, _ = traj(t - h)
     q, qd, qdd = traj(t)
-    assert np.allclose(qd, (qp - qm) / (2 * h), atol=1e-6)
+    assert np.allclose(qd, (qp - qm) / (2 * h), atol=1e-6, rtol=0)
     _, qdp, _ = traj(t + h)
     _, qdm, _ = traj(t - h)
-    assert np.allclose(qdd, (qdp - qdm) / (2 * h), atol=1e-5)
+    assert np.allclose(qdd, (qdp - qdm) / (2 * h), atol=1e-5, rtol=0)
 
 
 def test_quintic_starts_and_stops_with_zero_acceleration():
     traj = ctl.quintic_trajectory([0.0, 1.0], [2.0, -1.0], 2.0)
     q, qd, qdd = traj(np.array([0.0, 2.0, 3.0]))
-    assert np.allclose(qdd, 0) and np.allclose(qd, 0) and np.allclose(q[2], [2.0, -1.0])
+    assert np.allclose(qdd, 0, rtol=0) and np.allclose(qd, 0, rtol=0) and np.allclose(q[2], [2.0, -1.0], rtol=0)
 
 
 def test_scalar_trajectory_returns_scalars_per_time():
@@ -233,7 +233,7 @@ def test_trajectory_following_with_an_exact_model_has_no_error():
     traj = ctl.quintic_trajectory(0.0, 1.0, 1.5)
     r = ctl.servo(2.0, 3.0, 5.0, 100.0, 20.0, reference=traj, duration=2.0)
     assert np.max(np.abs(r.e)) < 1e-9
-    assert np.allclose(r.x[-1], 1.0)
+    assert np.allclose(r.x[-1], 1.0, rtol=0)
 
 
 @settings(max_examples=15, deadline=None)
@@ -244,8 +244,8 @@ def test_the_error_obeys_the_unit_mass_error_equation(m, b, k, kp, zeta, e0, ed0
     traj = ctl.quintic_trajectory(0.0, 1.0, 1.0)
     r = ctl.servo(m, b, k, kp, kv, reference=traj, x0=-e0, xd0=-ed0, duration=2.0, dt=5e-4)
     e, ed = ctl.free_response(1.0, kv, kp, e0, ed0, r.t)
-    assert np.allclose(r.e, e, atol=1e-7)
-    assert np.allclose(r.ed, ed, atol=1e-6 * (1 + kp))
+    assert np.allclose(r.e, e, atol=1e-7, rtol=0)
+    assert np.allclose(r.ed, ed, atol=1e-6 * (1 + kp), rtol=0)
 
 
 @pytest.mark.parametrize("m", [1.0, 2.5])
@@ -254,7 +254,7 @@ def test_pd_steady_state_error_is_f_dist_over_kp(m, kp, f_dist):
     kv = 2 * math.sqrt(kp)
     r = ctl.servo(m, 0.5, 2.0, kp, kv, reference=0.3, f_dist=f_dist, duration=4.0)
     assert np.isclose(r.e[-1], f_dist / (m * kp), rtol=1e-6)  # (9.56), with the 1/m of a non-unit mass
-    assert np.isclose(ctl.steady_state_error(kp, f_dist, m), f_dist / (m * kp))
+    assert np.isclose(ctl.steady_state_error(kp, f_dist, m), f_dist / (m * kp), rtol=0)
 
 
 @pytest.mark.parametrize("ki", [50.0, 200.0, 800.0])
@@ -370,7 +370,7 @@ def test_computed_torque_with_an_exact_model_tracks_exactly(arm, path):
     r = ctl.computed_torque(arm, path, kp=100.0, kv=20.0, duration=1.5, dt=0.005)
     assert r.q.shape == (301, 2)
     assert np.max(np.abs(r.e)) < 1e-7
-    assert np.allclose(r.q[-1], [np.pi / 2, -np.pi / 3], atol=1e-8)
+    assert np.allclose(r.q[-1], [np.pi / 2, -np.pi / 3], atol=1e-8, rtol=0)
 
 
 def test_computed_torque_decouples_the_joints_into_the_unit_mass_error_equation(arm, path):
@@ -380,7 +380,7 @@ def test_computed_torque_decouples_the_joints_into_the_unit_mass_error_equation(
     r = ctl.computed_torque(arm, path, kp=kp, kv=kv, q0=-e0, duration=1.5, dt=0.002)
     for j in range(2):
         e, _ = ctl.free_response(1.0, kv[j], kp[j], e0[j], 0.0, r.t)
-        assert np.allclose(r.e[:, j], e, atol=1e-7)
+        assert np.allclose(r.e[:, j], e, atol=1e-7, rtol=0)
 
 
 def test_computed_torque_steady_state_error_from_a_wrong_payload(arm, path):
@@ -397,7 +397,7 @@ def test_computed_torque_steady_state_error_from_a_wrong_payload(arm, path):
         q = qf - e
         e = np.linalg.solve(kp * dynamics.mass_matrix(model, q), dynamics.gravity_terms(arm, q, G) - dynamics.gravity_terms(model, q, G))
     assert np.linalg.norm(e) > 1e-3
-    assert np.allclose(r.e[-1], e, atol=1e-6)
+    assert np.allclose(r.e[-1], e, atol=1e-6, rtol=0)
 
 
 def test_open_loop_feedforward_tracks_only_with_a_perfect_model(arm, path):
@@ -458,8 +458,8 @@ def test_pd_explorer_draws_the_roots_and_the_response():
 
     ex = PDExplorer(1.0, 1.0, 1.0)
     assert ex.draw(15.0, 7.0) == "critically damped"
-    assert np.allclose(ex.roots.get_xdata(), -4.0)
-    assert np.allclose(ex.line.get_ydata(), ctl.free_response(1, 8, 16, 1.0, 0.0, ex.t)[0])
+    assert np.allclose(ex.roots.get_xdata(), -4.0, rtol=0)
+    assert np.allclose(ex.line.get_ydata(), ctl.free_response(1, 8, 16, 1.0, 0.0, ex.t)[0], rtol=0)
     assert ex.draw(60.0, 3.0) == "underdamped"
     first, second = ex.render(15.0, 7.0), ex.render(60.0, 3.0)
     assert first[:8] == b"\x89PNG\r\n\x1a\n" and first != second

@@ -86,7 +86,7 @@ def test_parallel_axis_against_a_point_cloud():
     p = pts + shift
     mi = 3.0 / len(p)
     I_origin = mi * (np.sum(p * p) * np.eye(3) - p.T @ p)
-    np.testing.assert_allclose(parallel_axis(Ic, 3.0, shift), I_origin, atol=1e-12)
+    np.testing.assert_allclose(parallel_axis(Ic, 3.0, shift), I_origin, atol=1e-12, rtol=0)
     assert np.all(point_mass_inertia() == 0)
 
 
@@ -126,11 +126,11 @@ def test_tau_is_M_qdd_plus_V_plus_G(data):
     g = np.array([0.3, -1.0, -9.81])
     tau = newton_euler(arm, q, qd, qdd, gravity=g)
     M = mass_matrix(arm, q)
-    np.testing.assert_allclose(M, M.T, atol=1e-10)
+    np.testing.assert_allclose(M, M.T, atol=1e-10, rtol=0)
     assert np.all(np.linalg.eigvalsh(M) > 0)
-    np.testing.assert_allclose(tau, M @ qdd + velocity_terms(arm, q, qd) + gravity_terms(arm, q, g), atol=1e-9)
+    np.testing.assert_allclose(tau, M @ qdd + velocity_terms(arm, q, qd) + gravity_terms(arm, q, g), atol=1e-9, rtol=0)
     cs = configuration_space(arm, q, g)
-    np.testing.assert_allclose(cs.torque(qd, qdd), tau, atol=1e-9)
+    np.testing.assert_allclose(cs.torque(qd, qdd), tau, atol=1e-9, rtol=0)
 
 
 @settings(max_examples=40, deadline=None)
@@ -172,12 +172,12 @@ def test_batch_equals_single_and_trace_equals_steps(data):
     tau_b = newton_euler(arm, Q, QD, QDD, f_tip=ft, n_tip=nt)
     assert tau_b.shape == (m, arm.n)
     for k in range(m):
-        np.testing.assert_allclose(tau_b[k], newton_euler(arm, Q[k], QD[k], QDD[k], f_tip=ft, n_tip=nt), atol=1e-10)
-    np.testing.assert_allclose(mass_matrix(arm, Q)[1], mass_matrix(arm, Q[1]), atol=1e-10)
-    np.testing.assert_allclose(forward_dynamics(arm, Q, QD, tau_b, f_tip=ft, n_tip=nt), QDD, atol=1e-7)
+        np.testing.assert_allclose(tau_b[k], newton_euler(arm, Q[k], QD[k], QDD[k], f_tip=ft, n_tip=nt), atol=1e-10, rtol=0)
+    np.testing.assert_allclose(mass_matrix(arm, Q)[1], mass_matrix(arm, Q[1]), atol=1e-10, rtol=0)
+    np.testing.assert_allclose(forward_dynamics(arm, Q, QD, tau_b, f_tip=ft, n_tip=nt), QDD, atol=1e-7, rtol=0)
     # the trace of state 0, against one step at a time
     tau, tr = newton_euler(arm, Q[0], QD[0], QDD[0], f_tip=ft, n_tip=nt, trace=True)
-    np.testing.assert_allclose(tau, tau_b[0], atol=1e-10)
+    np.testing.assert_allclose(tau, tau_b[0], atol=1e-10, rtol=0)
     from robolib.chain import link_rotations_origins as _link_rp
 
     Rs = [(R[0], P[0]) for R, P in _link_rp(arm, Q[:1])]
@@ -186,7 +186,7 @@ def test_batch_equals_single_and_trace_equals_steps(data):
         w, e, a = outward_step(Rs[i][0], w, e, a, Rs[i][1], QD[0, i], QDD[0, i], link.joint)
         ac, F, N = link_forces(w, e, a, link.com, link.mass, link.inertia)
         for name, val in (("omega", w), ("omegadot", e), ("vdot", a), ("vdot_c", ac), ("F", F), ("N", N)):
-            np.testing.assert_allclose(getattr(tr, name)[i], val, atol=1e-10)
+            np.testing.assert_allclose(getattr(tr, name)[i], val, atol=1e-10, rtol=0)
     if arm.tool is None:
         f, nn = ft, nt
         R_next, P_next = np.eye(3), np.zeros(3)
@@ -195,8 +195,8 @@ def test_batch_equals_single_and_trace_equals_steps(data):
         R_next, P_next = arm.tool[:3, :3], arm.tool[:3, 3]
     for i in range(arm.n - 1, -1, -1):
         f, nn = inward_step(R_next, f, nn, tr.F[i], tr.N[i], P_next, arm.links[i].com)
-        np.testing.assert_allclose(tr.f[i], f, atol=1e-9)
-        np.testing.assert_allclose(tr.n[i], nn, atol=1e-9)
+        np.testing.assert_allclose(tr.f[i], f, atol=1e-9, rtol=0)
+        np.testing.assert_allclose(tr.n[i], nn, atol=1e-9, rtol=0)
         R_next, P_next = Rs[i]
 
 
@@ -207,8 +207,8 @@ def test_tip_load_enters_as_J_transpose_F(data):
     q, qd, qdd = (_vec(data, arm.n) for _ in range(3))
     F = _vec(data, 6, -5, 5)
     diff = newton_euler(arm, q, qd, qdd, f_tip=F[:3], n_tip=F[3:]) - newton_euler(arm, q, qd, qdd)
-    np.testing.assert_allclose(diff, jacobian(arm, q, "tool").T @ F, atol=1e-9)
-    np.testing.assert_allclose(diff, static_torques(arm, q, F[:3], F[3:]), atol=1e-9)
+    np.testing.assert_allclose(diff, jacobian(arm, q, "tool").T @ F, atol=1e-9, rtol=0)
+    np.testing.assert_allclose(diff, static_torques(arm, q, F[:3], F[3:]), atol=1e-9, rtol=0)
 
 
 def test_planar_2link_against_the_closed_form_M_V_G():
@@ -222,10 +222,10 @@ def test_planar_2link_against_the_closed_form_M_V_G():
         M = np.array([[l2**2 * m2 + 2 * l1 * l2 * m2 * c2 + l1**2 * (m1 + m2), l2**2 * m2 + l1 * l2 * m2 * c2], [l2**2 * m2 + l1 * l2 * m2 * c2, l2**2 * m2]])
         V = np.array([-m2 * l1 * l2 * s2 * d2**2 - 2 * m2 * l1 * l2 * s2 * d1 * d2, m2 * l1 * l2 * s2 * d1**2])
         G = np.array([m2 * l2 * g * np.cos(t1 + t2) + (m1 + m2) * l1 * g * np.cos(t1), m2 * l2 * g * np.cos(t1 + t2)])
-        np.testing.assert_allclose(newton_euler(arm, [t1, t2], [d1, d2], qdd, gravity=(0, -g, 0)), M @ qdd + V + G, atol=1e-10)
+        np.testing.assert_allclose(newton_euler(arm, [t1, t2], [d1, d2], qdd, gravity=(0, -g, 0)), M @ qdd + V + G, atol=1e-10, rtol=0)
         cs = configuration_space(arm, [t1, t2], (0, -g, 0))
-        np.testing.assert_allclose(cs.B, [[-2 * m2 * l1 * l2 * s2], [0.0]], atol=1e-12)
-        np.testing.assert_allclose(cs.C, [[0.0, -m2 * l1 * l2 * s2], [m2 * l1 * l2 * s2, 0.0]], atol=1e-12)
+        np.testing.assert_allclose(cs.B, [[-2 * m2 * l1 * l2 * s2], [0.0]], atol=1e-12, rtol=0)
+        np.testing.assert_allclose(cs.C, [[0.0, -m2 * l1 * l2 * s2], [m2 * l1 * l2 * s2, 0.0]], atol=1e-12, rtol=0)
 
 
 def test_the_notes_three_link_arm():
@@ -261,7 +261,7 @@ def test_the_notes_three_link_arm():
         for k in range(i, 3):
             t += cross(comz[k] - joints[i], F[k]) + Izz[k] * wd[k]
         ref.append(t)
-    np.testing.assert_allclose(tau, ref, atol=1e-10)
+    np.testing.assert_allclose(tau, ref, atol=1e-10, rtol=0)
     assert tau[0] == pytest.approx(14.7552, abs=0.03)  # the notes' program; their table prints 4.7552
 
 
@@ -273,7 +273,7 @@ def test_the_notes_static_table():
     q = np.radians([30, 80, 0])
     tau = newton_euler(arm, q, np.zeros(3), np.zeros(3), gravity=(0, -9.81, 0), f_tip=(8.6602, 5.0, 0))
     ref = gravity_terms(arm, q, (0, -9.81, 0)) + jacobian(arm, q, "tool")[[0, 1, 5]].T @ [8.6602, 5.0, 0.0]
-    np.testing.assert_allclose(tau, ref, atol=1e-10)
+    np.testing.assert_allclose(tau, ref, atol=1e-10, rtol=0)
     assert tau[2] == pytest.approx(0.3353, abs=2e-3)
     assert tau[1] == pytest.approx(-1.1151, abs=1e-2) and abs(tau[1] - -1.4502) > 0.3
     assert tau[0] == pytest.approx(16.8157, abs=2e-2) and abs(tau[0] - 17.929) > 1.0
@@ -281,8 +281,8 @@ def test_the_notes_static_table():
 
 def test_velocity_products():
     pairs, squares = velocity_products([1.0, 2.0, 3.0])
-    np.testing.assert_allclose(pairs, [2.0, 3.0, 6.0])
-    np.testing.assert_allclose(squares, [1.0, 4.0, 9.0])
+    np.testing.assert_allclose(pairs, [2.0, 3.0, 6.0], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(squares, [1.0, 4.0, 9.0], rtol=0, atol=1e-12)
 
 
 # ----------------------------------------------------------------------------- forward dynamics and simulation
@@ -294,14 +294,14 @@ def test_forward_dynamics_inverts_newton_euler(data):
     arm = data.draw(massive_arms())
     q, qd, qdd = (_vec(data, arm.n) for _ in range(3))
     tau = newton_euler(arm, q, qd, qdd)
-    np.testing.assert_allclose(forward_dynamics(arm, q, qd, tau), qdd, atol=1e-7)
+    np.testing.assert_allclose(forward_dynamics(arm, q, qd, tau), qdd, atol=1e-7, rtol=0)
 
 
 def test_forward_dynamics_with_friction():
     arm = planar_2link(1, 1, 1, 1)
     q, qd, qdd = [0.2, 0.3], [1.0, -1.0], [0.5, 0.1]
     tau = newton_euler(arm, q, qd, qdd) + 0.4 * np.array(qd)
-    np.testing.assert_allclose(forward_dynamics(arm, q, qd, tau, friction=lambda q, qd: 0.4 * np.asarray(qd)), qdd, atol=1e-10)
+    np.testing.assert_allclose(forward_dynamics(arm, q, qd, tau, friction=lambda q, qd: 0.4 * np.asarray(qd)), qdd, atol=1e-10, rtol=0)
 
 
 def _drift(arm, method, dt, duration=1.0):
@@ -324,7 +324,7 @@ def test_simulate_holds_a_gravity_compensated_arm_still_and_follows_a_torque_fun
     arm = planar_2link(1.0, 1.0, 1.0, 1.0)
     q0 = [0.3, 0.4]
     sim = simulate(arm, gravity_terms(arm, q0, (0, -9.81, 0)), q0, [0, 0], 0.01, 1.0, gravity=(0, -9.81, 0))
-    np.testing.assert_allclose(sim.q[-1], q0, atol=1e-9)
+    np.testing.assert_allclose(sim.q[-1], q0, atol=1e-9, rtol=0)
     assert sim.t.shape == (101,) and sim.q.shape == (101, 2)
     # a torque function of time: tau = M qdd_ref + V + G with constant qdd_ref gives q = q0 + qdd_ref t^2 / 2
     qdd_ref = np.array([0.5, -0.2])
@@ -333,11 +333,11 @@ def test_simulate_holds_a_gravity_compensated_arm_still_and_follows_a_torque_fun
         return newton_euler(arm, q, qd, qdd_ref, gravity=(0, -9.81, 0))
 
     sim = simulate(arm, tau, q0, [0, 0], 0.01, 1.0, gravity=(0, -9.81, 0), method="rk4")
-    np.testing.assert_allclose(sim.q[-1], np.array(q0) + 0.5 * qdd_ref, atol=1e-9)
-    np.testing.assert_allclose(sim.qdd[50], qdd_ref, atol=1e-9)
+    np.testing.assert_allclose(sim.q[-1], np.array(q0) + 0.5 * qdd_ref, atol=1e-9, rtol=0)
+    np.testing.assert_allclose(sim.qdd[50], qdd_ref, atol=1e-9, rtol=0)
     # the notes' Euler scheme is exact for constant acceleration too
     sim = simulate(arm, tau, q0, [0, 0], 0.01, 1.0, gravity=(0, -9.81, 0), method="euler")
-    np.testing.assert_allclose(sim.q[-1], np.array(q0) + 0.5 * qdd_ref, atol=1e-9)
+    np.testing.assert_allclose(sim.q[-1], np.array(q0) + 0.5 * qdd_ref, atol=1e-9, rtol=0)
 
 
 def test_potential_energy_of_the_2link_arm():
@@ -391,13 +391,13 @@ def test_puma560_gravity_torques_in_a_batch():
     G = gravity_terms(arm, Q)
     assert G.shape == (20, 6)
     for k in (0, 7, 19):
-        np.testing.assert_allclose(G[k], gravity_terms(arm, Q[k]), atol=1e-10)
+        np.testing.assert_allclose(G[k], gravity_terms(arm, Q[k]), atol=1e-10, rtol=0)
     # joint 1's axis is vertical: gravity does no work on it
-    np.testing.assert_allclose(G[:, 0], 0.0, atol=1e-10)
+    np.testing.assert_allclose(G[:, 0], 0.0, atol=1e-10, rtol=0)
     # the potential energy's gradient is G
     h, q = 1e-6, Q[0]
     grad = [(potential_energy(arm, q + h * e) - potential_energy(arm, q - h * e)) / (2 * h) for e in np.eye(6)]
-    np.testing.assert_allclose(G[0], grad, atol=1e-5)
+    np.testing.assert_allclose(G[0], grad, atol=1e-5, rtol=0)
 
 
 # ----------------------------------------------------------------------------- the explorers
@@ -415,7 +415,7 @@ def test_explorers_and_their_kernel_free_counterparts():
     assert view.update([0.2, 0.0]) == pytest.approx(0.0, abs=1e-12)
     assert "singular" in view.title.get_text()
     sim = TorqueView(arm, [0.0, 0.0], duration=0.2).update(gravity_terms(arm, [0.0, 0.0], (0, -9.81, 0)))
-    np.testing.assert_allclose(sim.q[-1], [0.0, 0.0], atol=1e-9)  # the holding torques hold it
+    np.testing.assert_allclose(sim.q[-1], [0.0, 0.0], atol=1e-9, rtol=0)  # the holding torques hold it
     # live explorers: moving a slider changes the picture
     for box in (ellipse_explorer(arm, [0.2, 1.0]), torque_explorer(arm, [0.0, 0.0], duration=0.2)):
         image = box.children[0]

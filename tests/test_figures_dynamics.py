@@ -34,7 +34,7 @@ def test_two_problems_names_both_directions_and_their_equations(ax):
     assert len(drawn["arrows"]) == 5
     for arrow in drawn["arrows"]:                 # every arrow points to the right, along its row
         tail, head = _ends(arrow)
-        assert head[0] > tail[0] and np.isclose(head[1], tail[1])
+        assert head[0] > tail[0] and np.isclose(head[1], tail[1], rtol=0)
     # the two rows differ by more than colour: the forward boxes have dashed edges
     assert drawn["forward"].get_bbox_patch().get_linestyle() != drawn["inverse"].get_bbox_patch().get_linestyle()
 
@@ -48,10 +48,10 @@ def test_cylinder_links_are_to_scale_and_mark_each_centre_of_mass(ax):
     Ts = link_frames(arm, q)
     for i, (body, com) in enumerate(zip(drawn["bodies"], drawn["com"])):
         corners = body.get_xy()[:4]
-        np.testing.assert_allclose(np.linalg.norm(corners[1] - corners[0]), L[i], atol=1e-12)   # its length
-        np.testing.assert_allclose(np.linalg.norm(corners[0] - corners[3]), 0.04, atol=1e-12)   # 2 R wide
+        np.testing.assert_allclose(np.linalg.norm(corners[1] - corners[0]), L[i], atol=1e-12, rtol=0)   # its length
+        np.testing.assert_allclose(np.linalg.norm(corners[0] - corners[3]), 0.04, atol=1e-12, rtol=0)   # 2 R wide
         midpoint = (Ts[i, :2, 3] + Ts[i + 1, :2, 3]) / 2
-        np.testing.assert_allclose(com.get_xydata()[0], midpoint, atol=1e-12)
+        np.testing.assert_allclose(com.get_xydata()[0], midpoint, atol=1e-12, rtol=0)
 
 
 def test_link_forces_are_drawn_in_the_base_frame_to_scale(ax):
@@ -61,10 +61,10 @@ def test_link_forces_are_drawn_in_the_base_frame_to_scale(ax):
     drawn = draw_link_forces(ax, arm, q, tr, f_tip=[1.0, 0, 0], scale=0.1)
     tail, head = _ends(drawn["f"][0])
     # held up, joint 1 carries both weights, 2 x 9.81 N upward in the base frame
-    np.testing.assert_allclose(head - tail, [0.0, 0.1 * 19.62], atol=1e-9)
+    np.testing.assert_allclose(head - tail, [0.0, 0.1 * 19.62], atol=1e-9, rtol=0)
     tip_tail, tip_head = _ends(drawn["f_tip"])
-    np.testing.assert_allclose(tip_tail, [0.0, 2.0], atol=1e-12)
-    np.testing.assert_allclose(tip_head - tip_tail, [0.0, 0.1], atol=1e-12)   # x_2 points up
+    np.testing.assert_allclose(tip_tail, [0.0, 2.0], atol=1e-12, rtol=0)
+    np.testing.assert_allclose(tip_head - tip_tail, [0.0, 0.1], atol=1e-12, rtol=0)   # x_2 points up
     assert len(drawn["F"]) == 2
 
 

@@ -17,8 +17,8 @@ def test_euler_zyz_steps_turns_about_the_moving_axes_and_ends_on_eq_2_72():
     expected = [rotz(alpha), rotz(alpha) @ roty(beta), rotz(alpha) @ roty(beta) @ rotz(gamma)]
     assert len(steps) == 3 and len(fig.axes) == 3
     for got, want in zip(steps, expected):
-        np.testing.assert_allclose(got, want, atol=1e-12)
-    np.testing.assert_allclose(steps[-1], euler_zyz(alpha, beta, gamma), atol=1e-12)
+        np.testing.assert_allclose(got, want, atol=1e-12, rtol=0)
+    np.testing.assert_allclose(steps[-1], euler_zyz(alpha, beta, gamma), atol=1e-12, rtol=0)
     titles = [ax.get_title() for ax in fig.axes]
     assert titles == ["1. α = 40° about z", "2. β = 50° about y′", "3. γ = 60° about z″"]
     # the traced arc ends on the turned axis: x for the turns about z, z for the turn about y
@@ -26,7 +26,7 @@ def test_euler_zyz_steps_turns_about_the_moving_axes_and_ends_on_eq_2_72():
         dotted = [line for line in ax.lines if line.get_linestyle() == ":"]
         assert len(dotted) == 1
         x, y, z = dotted[0].get_data_3d()
-        np.testing.assert_allclose([x[-1], y[-1], z[-1]], R[:, column], atol=1e-12)
+        np.testing.assert_allclose([x[-1], y[-1], z[-1]], R[:, column], atol=1e-12, rtol=0)
     plt.close(fig)
 
 
@@ -42,7 +42,7 @@ def test_frame2d_labels_the_axis_tips():
     T = transform(rotz(np.pi / 2), [1.0, 2.0, 0.0])
     labels = frame2d(ax, T, "B", length=1.0)
     assert [t.get_text() for t in labels] == ["$x_{B}$", "$y_{B}$"]
-    np.testing.assert_allclose(labels[0].get_position(), [1.0, 3.15], atol=1e-12)  # x_B points along +y
+    np.testing.assert_allclose(labels[0].get_position(), [1.0, 3.15], atol=1e-12, rtol=0)  # x_B points along +y
     plt.close(fig)
 
 
@@ -79,7 +79,7 @@ def test_draw_frames_and_point_names_every_axis_so_it_reads_without_colour():
         assert texts.count(letter) == 2   # one per frame
     # the letter y of {A} sits beyond the tip of A's y axis, (-sin 30, cos 30, 0) from its origin
     y_A = [t for t in ax.texts if t.get_text() == "y"][1]
-    np.testing.assert_allclose([*y_A.get_position(), y_A._z], T[:3, 3] + 1.15 * T[:3, 1], atol=1e-12)
+    np.testing.assert_allclose([*y_A.get_position(), y_A._z], T[:3, 3] + 1.15 * T[:3, 1], atol=1e-12, rtol=0)
     plt.close(fig)
 
     fig = plt.figure()

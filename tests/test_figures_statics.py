@@ -33,11 +33,11 @@ def test_free_body_has_every_force_and_moment_with_its_label(ax):
     tail_i, head_i = _ends(drawn["f_i"])
     tail_j, head_j = _ends(drawn["f_i+1"])
     # f_i ends at joint i; -f_{i+1} starts at joint i+1 and is opposite to f_i (balance, eq. 5.76)
-    np.testing.assert_allclose(head_j - tail_j, -(head_i - tail_i))
+    np.testing.assert_allclose(head_j - tail_j, -(head_i - tail_i), rtol=0, atol=1e-12)
     p_tail, p_head = _ends(drawn["P_i+1"])
-    np.testing.assert_allclose([p_tail, p_head], [head_i, tail_j])
+    np.testing.assert_allclose([p_tail, p_head], [head_i, tail_j], rtol=0, atol=1e-12)
     w_tail, w_head = _ends(drawn["weight"])
-    assert w_head[1] < w_tail[1] and np.isclose(w_head[0], w_tail[0])   # gravity points straight down
+    assert w_head[1] < w_tail[1] and np.isclose(w_head[0], w_tail[0], rtol=0)   # gravity points straight down
 
 
 def test_free_body_without_gravity_and_bad_com(ax):
@@ -49,7 +49,7 @@ def test_free_body_without_gravity_and_bad_com(ax):
 def test_sketch_puts_joints_at_the_frame_origins(ax):
     arm, q = planar_3link(0.05, 0.10, 0.05), np.radians([30, 80, 0])
     drawn = sketch_planar_arm(ax, arm, q)
-    np.testing.assert_allclose(drawn["points"][-1], link_frames(arm, q)[-1][:2, 3])
+    np.testing.assert_allclose(drawn["points"][-1], link_frames(arm, q)[-1][:2, 3], rtol=0, atol=1e-12)
     assert len(drawn["joints"]) == 3 and [t.get_text() for t in drawn["labels"]][:3] == ["L1", "L2", "L3"]
 
 

@@ -90,17 +90,17 @@ def test_otsu_panels_mark_the_threshold_and_show_its_binary_image():
     out = figs.otsu_panels(fig, img, hist, vis.between_class_variance(hist), t, tries=(30, 230))
     np.testing.assert_array_equal(out["binary"][1].images[0].get_array(), vis.threshold(img, t))
     assert [a.get_title() for a in out["binary"]] == ["t = 30", f"t = {t} (Otsu)", "t = 230"]
-    np.testing.assert_allclose(out["criterion"].lines[0].get_ydata(), vis.between_class_variance(hist))
+    np.testing.assert_allclose(out["criterion"].lines[0].get_ydata(), vis.between_class_variance(hist), rtol=0, atol=1e-12)
     plt.close(fig)
 
 
 def test_square_wave_and_pixel_row_panels_draw_the_computed_curves(axes_pair):
     lines = figs.square_wave_panels(*axes_pair, vis.square_wave_series, *vis.square_wave_terms(15))
     t = lines[3].get_xdata()
-    np.testing.assert_allclose(lines[3].get_ydata(), vis.square_wave_series(t, 15))
+    np.testing.assert_allclose(lines[3].get_ydata(), vis.square_wave_series(t, 15), rtol=0, atol=1e-12)
     assert len({(line.get_linestyle(), line.get_color()) for line in lines}) == len(lines)
     pixels, row = vis.pixel_row()
     rebuilt = {k: vis.fourier_reconstruct(row, k) for k in (2, 4)}
     drawn = figs.pixel_row_panels(*axes_pair, pixels, row, rebuilt)
-    np.testing.assert_allclose(drawn[1].get_ydata(), rebuilt[4])
+    np.testing.assert_allclose(drawn[1].get_ydata(), rebuilt[4], rtol=0, atol=1e-12)
     assert drawn[0].get_marker() != drawn[1].get_marker()

@@ -55,7 +55,7 @@ def test_search_finds_a_planted_slip():
     found = search({"A": A, "B": B}, (A @ typo)[:3], 1, tol=1e-9)
     assert [(("B", 1, 3), 40.0)] in found
     for f in found:
-        assert np.allclose(apply_slips({"A": A, "B": B}, f)[:3], (A @ typo)[:3], atol=1e-9)
+        assert np.allclose(apply_slips({"A": A, "B": B}, f)[:3], (A @ typo)[:3], atol=1e-9, rtol=0)
 
 
 def test_apply_slips_leaves_inputs_alone():

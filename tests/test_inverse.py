@@ -48,7 +48,7 @@ def test_planar_roundtrip_both_methods(q, L1, L2):
     arm = planar_3link(L1, L2, 0.1)
     for sol in alg:
         T03 = link_frames(arm, sol)[2]
-        np.testing.assert_allclose(T03[:2, 3], [x, y], atol=1e-9)
+        np.testing.assert_allclose(T03[:2, 3], [x, y], atol=1e-9, rtol=0)
         assert angle_gap(np.arctan2(T03[1, 0], T03[0, 0]), phi) < 1e-9
 
 
@@ -56,8 +56,8 @@ def test_planar_notes_example_inverse():
     # Chapter 3's example run backwards: frame {3} at L1 e(30 deg) + L2 e(70 deg), phi = 100 deg.
     x, y, phi = planar_wrist(np.radians([30.0, 40.0, 30.0]), 0.1, 0.1)
     sols = ik_planar3(x, y, phi, 0.1, 0.1)
-    np.testing.assert_allclose(np.degrees(sols[0]), [30, 40, 30], atol=1e-9)
-    np.testing.assert_allclose(np.degrees(sols[1]), [70, -40, 70], atol=1e-9)
+    np.testing.assert_allclose(np.degrees(sols[0]), [30, 40, 30], atol=1e-9, rtol=0)
+    np.testing.assert_allclose(np.degrees(sols[1]), [70, -40, 70], atol=1e-9, rtol=0)
 
 
 def test_planar_reach_boundary_and_beyond():
@@ -65,7 +65,7 @@ def test_planar_reach_boundary_and_beyond():
     assert ik_planar3(0.05, 0.0, 0.0, 0.2, 0.1) == []  # inside the hole of radius L1 - L2
     edge = ik_planar3(0.3, 0.0, 0.0, 0.2, 0.1)
     assert len(edge) == 1
-    np.testing.assert_allclose(edge[0], [0, 0, 0], atol=1e-7)
+    np.testing.assert_allclose(edge[0], [0, 0, 0], atol=1e-7, rtol=0)
     inner = ik_planar3(0.0, 0.1, 0.0, 0.2, 0.1, method="geometric")
     assert len(inner) == 1 and abs(abs(inner[0][1]) - np.pi) < 1e-7
 
@@ -74,7 +74,7 @@ def test_planar_origin_with_equal_links():
     for method in ("algebraic", "geometric"):
         sols = ik_planar3(0.0, 0.0, 0.5, 0.1, 0.1, method=method)
         assert len(sols) == 1
-        np.testing.assert_allclose(abs(sols[0][1]), np.pi, atol=1e-12)
+        np.testing.assert_allclose(abs(sols[0][1]), np.pi, atol=1e-12, rtol=0)
         x, y, phi = planar_wrist(sols[0], 0.1, 0.1)
         assert abs(x) < 1e-12 and abs(y) < 1e-12 and angle_gap(phi, 0.5) < 1e-12
 
@@ -109,7 +109,7 @@ def test_fk_then_ik_contains_q_and_every_solution_reproduces_T(q):
     assert len(sols) == 8
     assert contains(sols, q)
     for s in sols:
-        np.testing.assert_allclose(fk(PUMA_FREE, s), T, atol=1e-9)
+        np.testing.assert_allclose(fk(PUMA_FREE, s), T, atol=1e-9, rtol=0)
     # The eight are distinct joint vectors.
     for i in range(8):
         for j in range(i):
@@ -126,7 +126,7 @@ def test_limits_filter_keeps_exactly_the_reachable_solutions(q):
     assert len(kept) <= len(every)
     for s in kept:
         assert within_limits(PUMA, s)
-        np.testing.assert_allclose(fk(PUMA, s), T, atol=1e-9)
+        np.testing.assert_allclose(fk(PUMA, s), T, atol=1e-9, rtol=0)
         assert contains(every, s)
     # A solution is dropped only if no 2 pi shift of its angles fits the limits.
     lim = PUMA.qlim
@@ -188,7 +188,7 @@ def test_wrist_singularity(theta5):
     sols = ik_puma560(PUMA_FREE, T, within_limits=False, theta4_at_singularity=0.3)
     assert len(sols) >= 4
     for s in sols:
-        np.testing.assert_allclose(fk(PUMA_FREE, s), T, atol=1e-9)
+        np.testing.assert_allclose(fk(PUMA_FREE, s), T, atol=1e-9, rtol=0)
     # theta1..theta3 and theta5 are determined; of theta4 and theta6 only their sum is.
     unflipped = [s for s in sols if abs(s[4]) < 1e-6 and angle_gap(s[3], 0.3) < 1e-9]
     assert any(angle_gap(s[:3], q[:3]) < 1e-9 for s in unflipped)
@@ -226,7 +226,7 @@ def test_batch_ik_equals_per_call(Q):
     qb, ok = ik_puma560_batch(PUMA_FREE, Ts)
     assert qb.shape == (6, 8, 6) and ok.all()
     for k in range(6):
-        np.testing.assert_allclose(fk(PUMA_FREE, qb[k]), np.broadcast_to(Ts[k], (8, 4, 4)), atol=1e-8)
+        np.testing.assert_allclose(fk(PUMA_FREE, qb[k]), np.broadcast_to(Ts[k], (8, 4, 4)), atol=1e-8, rtol=0)
         if regular(Q[k]):
             single = ik_puma560(PUMA_FREE, Ts[k], within_limits=False)
             assert len(single) == 8
@@ -255,7 +255,7 @@ def test_numeric_converges_to_a_closed_form_solution():
     result = ik_numeric(PUMA, T, q + 0.2)
     assert isinstance(result, NumericIK) and result.converged
     assert result.residual < 1e-10 and result.iterations > 0
-    np.testing.assert_allclose(fk(PUMA, result.q), T, atol=1e-9)
+    np.testing.assert_allclose(fk(PUMA, result.q), T, atol=1e-9, rtol=0)
     assert contains(ik_puma560(PUMA, T, within_limits=False), result.q, 1e-8)
 
 
@@ -272,7 +272,7 @@ def test_numeric_planar_task_for_n_below_6():
     T = fk(arm, q)
     result = ik_numeric(arm, T, [0.1, 0.2, 0.3], task="planar")
     assert result.converged
-    np.testing.assert_allclose(fk(arm, result.q), T, atol=1e-9)
+    np.testing.assert_allclose(fk(arm, result.q), T, atol=1e-9, rtol=0)
     # A full 6-D task is no harder here because the goal lies in the arm's subspace.
     assert ik_numeric(arm, T, [0.1, 0.2, 0.3], task="full").converged
 
@@ -293,7 +293,7 @@ def test_prismatic_numeric():
     q = np.array([0.3, 0.25, -0.4])
     result = ik_numeric(arm, fk(arm, q), [0.0, 0.1, 0.0], task="position")
     assert result.converged
-    np.testing.assert_allclose(fk(arm, result.q)[:3, 3], fk(arm, q)[:3, 3], atol=1e-9)
+    np.testing.assert_allclose(fk(arm, result.q)[:3, 3], fk(arm, q)[:3, 3], atol=1e-9, rtol=0)
 
 
 def test_nearest_solution():
@@ -376,4 +376,4 @@ def test_numeric_is_the_damped_least_squares_loop_written_out():
     result = ik_numeric(PUMA_FREE, T, q0)
     assert result.converged and result.iterations == steps
     assert angle_gap(result.q, q) < 1e-12
-    assert np.allclose(fk(PUMA_FREE, result.q), T, atol=1e-9)
+    assert np.allclose(fk(PUMA_FREE, result.q), T, atol=1e-9, rtol=0)

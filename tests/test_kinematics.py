@@ -40,7 +40,7 @@ def screw_product(alpha, a, d, theta):
 
 @given(alpha=angles, a=lengths, d=lengths, theta=angles)
 def test_link_transform_is_the_product_of_four_screw_matrices(alpha, a, d, theta):
-    np.testing.assert_allclose(link_transform(alpha, a, d, theta), screw_product(alpha, a, d, theta), atol=1e-12)
+    np.testing.assert_allclose(link_transform(alpha, a, d, theta), screw_product(alpha, a, d, theta), atol=1e-12, rtol=0)
 
 
 @given(alpha=angles, a=lengths, d=lengths, theta=angles)
@@ -48,8 +48,8 @@ def test_screws_commute_within_each_pair(alpha, a, d, theta):
     # Rx Dx = Dx Rx and Rz Dz = Dz Rz: each pair is one screw motion.
     Rx, Dx = tf.transform(tf.rotx(alpha), [0, 0, 0]), tf.transform(np.eye(3), [a, 0, 0])
     Rz, Dz = tf.transform(tf.rotz(theta), [0, 0, 0]), tf.transform(np.eye(3), [0, 0, d])
-    np.testing.assert_allclose(Rx @ Dx, Dx @ Rx, atol=1e-12)
-    np.testing.assert_allclose(Rz @ Dz, Dz @ Rz, atol=1e-12)
+    np.testing.assert_allclose(Rx @ Dx, Dx @ Rx, atol=1e-12, rtol=0)
+    np.testing.assert_allclose(Rz @ Dz, Dz @ Rz, atol=1e-12, rtol=0)
 
 
 def test_link_transform_entries_eq_3_6():
@@ -61,7 +61,7 @@ def test_link_transform_entries_eq_3_6():
         [st_ * sa, ct * sa, ca, ca * d],
         [0, 0, 0, 1],
     ]
-    np.testing.assert_allclose(link_transform(alpha, a, d, theta), expected, atol=1e-15)
+    np.testing.assert_allclose(link_transform(alpha, a, d, theta), expected, atol=1e-15, rtol=0)
 
 
 @pytest.mark.parametrize(
@@ -83,11 +83,11 @@ def test_planar_example_against_polar_sum():
     T03 = link_frames(arm, q)[2]
     angles_ = np.radians([30, 70, 100])
     # Frame {3} at L1 e(30) + L2 e(70), turned by 100 deg: computed from the geometry, not from fk.
-    np.testing.assert_allclose(T03[:2, 3], 0.1 * np.array([np.cos(angles_[:2]).sum(), np.sin(angles_[:2]).sum()]), atol=1e-15)
-    np.testing.assert_allclose(T03[:3, :3], tf.rotz(np.radians(100)), atol=1e-15)
+    np.testing.assert_allclose(T03[:2, 3], 0.1 * np.array([np.cos(angles_[:2]).sum(), np.sin(angles_[:2]).sum()]), atol=1e-15, rtol=0)
+    np.testing.assert_allclose(T03[:3, :3], tf.rotz(np.radians(100)), atol=1e-15, rtol=0)
     tip = fk(arm, q)[:3, 3]
     lens = np.array([0.10, 0.10, 0.05])
-    np.testing.assert_allclose(tip[:2], [lens @ np.cos(angles_), lens @ np.sin(angles_)], atol=1e-15)
+    np.testing.assert_allclose(tip[:2], [lens @ np.cos(angles_), lens @ np.sin(angles_)], atol=1e-15, rtol=0)
     # The notes' rounded values: 0.112 i + 0.193 j m, 22.339 cm at 59.873 deg.
     assert abs(tip[0] - 0.112) < 5e-4 and abs(tip[1] - 0.193) < 5e-4
     assert abs(np.hypot(*tip[:2]) * 100 - 22.339) < 5e-3
@@ -138,8 +138,8 @@ def test_batch_fk_equals_per_call_and_naive_product(name, data):
     batch = fk(arm, Q)
     assert batch.shape == (5, 4, 4)
     for k in range(5):
-        np.testing.assert_allclose(batch[k], fk(arm, Q[k]), atol=1e-12)
-        np.testing.assert_allclose(batch[k], naive_fk(arm, Q[k]), atol=1e-12)
+        np.testing.assert_allclose(batch[k], fk(arm, Q[k]), atol=1e-12, rtol=0)
+        np.testing.assert_allclose(batch[k], naive_fk(arm, Q[k]), atol=1e-12, rtol=0)
 
 
 @pytest.mark.parametrize("name", sorted(ARMS))
@@ -151,28 +151,28 @@ def test_link_frames_batch_and_chain(name):
     assert frames.shape == (4, n_frames, 4, 4)
     for k in range(4):
         single = link_frames(arm, Q[k])
-        np.testing.assert_allclose(frames[k], single, atol=1e-12)
-        np.testing.assert_allclose(single[-1], fk(arm, Q[k]), atol=1e-12)
+        np.testing.assert_allclose(frames[k], single, atol=1e-12, rtol=0)
+        np.testing.assert_allclose(single[-1], fk(arm, Q[k]), atol=1e-12, rtol=0)
         # Consecutive frames differ by exactly the link transform of eq. 3.6.
         for i in range(1, arm.n):
             link, qi = arm.links[i], Q[k, i]
             d, th = (link.d, link.theta + qi) if link.is_revolute else (link.d + qi, link.theta)
-            np.testing.assert_allclose(tf.inverse(single[i - 1]) @ single[i], link_transform(link.alpha, link.a, d, th), atol=1e-12)
+            np.testing.assert_allclose(tf.inverse(single[i - 1]) @ single[i], link_transform(link.alpha, link.a, d, th), atol=1e-12, rtol=0)
 
 
 @settings(max_examples=30, deadline=None)
 @given(q=arrays(float, (6,), elements=angles))
 def test_fk_rotation_is_orthonormal(q):
     T = fk(ARMS["puma"], q)
-    np.testing.assert_allclose(T[:3, :3] @ T[:3, :3].T, np.eye(3), atol=1e-12)
-    np.testing.assert_allclose(T[3], [0, 0, 0, 1])
+    np.testing.assert_allclose(T[:3, :3] @ T[:3, :3].T, np.eye(3), atol=1e-12, rtol=0)
+    np.testing.assert_allclose(T[3], [0, 0, 0, 1], rtol=0, atol=1e-12)
 
 
 def test_prismatic_joint_slides_along_its_axis():
     arm = SerialArm([Link(0.0, 0.0, 0.0), Link(np.pi / 2, 0.2, 0.1, joint="prismatic")])
     T0, T1 = fk(arm, [0.4, 0.0]), fk(arm, [0.4, 0.3])
-    np.testing.assert_allclose(T1[:3, 3] - T0[:3, 3], 0.3 * T0[:3, 2], atol=1e-15)
-    np.testing.assert_allclose(T1[:3, :3], T0[:3, :3], atol=1e-15)
+    np.testing.assert_allclose(T1[:3, 3] - T0[:3, 3], 0.3 * T0[:3, 2], atol=1e-15, rtol=0)
+    np.testing.assert_allclose(T1[:3, :3], T0[:3, :3], atol=1e-15, rtol=0)
 
 
 def test_puma_fk_matches_eq_3_14_numerically():
@@ -181,7 +181,7 @@ def test_puma_fk_matches_eq_3_14_numerically():
     a2, a3, d3, d4 = 0.4318, 0.0203, 0.15005, 0.4318
     for q in np.random.default_rng(0).uniform(-np.pi, np.pi, (20, 6)):
         expected = np.array(eq_3_14(q, a2, a3, d3, d4, np.cos, np.sin), dtype=float)
-        np.testing.assert_allclose(fk(arm, q), expected, atol=1e-12)
+        np.testing.assert_allclose(fk(arm, q), expected, atol=1e-12, rtol=0)
 
 
 def test_fk_rejects_bad_input():
@@ -227,9 +227,9 @@ def test_tool_in_station_closes_the_loop():
     T_B_S, T_B_W, T_W_T = random_T(), random_T(), random_T()
     T_S_T = tool_in_station(T_B_S, T_B_W, T_W_T)
     # Going round the loop B -> S -> T must equal B -> W -> T (Fig. 3.27).
-    np.testing.assert_allclose(T_B_S @ T_S_T, T_B_W @ T_W_T, atol=1e-12)
+    np.testing.assert_allclose(T_B_S @ T_S_T, T_B_W @ T_W_T, atol=1e-12, rtol=0)
     # The goal-to-wrist form inverts it: setting {G} = {T} gives back the wrist.
-    np.testing.assert_allclose(wrist_for_goal(T_B_S, T_S_T, T_W_T), T_B_W, atol=1e-12)
+    np.testing.assert_allclose(wrist_for_goal(T_B_S, T_S_T, T_W_T), T_B_W, atol=1e-12, rtol=0)
 
 
 def test_tool_in_station_worked_numbers():
@@ -239,8 +239,8 @@ def test_tool_in_station_worked_numbers():
     T_B_W = tf.transform(np.eye(3), [1.0, 1.0, 0.5])
     T_W_T = tf.transform(np.eye(3), [0.0, 0.0, 0.2])
     T_S_T = tool_in_station(T_B_S, T_B_W, T_W_T)
-    np.testing.assert_allclose(T_S_T[:3, 3], [1.0, 0.0, 0.7], atol=1e-15)
-    np.testing.assert_allclose(T_S_T[:3, :3], tf.rotz(-np.pi / 2), atol=1e-15)
+    np.testing.assert_allclose(T_S_T[:3, 3], [1.0, 0.0, 0.7], atol=1e-15, rtol=0)
+    np.testing.assert_allclose(T_S_T[:3, :3], tf.rotz(-np.pi / 2), atol=1e-15, rtol=0)
 
 
 def test_tool_in_station_rejects_non_transforms():
@@ -260,8 +260,8 @@ def test_wrap_to_limits_and_within_limits():
     assert not within_limits(arm, q)
     wrapped, ok = wrap_to_limits(arm, q)
     assert ok and within_limits(arm, wrapped)
-    np.testing.assert_allclose(wrapped[1], np.radians(-200.0))
-    np.testing.assert_allclose(fk(arm, wrapped), fk(arm, q), atol=1e-12)
+    np.testing.assert_allclose(wrapped[1], np.radians(-200.0), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(fk(arm, wrapped), fk(arm, q), atol=1e-12, rtol=0)
     # theta5 = 120 deg cannot be brought within [-100, 100] deg.
     _, ok = wrap_to_limits(arm, [0, 0, 0, 0, np.radians(120), 0])
     assert not ok
@@ -278,9 +278,9 @@ def test_common_normal():
         z2 = tf.rotx(alpha_true) @ [0, 0, 1]
         a, alpha, f1, f2, x = common_normal([0, 0, 0.3], [0, 0, 2], np.array([a_true, 0, 0]) - 0.7 * z2, z2)
         assert a == pytest.approx(a_true) and alpha == pytest.approx(alpha_true)
-        np.testing.assert_allclose(f1, [0, 0, 0], atol=1e-12)
-        np.testing.assert_allclose(f2, [a_true, 0, 0], atol=1e-12)
-        np.testing.assert_allclose(x, [1, 0, 0], atol=1e-12)
+        np.testing.assert_allclose(f1, [0, 0, 0], atol=1e-12, rtol=0)
+        np.testing.assert_allclose(f2, [a_true, 0, 0], atol=1e-12, rtol=0)
+        np.testing.assert_allclose(x, [1, 0, 0], atol=1e-12, rtol=0)
     # Parallel axes: distance between the lines, zero twist.
     a, alpha, *_ = common_normal([0, 0, 0], [0, 0, 1], [0.3, 0.4, 5.0], [0, 0, -1])
     assert a == pytest.approx(0.5) and abs(abs(alpha) - np.pi) < 1e-12
@@ -305,7 +305,7 @@ def test_draw_arm_and_drawing_smoke():
     q = np.radians([10, -20, -30, 40, 50, 60])
     pts = arm_skeleton(arm, q)
     # base, the elbow's common-normal foot, {3}, the forearm's foot, and the coinciding {4}, {5}, {6}
-    np.testing.assert_allclose(pts[-1], fk(arm, q)[:3, 3], atol=1e-15)
+    np.testing.assert_allclose(pts[-1], fk(arm, q)[:3, 3], atol=1e-15, rtol=0)
     ax = Figure().add_subplot(projection="3d")
     Ts = draw_arm(ax, arm, q, frames=True)
     assert Ts.shape == (6, 4, 4)
@@ -345,7 +345,7 @@ def test_explorers_and_scrubbers_smoke():
     view = ArmView(planar, np.radians([30, 40, 30])).enable_blit()
     assert view.png()[:4] == b"\x89PNG"
     T = view.update(np.radians([0, 0, 0]))
-    np.testing.assert_allclose(T[:3, 3], [0.25, 0, 0], atol=1e-15)
+    np.testing.assert_allclose(T[:3, 3], [0.25, 0, 0], atol=1e-15, rtol=0)
     ik = PlanarIKView(planar)
     assert len(ik.update(0.1, 0.1, 0.0)) == 2 and ik.update(0.3, 0.0, 0.0) == [] and "out of reach" in ik.status.get_text()
     pv = PumaIKView(puma)
@@ -381,8 +381,8 @@ def test_the_frame_assignment_example_table_places_the_tool_where_the_sketch_doe
     up, side = np.array([0.0, 0.0, 1.0]), np.array([0.0, -1.0, 0.0])
     a1, alpha1, *_ = common_normal([0, 0, 0], up, [0, 0, 0], side)            # axes 1 and 2 meet
     a2m, alpha2, foot2, foot3, _ = common_normal([0, 0, 0], side, [a2, -e, 0], side)  # parallel: through {1}
-    assert (a1, a2m) == (0.0, pytest.approx(a2)) and np.isclose(alpha1, np.pi / 2) and alpha2 == 0.0
+    assert (a1, a2m) == (0.0, pytest.approx(a2)) and np.isclose(alpha1, np.pi / 2, rtol=0) and alpha2 == 0.0
     arm = SerialArm([Link(0, 0, 0), Link(alpha1, a1, 0), Link(alpha2, a2m, 0)],
                     tool=tf.transform(np.eye(3), [L3, 0, e]))
     tip = offset_arm_geometry([t1, t2, t3], a2, L3, e)["tip"]
-    assert np.allclose(fk(arm, [t1, t2, t3])[:3, 3], tip, atol=1e-12)
+    assert np.allclose(fk(arm, [t1, t2, t3])[:3, 3], tip, atol=1e-12, rtol=0)

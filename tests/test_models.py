@@ -14,18 +14,18 @@ H = np.pi / 2
 
 def test_planar_3link_table_is_fig_3_8():
     arm = planar_3link(0.3, 0.2, 0.1)
-    np.testing.assert_allclose(arm.dh_table(), [[0, 0, 0, 0], [0, 0.3, 0, 0], [0, 0.2, 0, 0]])
-    np.testing.assert_allclose(arm.tool[:3, 3], [0.1, 0, 0])
+    np.testing.assert_allclose(arm.dh_table(), [[0, 0, 0, 0], [0, 0.3, 0, 0], [0, 0.2, 0, 0]], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(arm.tool[:3, 3], [0.1, 0, 0], rtol=0, atol=1e-12)
     # Stretched out along x: the tool tip is at L1 + L2 + L3.
-    np.testing.assert_allclose(fk(arm, [0, 0, 0])[:3, 3], [0.6, 0, 0], atol=1e-15)
+    np.testing.assert_allclose(fk(arm, [0, 0, 0])[:3, 3], [0.6, 0, 0], atol=1e-15, rtol=0)
 
 
 def test_planar_2link_point_masses():
     arm = planar_2link(1.0, 0.5, m1=2.0, m2=3.0)
     assert [link.mass for link in arm.links] == [2.0, 3.0]
-    np.testing.assert_allclose(arm.links[0].com, [1.0, 0, 0])
-    np.testing.assert_allclose(arm.links[1].com, [0.5, 0, 0])
-    np.testing.assert_allclose(fk(arm, [np.pi / 2, 0])[:3, 3], [0, 1.5, 0], atol=1e-15)
+    np.testing.assert_allclose(arm.links[0].com, [1.0, 0, 0], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(arm.links[1].com, [0.5, 0, 0], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(fk(arm, [np.pi / 2, 0])[:3, 3], [0, 1.5, 0], atol=1e-15, rtol=0)
 
 
 @pytest.mark.parametrize("factory, args", [(planar_3link, (0.1, -0.1, 0.1)), (planar_2link, (0.0, 1.0)), (puma560, (-0.4318,))])
@@ -40,28 +40,28 @@ def test_models_reject_non_positive_lengths(factory, args):
 def test_puma_table_is_fig_3_21():
     arm = puma560(a2=0.4, a3=0.02, d3=0.15, d4=0.43)
     expected = [[0, 0, 0, 0], [-H, 0, 0, 0], [0, 0.4, 0.15, 0], [-H, 0.02, 0.43, 0], [H, 0, 0, 0], [-H, 0, 0, 0]]
-    np.testing.assert_allclose(arm.dh_table(), expected)
+    np.testing.assert_allclose(arm.dh_table(), expected, rtol=0, atol=1e-12)
     assert arm.joint_types == "RRRRRR" and arm.tool is None
 
 
 def test_puma_zero_pose():
     # All angles zero: upper arm along x0, forearm hanging down, offset d3 along y0 (Fig. 3.18).
     T = fk(puma560(), np.zeros(6))
-    np.testing.assert_allclose(T[:3, 3], [0.4318 + 0.0203, 0.15005, -0.4318], atol=1e-15)
-    np.testing.assert_allclose(T[:3, :3], np.diag([1.0, -1.0, -1.0]), atol=1e-15)
+    np.testing.assert_allclose(T[:3, 3], [0.4318 + 0.0203, 0.15005, -0.4318], atol=1e-15, rtol=0)
+    np.testing.assert_allclose(T[:3, :3], np.diag([1.0, -1.0, -1.0]), atol=1e-15, rtol=0)
 
 
 def test_puma_wrist_axes_meet_at_one_point():
     # Pieper's condition: frames {4}, {5}, {6} share their origin.
     frames = link_frames(puma560(), np.random.default_rng(0).uniform(-3, 3, 6))
-    np.testing.assert_allclose(frames[3][:3, 3], frames[4][:3, 3], atol=1e-15)
-    np.testing.assert_allclose(frames[3][:3, 3], frames[5][:3, 3], atol=1e-15)
+    np.testing.assert_allclose(frames[3][:3, 3], frames[4][:3, 3], atol=1e-15, rtol=0)
+    np.testing.assert_allclose(frames[3][:3, 3], frames[5][:3, 3], atol=1e-15, rtol=0)
 
 
 def test_puma_joint_limits():
     arm = puma560()
-    np.testing.assert_allclose(np.degrees(arm.qlim), PUMA560_LIMITS_DEG)
-    np.testing.assert_allclose(np.degrees(arm.qlim[:, 1] - arm.qlim[:, 0]), [320, 270, 270, 280, 200, 532])
+    np.testing.assert_allclose(np.degrees(arm.qlim), PUMA560_LIMITS_DEG, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(np.degrees(arm.qlim[:, 1] - arm.qlim[:, 0]), [320, 270, 270, 280, 200, 532], rtol=0, atol=1e-12)
     assert np.all(np.isinf(puma560(limits=False).qlim))
 
 
@@ -82,11 +82,11 @@ def test_limits_mapping_from_corke_standard_angles():
     arm = puma560()
     for q in np.random.default_rng(5).uniform(-3, 3, (10, 6)):
         qc = q + np.array([0, np.pi, 0, 0, 0, 0])
-        np.testing.assert_allclose(fk(arm, qc), Rz_pi @ corke_standard_fk(q), atol=1e-12)
+        np.testing.assert_allclose(fk(arm, qc), Rz_pi @ corke_standard_fk(q), atol=1e-12, rtol=0)
     corke_limits = np.array([[-160, 160], [-45, 225], [-225, 45], [-110, 170], [-100, 100], [-266, 266]], float)
     mapped = corke_limits + np.array([[0, 0], [180, 180], [0, 0], [0, 0], [0, 0], [0, 0]])
     mapped[1] -= 360  # the same interval, written around zero
-    np.testing.assert_allclose(mapped, PUMA560_LIMITS_DEG)
+    np.testing.assert_allclose(mapped, PUMA560_LIMITS_DEG, rtol=0, atol=1e-12)
 
 
 # --- PUMA 560: mass properties -------------------------------------------------------------
@@ -112,8 +112,8 @@ def test_mass_properties_match_akb_in_the_world():
             R_a, R_c = F_akb[i][:3, :3], F_craig[i][:3, :3]
             com_a = R_a @ AKB_COM[i] + F_akb[i][:3, 3]
             com_c = R_c @ link.com + F_craig[i][:3, 3]
-            np.testing.assert_allclose(com_c, com_a, atol=1e-12)
-            np.testing.assert_allclose(R_c @ link.inertia @ R_c.T, R_a @ np.diag(AKB_I[i]) @ R_a.T, atol=1e-15)
+            np.testing.assert_allclose(com_c, com_a, atol=1e-12, rtol=0)
+            np.testing.assert_allclose(R_c @ link.inertia @ R_c.T, R_a @ np.diag(AKB_I[i]) @ R_a.T, atol=1e-15, rtol=0)
             assert link.mass == AKB_MASS[i]
 
 
@@ -128,8 +128,8 @@ def test_mass_properties_are_physical():
         a, b, c = np.linalg.eigvalsh(link.inertia)
         assert a + b >= c - 1e-12
     # Craig's frame {2}: the centre of mass of the upper arm sits 6.8 cm along it and 22.75 cm along z2.
-    np.testing.assert_allclose(arm.links[1].com, [0.068, 0.006, 0.2275], atol=1e-15)
-    np.testing.assert_allclose(arm.links[2].com, [0.0, 0.070, 0.014], atol=1e-15)
+    np.testing.assert_allclose(arm.links[1].com, [0.068, 0.006, 0.2275], atol=1e-15, rtol=0)
+    np.testing.assert_allclose(arm.links[2].com, [0.0, 0.070, 0.014], atol=1e-15, rtol=0)
 
 
 def test_akb_to_craig_refuses_a_matrix_that_is_not_a_rotation():

@@ -46,7 +46,7 @@ def test_block_arrow_joins_two_points_and_names_the_signal_above_its_middle(ax):
     a = block_arrow(ax, (2.0, 1.0), (4.0, 1.0), "$f'$", dy=0.2)
     assert a.xy == (4.0, 1.0) and a.xyann == (2.0, 1.0)
     assert ax.texts[-1].get_text() == "$f'$"
-    assert np.allclose(ax.texts[-1].get_position(), (3.0, 1.2))
+    assert np.allclose(ax.texts[-1].get_position(), (3.0, 1.2), rtol=0)
     n = len(ax.texts)
     block_arrow(ax, (0, 0), (0, 1))
     assert len(ax.texts) == n + 1   # the arrow only, no label

@@ -24,15 +24,15 @@ def test_log_has_every_column_of_every_link():
 
 def test_typed_rotations_are_rotations_to_their_digits():
     for R in TYPED_R.values():
-        assert np.allclose(R @ R.T, np.eye(3), atol=3e-4)
-        assert np.isclose(np.linalg.det(R), 1.0, atol=3e-4)
+        assert np.allclose(R @ R.T, np.eye(3), atol=3e-4, rtol=0)
+        assert np.isclose(np.linalg.det(R), 1.0, atol=3e-4, rtol=0)
 
 
 def test_typed_inputs_are_the_printed_outputs_of_the_step_before():
     # outward: link i's inputs are link i-1's printed omega, omegadot, vdot
     for i in (2, 3):
         for typed, key in zip(OUTWARD_IN[i], ("omega", "omegadot", "vdot")):
-            assert np.allclose(typed, parse_printed(LOG[i - 1][key])[0], atol=0)
+            assert np.allclose(typed, parse_printed(LOG[i - 1][key])[0], atol=0, rtol=0)
     # inward: F_i, N_i as printed for link i; f_{i+1}, n_{i+1} as printed for link i+1
     for i in (1, 2, 3):
         f_next, n_next, F, N = INWARD_IN[i]

@@ -60,14 +60,14 @@ def test_symbolic_equals_numeric(x, par):
     M = np.array(f.M(q, l1, l2, m1, m2), dtype=float)
     V = np.array(f.V(q, qd, l1, l2, m1, m2), dtype=float).ravel()
     G = np.array(f.G(q, l1, l2, m1, m2, 9.81), dtype=float).ravel()
-    np.testing.assert_allclose(mass_matrix(arm, q), M, atol=1e-10)
-    np.testing.assert_allclose(velocity_terms(arm, q, qd), V, atol=1e-10)
-    np.testing.assert_allclose(gravity_terms(arm, q, (0, -9.81, 0)), G, atol=1e-10)
-    np.testing.assert_allclose(newton_euler(arm, q, qd, qdd, gravity=(0, -9.81, 0)), M @ qdd + V + G, atol=1e-10)
+    np.testing.assert_allclose(mass_matrix(arm, q), M, atol=1e-10, rtol=0)
+    np.testing.assert_allclose(velocity_terms(arm, q, qd), V, atol=1e-10, rtol=0)
+    np.testing.assert_allclose(gravity_terms(arm, q, (0, -9.81, 0)), G, atol=1e-10, rtol=0)
+    np.testing.assert_allclose(newton_euler(arm, q, qd, qdd, gravity=(0, -9.81, 0)), M @ qdd + V + G, atol=1e-10, rtol=0)
     J0, J3 = planar2_jacobians()
     subs = {s.th1: q[0], s.th2: q[1], s.l1: l1, s.l2: l2}
-    np.testing.assert_allclose(np.array(J0.subs(subs), dtype=float), jacobian(arm, q)[:2], atol=1e-10)
-    np.testing.assert_allclose(np.array(J3.subs(subs), dtype=float), jacobian(arm, q, "tool")[:2], atol=1e-10)
+    np.testing.assert_allclose(np.array(J0.subs(subs), dtype=float), jacobian(arm, q)[:2], atol=1e-10, rtol=0)
+    np.testing.assert_allclose(np.array(J3.subs(subs), dtype=float), jacobian(arm, q, "tool")[:2], atol=1e-10, rtol=0)
 
 
 def test_acceleration_relation_numerically():
@@ -84,4 +84,4 @@ def test_acceleration_relation_numerically():
         return np.array([l1 * np.cos(th[0]) + l2 * np.cos(th.sum()), l1 * np.sin(th[0]) + l2 * np.sin(th.sum())])
 
     h = 1e-4
-    np.testing.assert_allclose(acc, (tip(h) - 2 * tip(0) + tip(-h)) / h**2, atol=1e-5)
+    np.testing.assert_allclose(acc, (tip(h) - 2 * tip(0) + tip(-h)) / h**2, atol=1e-5, rtol=0)

@@ -42,7 +42,7 @@ def test_a_changed_sign_is_caught():
 def test_R_0_3_is_the_numeric_one():
     q = np.radians([30, -40, -50, 0, 0, 0])
     R = np.array(R_0_3().subs({T1: q[0], T2: q[1], T3: q[2]}).evalf(), dtype=float)
-    assert np.allclose(R, link_frames(PUMA, q)[2][:3, :3], atol=1e-12)
+    assert np.allclose(R, link_frames(PUMA, q)[2][:3, :3], atol=1e-12, rtol=0)
 
 
 @settings(max_examples=15, deadline=None)
@@ -66,4 +66,4 @@ def test_the_equations_give_ik_puma560_s_wrist():
     q5 = np.r_[q[:3], t4, t5, 0.0]
     t6 = np.arctan2(-numeric(eqs["-s6"], q5, R), numeric(eqs["c6"], q5, R))
     sols = ik_puma560(PUMA, fk(PUMA, q), within_limits=False)
-    assert any(np.allclose(s[3:], [t4, t5, t6], atol=1e-9) and np.allclose(s[:3], q[:3], atol=1e-9) for s in sols)
+    assert any(np.allclose(s[3:], [t4, t5, t6], atol=1e-9, rtol=0) and np.allclose(s[:3], q[:3], atol=1e-9, rtol=0) for s in sols)

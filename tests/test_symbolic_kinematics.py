@@ -46,7 +46,7 @@ def test_symbolic_link_transform_equals_numeric():
     al, a, d, th = sp.symbols("alpha a d theta", real=True)
     f = sp.lambdify((al, a, d, th), sym_link_transform(al, a, d, th), "numpy")
     for args in np.random.default_rng(0).uniform(-2, 2, (10, 4)):
-        np.testing.assert_allclose(np.array(f(*args), dtype=float), link_transform(*args), atol=1e-14)
+        np.testing.assert_allclose(np.array(f(*args), dtype=float), link_transform(*args), atol=1e-14, rtol=0)
 
 
 def test_exact_twists_stay_exact():
@@ -65,7 +65,7 @@ def test_sym_fk_planar_arm():
     f = sp.lambdify((th, L1, L2), T, "numpy")
     arm = planar_3link(0.3, 0.2, 0.1)
     q = [0.3, -0.7, 1.1]
-    np.testing.assert_allclose(np.array(f(q, 0.3, 0.2), dtype=float), fk(arm, q) @ np.linalg.inv(arm.tool), atol=1e-14)
+    np.testing.assert_allclose(np.array(f(q, 0.3, 0.2), dtype=float), fk(arm, q) @ np.linalg.inv(arm.tool), atol=1e-14, rtol=0)
     with pytest.raises(ValueError, match="alpha, a, d, theta"):
         sym_fk([(0, 0, 0)])
 
@@ -92,10 +92,10 @@ def test_closed_form_equals_numeric_fk():
     dims = (0.4318, 0.0203, 0.15005, 0.4318)
     arm = puma560(*dims)
     for q in np.random.default_rng(1).uniform(-np.pi, np.pi, (20, 6)):
-        np.testing.assert_allclose(np.array(f(q, *dims), dtype=float), fk(arm, q), atol=1e-13)
+        np.testing.assert_allclose(np.array(f(q, *dims), dtype=float), fk(arm, q), atol=1e-13, rtol=0)
     other = (0.5, -0.03, 0.1, 0.6)
     q = np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
-    np.testing.assert_allclose(np.array(f(q, *other), dtype=float), fk(puma560(*other), q), atol=1e-13)
+    np.testing.assert_allclose(np.array(f(q, *other), dtype=float), fk(puma560(*other), q), atol=1e-13, rtol=0)
 
 
 def test_closed_form_is_cached_and_table_matches_numeric():

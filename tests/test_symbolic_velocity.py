@@ -37,11 +37,11 @@ def test_rrp_arm_matches_numeric_propagation_and_jacobian(q, qd):
     values = {t1: q[0], t2: q[1], t3: 0, d3: 0.1 + q[2], l1: 0.3, r1: qd[0], r2: qd[1], r3: qd[2]}
     num = propagate_velocities(arm, q, qd)
     for i in range(3):
-        np.testing.assert_allclose(np.array(sym.omega[i].subs(values), dtype=float).ravel(), num.omega[i], atol=1e-12)
-        np.testing.assert_allclose(np.array(sym.v[i].subs(values), dtype=float).ravel(), num.v[i], atol=1e-12)
+        np.testing.assert_allclose(np.array(sym.omega[i].subs(values), dtype=float).ravel(), num.omega[i], atol=1e-12, rtol=0)
+        np.testing.assert_allclose(np.array(sym.v[i].subs(values), dtype=float).ravel(), num.v[i], atol=1e-12, rtol=0)
     J_tool = np.array(jacobian_from_propagation(sp.Matrix.vstack(sym.v[2], sym.omega[2]), [r1, r2, r3])
                       .subs(values), dtype=float)
-    np.testing.assert_allclose(J_tool, jacobian(arm, q, "tool"), atol=1e-12)
+    np.testing.assert_allclose(J_tool, jacobian(arm, q, "tool"), atol=1e-12, rtol=0)
 
 
 def test_unsimplified_gives_the_same_velocities():

@@ -35,12 +35,12 @@ def transforms(draw):
 @pytest.mark.parametrize("fn, axis", [(tf.rotx, "x"), (tf.roty, "y"), (tf.rotz, "z")])
 @given(theta=angles)
 def test_elementary_rotations_match_scipy(fn, axis, theta):
-    np.testing.assert_allclose(fn(theta), Rotation.from_euler(axis, theta).as_matrix(), atol=1e-12)
+    np.testing.assert_allclose(fn(theta), Rotation.from_euler(axis, theta).as_matrix(), atol=1e-12, rtol=0)
 
 
 def test_rotation_operator_example():
     # Rotating (0, 2, 0) about Z by 30 degrees gives (-1, 1.732, 0).
-    np.testing.assert_allclose(tf.rotz(np.radians(30)) @ [0, 2, 0], [-1.0, np.sqrt(3), 0.0], atol=1e-12)
+    np.testing.assert_allclose(tf.rotz(np.radians(30)) @ [0, 2, 0], [-1.0, np.sqrt(3), 0.0], atol=1e-12, rtol=0)
 
 
 def test_general_mapping_example():
@@ -48,7 +48,7 @@ def test_general_mapping_example():
     T = tf.transform(tf.rotz(np.radians(30)), [1, 3, 4])
     P = tf.transform_point(T, [1, 2, 3])
     expected = [np.cos(np.pi / 6) - 2 * np.sin(np.pi / 6) + 1, np.sin(np.pi / 6) + 2 * np.cos(np.pi / 6) + 3, 7]
-    np.testing.assert_allclose(P, expected, atol=1e-12)
+    np.testing.assert_allclose(P, expected, atol=1e-12, rtol=0)
     assert abs(P[1] - 5.23) < 5e-3 and abs(P[2] - 7.0) < 1e-12
 
 
@@ -62,11 +62,11 @@ def test_rotations_do_not_commute():
 
 @given(k=unit_axes, theta=st.floats(-2 * np.pi, 2 * np.pi))
 def test_rot_axis_matches_scipy_rotvec(k, theta):
-    np.testing.assert_allclose(tf.rot_axis(k, theta), Rotation.from_rotvec(k * theta).as_matrix(), atol=1e-12)
+    np.testing.assert_allclose(tf.rot_axis(k, theta), Rotation.from_rotvec(k * theta).as_matrix(), atol=1e-12, rtol=0)
 
 
 def test_rot_axis_normalises_and_rejects_a_zero_axis():
-    np.testing.assert_allclose(tf.rot_axis([0, 0, 5], 0.3), tf.rotz(0.3), atol=1e-15)
+    np.testing.assert_allclose(tf.rot_axis([0, 0, 5], 0.3), tf.rotz(0.3), atol=1e-15, rtol=0)
     with pytest.raises(ValueError, match="k must be a non-zero axis"):
         tf.rot_axis([0, 0, 0], 1.0)
 
@@ -76,7 +76,7 @@ def test_rot_axis_normalises_and_rejects_a_zero_axis():
 def test_angle_axis_round_trip(k, theta):
     k2, theta2 = tf.to_angle_axis(tf.rot_axis(k, theta))
     assert abs(theta2 - theta) < 1e-9
-    np.testing.assert_allclose(k2, k, atol=1e-8)
+    np.testing.assert_allclose(k2, k, atol=1e-8, rtol=0)
 
 
 @given(R=rotations())
@@ -84,7 +84,7 @@ def test_angle_axis_agrees_with_scipy(R):
     k, theta = tf.to_angle_axis(R)
     rotvec = Rotation.from_matrix(R).as_rotvec()
     assert abs(theta - np.linalg.norm(rotvec)) < 1e-9
-    np.testing.assert_allclose(tf.rot_axis(k, theta), R, atol=1e-9)
+    np.testing.assert_allclose(tf.rot_axis(k, theta), R, atol=1e-9, rtol=0)
 
 
 @pytest.mark.parametrize("theta", [0.0, 1e-12, 1e-7, np.pi - 1e-7, np.pi - 1e-12, np.pi])
@@ -96,8 +96,8 @@ def test_angle_axis_exact_at_the_ends(theta, k):
     # the axis is determined (up to sign at exactly pi) except at theta = 0
     if theta > 1e-9:
         sign = 1.0 if theta < np.pi else np.sign(np.dot(k2, k))
-        np.testing.assert_allclose(sign * k2, k, atol=1e-9)
-    np.testing.assert_allclose(tf.rot_axis(k2, theta2), R, atol=1e-12)
+        np.testing.assert_allclose(sign * k2, k, atol=1e-9, rtol=0)
+    np.testing.assert_allclose(tf.rot_axis(k2, theta2), R, atol=1e-12, rtol=0)
 
 
 def test_textbook_formula_fails_where_the_robust_one_does_not():
@@ -118,19 +118,19 @@ def test_textbook_formula_fails_where_the_robust_one_does_not():
 
 @given(T=transforms())
 def test_inverse_undoes_the_transform(T):
-    np.testing.assert_allclose(tf.inverse(T) @ T, np.eye(4), atol=1e-12)
-    np.testing.assert_allclose(T @ tf.inverse(T), np.eye(4), atol=1e-12)
-    np.testing.assert_allclose(tf.inverse(T), np.linalg.inv(T), atol=1e-10)
+    np.testing.assert_allclose(tf.inverse(T) @ T, np.eye(4), atol=1e-12, rtol=0)
+    np.testing.assert_allclose(T @ tf.inverse(T), np.eye(4), atol=1e-12, rtol=0)
+    np.testing.assert_allclose(tf.inverse(T), np.linalg.inv(T), atol=1e-10, rtol=0)
 
 
 @given(T=transforms(), v=st.tuples(*[st.floats(-5, 5, allow_nan=False)] * 3))
 def test_free_vectors_ignore_the_translation(T, v):
-    np.testing.assert_allclose(tf.rotate_vector(T, v), T[:3, :3] @ v, atol=1e-12)
-    np.testing.assert_allclose(tf.transform_point(T, v) - T[:3, 3], tf.rotate_vector(T, v), atol=1e-9)
+    np.testing.assert_allclose(tf.rotate_vector(T, v), T[:3, :3] @ v, atol=1e-12, rtol=0)
+    np.testing.assert_allclose(tf.transform_point(T, v) - T[:3, 3], tf.rotate_vector(T, v), atol=1e-9, rtol=0)
 
 
 def test_translation_operator_moves_a_point():
-    np.testing.assert_allclose(tf.transform_point(tf.translation([1, 2, 3]), [1, 1, 1]), [2, 3, 4])
+    np.testing.assert_allclose(tf.transform_point(tf.translation([1, 2, 3]), [1, 1, 1]), [2, 3, 4], rtol=0, atol=1e-12)
 
 
 # --- three-angle sets -------------------------------------------------------------------------
@@ -138,30 +138,30 @@ def test_translation_operator_moves_a_point():
 
 @given(g=angles, b=angles, a=angles)
 def test_fixed_xyz_matches_scipy_extrinsic_xyz(g, b, a):
-    np.testing.assert_allclose(tf.fixed_xyz(g, b, a), Rotation.from_euler("xyz", [g, b, a]).as_matrix(), atol=1e-12)
+    np.testing.assert_allclose(tf.fixed_xyz(g, b, a), Rotation.from_euler("xyz", [g, b, a]).as_matrix(), atol=1e-12, rtol=0)
 
 
 @given(a=angles, b=angles, g=angles)
 def test_euler_zyx_matches_scipy_intrinsic_ZYX(a, b, g):
-    np.testing.assert_allclose(tf.euler_zyx(a, b, g), Rotation.from_euler("ZYX", [a, b, g]).as_matrix(), atol=1e-12)
+    np.testing.assert_allclose(tf.euler_zyx(a, b, g), Rotation.from_euler("ZYX", [a, b, g]).as_matrix(), atol=1e-12, rtol=0)
 
 
 @given(a=angles, b=angles, g=angles)
 def test_euler_zyz_matches_scipy_intrinsic_ZYZ(a, b, g):
-    np.testing.assert_allclose(tf.euler_zyz(a, b, g), Rotation.from_euler("ZYZ", [a, b, g]).as_matrix(), atol=1e-12)
+    np.testing.assert_allclose(tf.euler_zyz(a, b, g), Rotation.from_euler("ZYZ", [a, b, g]).as_matrix(), atol=1e-12, rtol=0)
 
 
 @given(g=angles, b=st.floats(-np.pi / 2 + 1e-3, np.pi / 2 - 1e-3), a=angles)
 def test_fixed_xyz_round_trip_off_the_singularity(g, b, a):
     g2, b2, a2 = tf.to_fixed_xyz(tf.fixed_xyz(g, b, a))
-    np.testing.assert_allclose([g2, b2, a2], [g, b, a], atol=1e-9)
+    np.testing.assert_allclose([g2, b2, a2], [g, b, a], atol=1e-9, rtol=0)
 
 
 @given(R=rotations())
 def test_every_extraction_reproduces_the_matrix(R):
-    np.testing.assert_allclose(tf.fixed_xyz(*tf.to_fixed_xyz(R)), R, atol=1e-9)
-    np.testing.assert_allclose(tf.euler_zyx(*tf.to_euler_zyx(R)), R, atol=1e-9)
-    np.testing.assert_allclose(tf.euler_zyz(*tf.to_euler_zyz(R)), R, atol=1e-9)
+    np.testing.assert_allclose(tf.fixed_xyz(*tf.to_fixed_xyz(R)), R, atol=1e-9, rtol=0)
+    np.testing.assert_allclose(tf.euler_zyx(*tf.to_euler_zyx(R)), R, atol=1e-9, rtol=0)
+    np.testing.assert_allclose(tf.euler_zyz(*tf.to_euler_zyz(R)), R, atol=1e-9, rtol=0)
     a, b, g = tf.to_euler_zyz(R)
     assert 0.0 <= b <= np.pi
 
@@ -171,7 +171,7 @@ def test_fixed_xyz_gimbal_lock_uses_craigs_convention(beta):
     R = tf.fixed_xyz(0.4, beta, 0.3)
     g, b, a = tf.to_fixed_xyz(R)
     assert a == 0.0 and abs(b - beta) < 1e-12
-    np.testing.assert_allclose(tf.fixed_xyz(g, b, a), R, atol=1e-12)
+    np.testing.assert_allclose(tf.fixed_xyz(g, b, a), R, atol=1e-12, rtol=0)
     # only alpha - gamma (beta = +90) or alpha + gamma (beta = -90) is determined
     expected = 0.4 - 0.3 if beta > 0 else 0.4 + 0.3
     assert abs(g - expected) < 1e-12
@@ -182,11 +182,11 @@ def test_euler_zyz_gimbal_lock_uses_craigs_convention(beta):
     R = tf.euler_zyz(0.3, beta, 0.5)
     a, b, g = tf.to_euler_zyz(R)
     assert a == 0.0 and abs(b - beta) < 1e-12
-    np.testing.assert_allclose(tf.euler_zyz(a, b, g), R, atol=1e-12)
+    np.testing.assert_allclose(tf.euler_zyz(a, b, g), R, atol=1e-12, rtol=0)
 
 
 def test_euler_zyx_is_fixed_xyz_reversed():
-    np.testing.assert_allclose(tf.euler_zyx(0.1, 0.2, 0.3), tf.fixed_xyz(0.3, 0.2, 0.1), atol=1e-15)
+    np.testing.assert_allclose(tf.euler_zyx(0.1, 0.2, 0.3), tf.fixed_xyz(0.3, 0.2, 0.1), atol=1e-15, rtol=0)
 
 
 # --- Cayley and skew ----------------------------------------------------------------------------
@@ -198,13 +198,13 @@ def test_cayley_gives_a_rotation_of_angle_two_atan_norm(s):
     assert tf.is_rotation(R, 1e-9)
     k, theta = tf.to_angle_axis(R)
     assert abs(theta - 2 * np.arctan(np.linalg.norm(s))) < 1e-8
-    np.testing.assert_allclose(tf.to_cayley(R), s, atol=1e-6 * (1 + np.linalg.norm(s) ** 2))
+    np.testing.assert_allclose(tf.to_cayley(R), s, atol=1e-6 * (1 + np.linalg.norm(s) ** 2), rtol=0)
 
 
 def test_cayley_matches_the_formula_with_a_skew_matrix():
     s = np.array([0.1, -0.2, 0.3])
     S, I = tf.skew(s), np.eye(3)
-    np.testing.assert_allclose(tf.cayley(s), np.linalg.inv(I - S) @ (I + S), atol=1e-14)
+    np.testing.assert_allclose(tf.cayley(s), np.linalg.inv(I - S) @ (I + S), atol=1e-14, rtol=0)
 
 
 def test_to_cayley_rejects_a_half_turn():
@@ -214,13 +214,13 @@ def test_to_cayley_rejects_a_half_turn():
 
 @given(v=st.tuples(*[st.floats(-5, 5, allow_nan=False)] * 3), w=st.tuples(*[st.floats(-5, 5, allow_nan=False)] * 3))
 def test_skew_is_the_cross_product(v, w):
-    np.testing.assert_allclose(tf.skew(v) @ w, np.cross(v, w), atol=1e-9)
-    np.testing.assert_allclose(tf.unskew(tf.skew(v)), v)
+    np.testing.assert_allclose(tf.skew(v) @ w, np.cross(v, w), atol=1e-9, rtol=0)
+    np.testing.assert_allclose(tf.unskew(tf.skew(v)), v, rtol=0, atol=1e-12)
 
 
 @given(R=rotations())
 def test_rotations_are_proper_orthonormal(R):
-    np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-12)
+    np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-12, rtol=0)
     assert abs(np.linalg.det(R) - 1) < 1e-12
     assert tf.is_rotation(R)
 

@@ -74,7 +74,7 @@ def _otsu_agrees(img):
         return True
     # a genuine tie, which OpenCV's rounding breaks the other way: the criterion is equal at both
     s = vis.between_class_variance(vis.histogram(img))
-    return int(ref) > ours and math.isclose(s[ours], s[int(ref)], rel_tol=1e-12)
+    return int(ref) > ours and math.isclose(s[ours], s[int(ref)], rel_tol=1e-12, rtol=0)
 
 
 @settings(max_examples=200, deadline=None)
@@ -107,7 +107,7 @@ def test_exact_ties_are_ties_and_the_first_is_taken():
 def test_between_class_variance_of_fractional_weights():
     h = np.array([0.5, 0.0, 1.25, 3.0, 0.25])
     s = vis.between_class_variance(h)
-    assert np.allclose(s, vis.between_class_variance(h * 4))  # scale-free
+    assert np.allclose(s, vis.between_class_variance(h * 4), rtol=0)  # scale-free
 
 
 def test_between_class_variance_is_the_product_form():
@@ -119,7 +119,7 @@ def test_between_class_variance_is_the_product_form():
     for t in (10, 100, 200):
         w0, w1 = p[: t + 1].sum(), p[t + 1 :].sum()
         m0, m1 = (i[: t + 1] * p[: t + 1]).sum() / w0, (i[t + 1 :] * p[t + 1 :]).sum() / w1
-        assert np.isclose(s[t], w0 * w1 * (m0 - m1) ** 2)
+        assert np.isclose(s[t], w0 * w1 * (m0 - m1) ** 2, rtol=0)
 
 
 # ----------------------------------------------------------------------------
@@ -131,7 +131,7 @@ def test_spectrum_matches_opencv_dft():
     img = vis.make_scene((64, 96), seed=1)
     dft = cv2.dft(img.astype(np.float64), flags=cv2.DFT_COMPLEX_OUTPUT)
     ref = np.log1p(np.fft.fftshift(np.hypot(dft[..., 0], dft[..., 1])))
-    assert np.allclose(vis.spectrum(img), ref)
+    assert np.allclose(vis.spectrum(img), ref, rtol=0)
 
 
 def _grating(h, w, f):
@@ -145,15 +145,15 @@ def test_ideal_filters_split_a_low_and_a_high_grating():
     img = 100 + 30 * low + 20 * high
     lp = vis.lowpass(img, 0.5, shape="ideal")
     hp = vis.highpass(img, 0.5, shape="ideal")
-    assert np.allclose(lp, 100 + 30 * low, atol=1e-9)
-    assert np.allclose(hp, 20 * high, atol=1e-9)
+    assert np.allclose(lp, 100 + 30 * low, atol=1e-9, rtol=0)
+    assert np.allclose(hp, 20 * high, atol=1e-9, rtol=0)
 
 
 @pytest.mark.parametrize("shape", ["ideal", "gaussian", "butterworth"])
 def test_lowpass_and_highpass_add_back_to_the_image(shape):
     img = vis.make_scene((50, 70), seed=0)
     total = vis.lowpass(img, 0.3, shape) + vis.highpass(img, 0.3, shape)
-    assert np.allclose(total, img)
+    assert np.allclose(total, img, rtol=0)
     assert abs(vis.highpass(img, 0.3, shape).mean()) < 1e-9  # the mean brightness is the lowest frequency
 
 
@@ -170,14 +170,14 @@ def test_gaussian_lowpass_is_a_gaussian_blur(sigma):
 def test_frequency_mask_is_the_centred_filter():
     m = vis.frequency_mask((65, 65), 0.5, "lowpass", "ideal")
     assert m[32, 32] == 1 and m[0, 0] == 0
-    assert np.allclose(vis.frequency_mask((64, 80), 0.2, "highpass") + vis.frequency_mask((64, 80), 0.2, "lowpass"), 1)
+    assert np.allclose(vis.frequency_mask((64, 80), 0.2, "highpass") + vis.frequency_mask((64, 80), 0.2, "lowpass"), 1, rtol=0)
 
 
 def test_colour_images_are_filtered_per_channel():
     rgb = vis.make_scene((40, 60), seed=1, color=True)
     out = vis.lowpass(rgb, 0.2)
     for c in range(3):
-        assert np.allclose(out[..., c], vis.lowpass(rgb[..., c], 0.2))
+        assert np.allclose(out[..., c], vis.lowpass(rgb[..., c], 0.2), rtol=0)
 
 
 # ----------------------------------------------------------------------------
@@ -192,7 +192,7 @@ def test_correlate_matches_filter2d(img, kh, kw, seed):
         return
     k = np.random.default_rng(seed).normal(size=(kh, kw))
     ref = cv2.filter2D(img.astype(np.float64), -1, k, borderType=cv2.BORDER_REFLECT_101)
-    assert np.allclose(vis.correlate(img, k), ref)
+    assert np.allclose(vis.correlate(img, k), ref, rtol=0)
 
 
 @settings(max_examples=30, deadline=None)
@@ -201,8 +201,8 @@ def test_mean_filter_matches_opencv_and_scipy(img, size):
     if min(img.shape) <= size // 2:
         return
     ours = vis.mean_filter(img, size)
-    assert np.allclose(ours, vis.mean_filter(img, size, backend="opencv"))
-    assert np.allclose(ours, ndimage.uniform_filter(img.astype(float), size, mode="mirror"))
+    assert np.allclose(ours, vis.mean_filter(img, size, backend="opencv"), rtol=0)
+    assert np.allclose(ours, ndimage.uniform_filter(img.astype(float), size, mode="mirror"), rtol=0)
 
 
 @settings(max_examples=30, deadline=None)
@@ -217,23 +217,23 @@ def test_median_filter_matches_opencv_and_scipy(img, size):
 def test_gaussian_filter_matches_opencv(sigma, size):
     img = vis.make_scene((60, 80), seed=4)
     ours = vis.gaussian_filter(img, sigma, size)
-    assert np.allclose(ours, vis.gaussian_filter(img, sigma, size, backend="opencv"))
-    assert np.allclose(vis.gaussian_kernel(7, 1.5), cv2.getGaussianKernel(7, 1.5).ravel())
+    assert np.allclose(ours, vis.gaussian_filter(img, sigma, size, backend="opencv"), rtol=0)
+    assert np.allclose(vis.gaussian_kernel(7, 1.5), cv2.getGaussianKernel(7, 1.5).ravel(), rtol=0)
 
 
 def test_edge_filters_match_opencv():
     img = vis.make_scene((60, 80), seed=4)
     gx, gy = vis.sobel(img)
     ox, oy = vis.sobel(img, backend="opencv")
-    assert np.allclose(gx, ox) and np.allclose(gy, oy)
-    assert np.allclose(vis.laplacian(img), vis.laplacian(img, backend="opencv"))
+    assert np.allclose(gx, ox, rtol=0) and np.allclose(gy, oy, rtol=0)
+    assert np.allclose(vis.laplacian(img), vis.laplacian(img, backend="opencv"), rtol=0)
 
 
 def test_sobel_signs_and_a_ramp():
     ramp = np.tile(np.arange(10.0) * 3, (8, 1))  # brighter to the right by 3 per pixel
     gx, gy = vis.sobel(ramp)
-    assert np.allclose(gx[:, 1:-1], 8 * 3) and np.allclose(gy, 0)
-    assert np.allclose(vis.laplacian(ramp)[:, 1:-1], 0)
+    assert np.allclose(gx[:, 1:-1], 8 * 3, rtol=0) and np.allclose(gy, 0, rtol=0)
+    assert np.allclose(vis.laplacian(ramp)[:, 1:-1], 0, rtol=0)
 
 
 def test_median_beats_averaging_on_impulse_noise_and_keeps_edges():
@@ -250,7 +250,7 @@ def test_median_beats_averaging_on_impulse_noise_and_keeps_edges():
 
 def test_square_wave_has_the_odd_terms_up_to_15():
     n, amp = vis.square_wave_terms(15)
-    assert n.tolist() == [1, 3, 5, 7, 9, 11, 13, 15] and np.allclose(amp * n, 1)
+    assert n.tolist() == [1, 3, 5, 7, 9, 11, 13, 15] and np.allclose(amp * n, 1, rtol=0)
 
 
 def test_square_wave_spectrum_by_fft():
@@ -260,12 +260,12 @@ def test_square_wave_spectrum_by_fft():
     amp = 2 * np.abs(F) / N
     expected = np.zeros_like(amp)
     expected[1:16:2] = 1 / np.arange(1, 16, 2)
-    assert np.allclose(amp, expected, atol=1e-12)
+    assert np.allclose(amp, expected, atol=1e-12, rtol=0)
 
 
 def test_square_wave_tends_to_pi_over_four():
     t = np.array([np.pi / 2, 3 * np.pi / 2])
-    assert np.allclose(vis.square_wave_series(t, 20001), [np.pi / 4, -np.pi / 4], atol=1e-4)
+    assert np.allclose(vis.square_wave_series(t, 20001), [np.pi / 4, -np.pi / 4], atol=1e-4, rtol=0)
 
 
 @settings(deadline=None)
@@ -277,10 +277,10 @@ def test_fourier_reconstruction_is_the_least_squares_fit_of_the_harmonics(N, see
         cols = [np.ones(N)] + [f(2 * np.pi * k * i / N) for k in range(1, n + 1) for f in (np.cos, np.sin)]
         A = np.column_stack(cols)
         fit = A @ np.linalg.lstsq(A, s, rcond=None)[0]
-        assert np.allclose(vis.fourier_reconstruct(s, n), fit)
+        assert np.allclose(vis.fourier_reconstruct(s, n), fit, rtol=0)
         a, b = vis.fourier_coefficients(s, n)
         series = a[0] / 2 + sum(a[k] * np.cos(2 * np.pi * k * i / N) + b[k] * np.sin(2 * np.pi * k * i / N) for k in range(1, n + 1))
-        assert np.allclose(series, fit)
+        assert np.allclose(series, fit, rtol=0)
 
 
 def test_pixel_row_holds_noise_at_136_and_edges_at_134_and_141():
@@ -371,7 +371,7 @@ def test_threshold_explorer_renders_the_binary_image_and_the_cut():
     assert ex.otsu == vis.otsu_threshold(img)
     b_png, h_png, on = ex.render(ex.otsu)
     assert np.array_equal(_decode(b_png) // 255, vis.threshold(img, ex.otsu))
-    assert np.isclose(on, vis.threshold(img, ex.otsu).mean())
+    assert np.isclose(on, vis.threshold(img, ex.otsu).mean(), rtol=0)
     hist = _decode(h_png)
     red = np.all(hist == (40, 40, 220), axis=-1).any(axis=0)
     assert red.nonzero()[0].min() // ex.bar in (ex.otsu, ex.otsu + 1)  # the cut is drawn at t

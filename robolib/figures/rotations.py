@@ -175,7 +175,7 @@ def euler_zyz_steps(fig, alpha: float, beta: float, gamma: float) -> list:
     >>> from robolib.transforms import euler_zyz
     >>> fig = plt.figure()
     >>> steps = euler_zyz_steps(fig, 0.5, 0.7, 0.3)
-    >>> len(fig.axes), np.allclose(steps[-1], euler_zyz(0.5, 0.7, 0.3))
+    >>> len(fig.axes), np.allclose(steps[-1], euler_zyz(0.5, 0.7, 0.3), rtol=0)
     (3, True)
     >>> plt.close(fig)
     """
@@ -413,7 +413,8 @@ def draw_operators(axes, P1_moved: ArrayLike, Q: ArrayLike, P1: ArrayLike, angle
         ax.annotate("", xy=point[:2], xytext=(0, 0), arrowprops=dict(arrowstyle="->", color="k", lw=1.5))
         ax.text(*(point[:2] + [0.05, 0.08]), name)
     ax.text(*(1.06 * arc[len(arc) // 2, :2] + [-0.2, 0.0]), f"{np.degrees(angle):.0f}°", color="tab:purple")
-    ax.set(xlim=(-1.6, 1.2), ylim=(-0.4, 2.4), aspect="equal", title=f"rotation operator $R_Z({np.degrees(angle):.0f}°)$")
+    ax.set(xlim=(-1.6, 1.2), ylim=(-0.4, 2.4), aspect="equal",
+           title=f"rotation operator $R_Z({np.degrees(angle):.0f}°)$")
     return {"P2 moved": P2_moved, "P2 turned": P2}
 
 

@@ -209,7 +209,8 @@ def sketch_planar_arm(ax, arm, q, names=None, tip=None, angle_names=None) -> dic
         o = Ts[i][:2, 3]
         x_dir = np.degrees(np.arctan2(Ts[i][1, 0], Ts[i][0, 0]))
         if link.is_revolute:
-            drawn["joints"].append(ax.add_patch(Circle(tuple(o), r, facecolor="white", edgecolor="k", lw=1.8, zorder=4)))
+            joint = Circle(tuple(o), r, facecolor="white", edgecolor="k", lw=1.8, zorder=4)
+            drawn["joints"].append(ax.add_patch(joint))
             a0, a1 = sorted((prev_dir, x_dir))
             if abs(a1 - a0) > 1.0:
                 rad = 0.16 * scale
@@ -227,7 +228,8 @@ def sketch_planar_arm(ax, arm, q, names=None, tip=None, angle_names=None) -> dic
             nz = np.array([-z[1], z[0]])
             c0, c1 = start + 0.1 * scale * z, start + 0.45 * scale * z
             sleeve = [c0 + 1.4 * r * nz, c1 + 1.4 * r * nz, c1 - 1.4 * r * nz, c0 - 1.4 * r * nz]
-            drawn["joints"].append(ax.add_patch(Polygon(sleeve, closed=True, facecolor="none", edgecolor="k", lw=1.8, zorder=4)))
+            joint = Polygon(sleeve, closed=True, facecolor="none", edgecolor="k", lw=1.8, zorder=4)
+            drawn["joints"].append(ax.add_patch(joint))
             tail = c0 - 3.0 * r * nz
             _force(ax, tail, 0.3 * scale * z, "tab:purple", lw=1.5)
             drawn["labels"].append(ax.text(*(tail + 0.15 * scale * z - 1.8 * r * nz), f"$\\dot d_{i + 1}$",

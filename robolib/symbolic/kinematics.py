@@ -300,7 +300,7 @@ def sym_link_transform(
     >>> import numpy as np
     >>> from robolib.kinematics import link_transform
     >>> T = sym_link_transform(-sp.pi / 2, 0.1, 0.2, 0.3)
-    >>> bool(np.allclose(np.array(T, dtype=float), link_transform(-np.pi / 2, 0.1, 0.2, 0.3)))
+    >>> bool(np.allclose(np.array(T, dtype=float), link_transform(-np.pi / 2, 0.1, 0.2, 0.3), rtol=0))
     True
     """
     return screw_x(a, alpha) * screw_z(d, theta)

@@ -41,7 +41,8 @@ def propagate(
 ) -> Propagation:
     """Propagate ^i omega_i and ^i v_i outward from a base at rest (Craig eq. 5.45-5.49).
 
-    Revolute joint i+1:   ^{i+1}w = ^{i+1}_i R ^i w + thetadot_{i+1} Z,   ^{i+1}v = ^{i+1}_i R (^i v + ^i w x ^i P_{i+1})
+    Revolute joint i+1:   ^{i+1}w = ^{i+1}_i R ^i w + thetadot_{i+1} Z,
+                          ^{i+1}v = ^{i+1}_i R (^i v + ^i w x ^i P_{i+1})
     Prismatic joint i+1:  ^{i+1}w = ^{i+1}_i R ^i w,   ^{i+1}v = ^{i+1}_i R (^i v + ^i w x ^i P_{i+1}) + ddot_{i+1} Z
 
     Parameters

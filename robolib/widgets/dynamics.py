@@ -47,7 +47,7 @@ FORCE_COLOR = "tab:orange"
 def _check_planar(arm):
     check_arm(arm)
     table = arm.dh_table()
-    if not (np.allclose(table[:, 0], 0.0) and all(link.is_revolute for link in arm.links)):
+    if not (np.allclose(table[:, 0], 0.0, rtol=0) and all(link.is_revolute for link in arm.links)):
         raise ValueError("these explorers draw planar arms: every alpha_{i-1} = 0 and every joint revolute")
 
 
@@ -415,7 +415,7 @@ class TorqueView:
     >>> from robolib.models import planar_2link
     >>> view = TorqueView(planar_2link(1.0, 1.0), [0.0, 0.0], duration=0.2, figsize=(3, 2))
     >>> sim = view.update([3 * 9.81, 9.81])
-    >>> sim.q.shape, bool(np.allclose(sim.q, 0.0, atol=1e-9)), view.title.get_text()
+    >>> sim.q.shape, bool(np.allclose(sim.q, 0.0, atol=1e-9, rtol=0)), view.title.get_text()
     ((21, 2), True, 'τ1 = 29.4 N m, τ2 = 9.8 N m')
     >>> len(view.strobe.get_segments())  # poses at t = 0, 0.1, 0.2 s
     3

@@ -68,7 +68,8 @@ def is_planar(arm: SerialArm) -> bool:
     (True, False)
     """
     table = arm.dh_table()
-    return bool(np.allclose(table[:, 0], 0.0) and np.allclose(table[:, 2], 0.0) and arm.joint_types == "R" * arm.n)
+    in_plane = np.allclose(table[:, 0], 0.0, rtol=0) and np.allclose(table[:, 2], 0.0, rtol=0)
+    return bool(in_plane and arm.joint_types == "R" * arm.n)
 
 
 def _reach(arm):
@@ -825,7 +826,7 @@ class PumaIKView(_View):
         >>> view = PumaIKView(arm, figsize=(2.5, 2.5))
         >>> T = fk(arm, np.radians([10, -30, 20, 15, 40, -20]))
         >>> solutions = view.update(T)
-        >>> len(solutions), all(np.allclose(fk(arm, q), T) for q in solutions), view.status.get_text()
+        >>> len(solutions), all(np.allclose(fk(arm, q), T, rtol=0) for q in solutions), view.status.get_text()
         (2, True, '2 solutions within the joint limits')
         >>> view.update(np.array([[1.0, 0, 0, 5.0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]))  # 5 m away
         []

@@ -82,7 +82,7 @@ def orientation(alpha: float, beta: float, gamma: float, convention: str = "zyx"
     >>> (orientation(90, 0, 0).round(6) + 0.0).tolist()  # 90 degrees about Z
     [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
     >>> from robolib.transforms import fixed_xyz
-    >>> bool(np.allclose(orientation(30, 20, 10), fixed_xyz(*np.radians([10, 20, 30]))))
+    >>> bool(np.allclose(orientation(30, 20, 10), fixed_xyz(*np.radians([10, 20, 30])), rtol=0))
     True
     """
     if convention not in CONVENTIONS:
@@ -126,7 +126,7 @@ def readings(R: ArrayLike) -> dict:
 
     >>> R = orientation(30, 90, 10)
     >>> back = readings(R)["euler_zyx"]
-    >>> [round(float(a), 4) + 0.0 for a in back], bool(np.allclose(orientation(*back), R))
+    >>> [round(float(a), 4) + 0.0 for a in back], bool(np.allclose(orientation(*back), R, rtol=0))
     ([0.0, 90.0, -20.0], True)
     """
     k, theta = tf.to_angle_axis(R)
@@ -298,7 +298,7 @@ def orientation_figure(convention: str = "zyx", with_text: bool = True, figsize:
     >>> import matplotlib.pyplot as plt
     >>> fig, ax, update = orientation_figure(figsize=(3, 2))
     >>> R = update(30, 20, 10)
-    >>> bool(np.allclose(R, orientation(30, 20, 10))), fig.texts[1].get_text()
+    >>> bool(np.allclose(R, orientation(30, 20, 10), rtol=0)), fig.texts[1].get_text()
     (True, 'Z-Y-X Euler: α = 30°, β = 20°, γ = 10°   (faint: frame {A}; bold: frame {B})')
     >>> fig.texts[0].get_text().splitlines()[:2]
     ['Read back:', '']

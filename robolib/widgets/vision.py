@@ -361,7 +361,7 @@ class FilterExplorer:
     >>> from robolib import vision
     >>> img = np.random.default_rng(0).uniform(0, 255, (8, 16))
     >>> ex = FilterExplorer(img)
-    >>> bool(np.allclose(ex.filtered(0.3)[0], vision.lowpass(img, 0.3)))
+    >>> bool(np.allclose(ex.filtered(0.3)[0], vision.lowpass(img, 0.3), rtol=0))
     True
     """
 
@@ -399,7 +399,7 @@ class FilterExplorer:
         --------
         >>> img = np.random.default_rng(0).uniform(0, 255, (8, 16))
         >>> lp, hp = FilterExplorer(img).filtered(0.3, "ideal")
-        >>> bool(np.allclose(lp + hp, img)), bool(abs(hp.mean()) < 1e-9)
+        >>> bool(np.allclose(lp + hp, img, rtol=0)), bool(abs(hp.mean()) < 1e-9)
         (True, True)
         """
         shape = shape or self.shape

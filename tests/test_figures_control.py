@@ -113,7 +113,7 @@ def test_arm_tracking_figure_draws_each_run_and_each_joint():
     assert len(drawn["errors"]) == 2 and len(drawn["arms"]) == 2
     # the top row: the first run and the prediction, in degrees
     assert [line.get_label() for line in drawn["errors"][0].get_lines()][:2] == ["exact", "(9.52)"]
-    assert np.allclose(drawn["errors"][1].get_lines()[0].get_ydata(), np.degrees(exact.e[:, 1]))
+    assert np.allclose(drawn["errors"][1].get_lines()[0].get_ydata(), np.degrees(exact.e[:, 1]), rtol=0)
     # the bottom row: 3 snapshots (samples 0, 5, 10) of the desired poses, then 3 of the actual ones, each
     # from the base through the joints to the tip
     from robolib.kinematics import fk
@@ -121,7 +121,7 @@ def test_arm_tracking_figure_draws_each_run_and_each_joint():
     lines = drawn["arms"][1].get_lines()
     assert len(lines) == 6 and all(line.get_xdata()[0] == line.get_ydata()[0] == 0.0 for line in lines)
     for line, q in zip(lines, np.concatenate([light.x_des[[0, 5, 10]], light.q[[0, 5, 10]]])):
-        assert np.allclose([line.get_xdata()[-1], line.get_ydata()[-1]], fk(arm, q)[:2, 3])
+        assert np.allclose([line.get_xdata()[-1], line.get_ydata()[-1]], fk(arm, q)[:2, 3], rtol=0)
     with pytest.raises(ValueError, match="error_runs must be between 1 and 2, got 3"):
         fc.arm_tracking_figure(plt.figure(), arm, runs, error_runs=3)
     with pytest.raises(TypeError, match="fig must be a matplotlib Figure"):

@@ -4,7 +4,7 @@
   force and moment f_i, n_i that link i-1 exerts on it at joint i, the
   reaction -f_{i+1}, -n_{i+1} of link i+1 at joint i+1, the vector
   P_{i+1} between the two origins, the centre of mass C_i and the weight
-  m_i g (Craig eq. 5.76-5.77, and 6.50-6.51 once the link moves).
+  m_i g (Craig eq. 5.76-5.77, and 6.51-6.52 once the link moves).
 * :func:`sketch_planar_arm`: a planar arm as the notes sketch it, with
   revolute joints as circles, prismatic joints as a sleeve along the
   sliding axis, each joint angle as an arc, and each link's length.
@@ -49,7 +49,7 @@ def draw_link_free_body(ax, gravity: bool = True, com: float = 0.45) -> dict:
     link i exerts on link i+1.  The vector P_{i+1} joins the two origins.
     Static balance is f_i - f_{i+1} = 0 and n_i - n_{i+1} - P_{i+1} x f_{i+1} = 0
     (Craig eq. 5.76-5.77); with ``gravity`` the weight m_i g acts at the
-    centre of mass C_i as well, as in the dynamics of Chapter 6 (eq. 6.50-6.51).
+    centre of mass C_i as well, as in the dynamics of Chapter 6 (eq. 6.51-6.52).
 
     Parameters
     ----------

@@ -11,13 +11,6 @@ import pytest  # noqa: E402
 from robolib.figures import control as fc  # noqa: E402
 
 
-@pytest.fixture
-def ax():
-    fig, ax = plt.subplots()
-    yield ax
-    plt.close(fig)
-
-
 def _texts(ax):
     return [t.get_text() for t in ax.texts]
 

@@ -4,7 +4,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
@@ -14,13 +13,6 @@ from robolib.kinematics import link_frames  # noqa: E402
 from robolib.models import planar_2link, planar_3link  # noqa: E402
 
 G_PLANE = (0.0, -9.81, 0.0)
-
-
-@pytest.fixture
-def ax():
-    fig, ax = plt.subplots()
-    yield ax
-    plt.close(fig)
 
 
 def _ends(annotation):

@@ -4,20 +4,12 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 from robolib.figures.statics import draw_link_free_body, sketch_planar_arm  # noqa: E402
 from robolib.kinematics import Link, SerialArm, link_frames  # noqa: E402
 from robolib.models import planar_3link  # noqa: E402
-
-
-@pytest.fixture
-def ax():
-    fig, ax = plt.subplots()
-    yield ax
-    plt.close(fig)
 
 
 def _ends(patch):

@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from robolib.figures.dh import STEPS, draw_assignment_step, draw_dh_chain, offset_arm_geometry
-from robolib.kinematics import fk, link_frames, link_transform
+from robolib.kinematics import link_transform
 from robolib.models import puma560
 from robolib.plotting import draw_link_parameters
 

@@ -16,10 +16,11 @@ MODES = ("light", "dark")
 
 
 def html_pages(html_dir):
-    """Every page of the book: the root, the book/ pages and the chapters (not search or the index)."""
+    """Every page of the book: the root, the search and index pages, the book/ pages and the chapters."""
     html_dir = Path(html_dir)
     pages = [p for p in html_dir.glob("*/*.html") if p.parent.name in ("book", "notebooks")]
-    return ["index.html"] + sorted(p.relative_to(html_dir).as_posix() for p in pages)
+    top = [name for name in ("index.html", "search.html", "genindex.html") if (html_dir / name).exists()]
+    return top + sorted(p.relative_to(html_dir).as_posix() for p in pages)
 
 
 def open_in_mode(browser, url, mode):

@@ -277,3 +277,54 @@ def test_rotate_vector_names_a_non_numeric_rotation(R):
 
     with pytest.raises(TypeError, match="R must be numeric"):
         rotate_vector(R, [1, 0, 0])
+
+
+# Tests that name the argument in each error, and check the textbook extraction against an
+# independent construction (found by `make mutants MODULES=transforms`).
+_NOT_ROTATION = np.diag([1.0, 1.0, 2.0])
+_BAD_ROW = np.vstack([np.eye(4)[:3], [0.0, 0.0, 1.0, 1.0]])
+
+
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        (lambda: tf.skew([1.0, 2.0]), "v"),
+        (lambda: tf.unskew(np.eye(2)), "S"),
+        (lambda: tf.unskew(np.eye(3)), "S"),
+        (lambda: tf.rotate_vector(_NOT_ROTATION, [1, 0, 0]), "R"),
+        (lambda: tf.rotate_vector(_BAD_ROW, [1, 0, 0]), "T"),
+        (lambda: tf.rotate_vector(np.eye(3), [1, 0]), "v"),
+        (lambda: tf.transform_point(_BAD_ROW, [1, 0, 0]), "T"),
+        (lambda: tf.transform_point(np.eye(4), [1, 0]), "P"),
+        (lambda: tf.inverse_transform(_BAD_ROW), "T"),
+        (lambda: tf.to_angle_axis(_NOT_ROTATION), "R"),
+        (lambda: tf.to_angle_axis_textbook(_NOT_ROTATION), "R"),
+        (lambda: tf.to_cayley(_NOT_ROTATION), "R"),
+    ],
+)
+def test_each_error_names_the_argument_it_is_about(call, name):
+    with pytest.raises(ValueError, match=rf"^{name} must"):
+        call()
+
+
+def test_unskew_accepts_skew_symmetry_within_its_tolerance_and_rejects_beyond():
+    S = tf.skew([1.0, 2.0, 3.0])
+    S[0, 1] += 1e-10
+    assert np.allclose(tf.unskew(S), [1.0, 2.0, 3.0], rtol=0, atol=1e-9)
+    with pytest.raises(ValueError, match=r"max \|S \+ S\^T\| = 0.5"):
+        tf.unskew(S + np.array([[0, 0.5, 0], [0, 0, 0], [0, 0, 0]]))
+    at_tol = tf.skew([1.0, 2.0, 3.0]) + np.array([[0, 0.5, 0], [0, 0, 0], [0, 0, 0]])
+    assert tf.unskew(at_tol, tol=0.5)[2] == 3.0   # max |S + S^T| exactly at tol still passes
+
+
+def test_the_textbook_extraction_recovers_axis_and_angle_away_from_0_and_pi():
+    rng = np.random.default_rng(7)
+    for _ in range(50):
+        k = rng.normal(size=3)
+        k /= np.linalg.norm(k)
+        theta = rng.uniform(0.1, np.pi - 0.1)
+        k_tb, theta_tb = tf.to_angle_axis_textbook(tf.rot_axis(k, theta))
+        assert np.allclose(k_tb, k, rtol=0, atol=1e-9) and abs(theta_tb - theta) < 1e-9
+    # trace slightly outside [-1, 3] from rounding is clipped: a half turn gives pi, not NaN
+    _, theta = tf.to_angle_axis_textbook(np.diag([1.0, -1.0, -1.0]))
+    assert theta == np.pi

@@ -25,11 +25,15 @@ __all__ = [
     "block",
     "block_arrow",
     "AXIS_COLORS",
+    "AXIS_STYLES",
     "PALETTE",
 ]
 
 #: x, y, z axes are drawn red, green, blue, as in most robotics software.
 AXIS_COLORS = ("tab:red", "tab:green", "tab:blue")
+#: ... and solid, dashed, dotted, so that a frame reads without colour too (in greyscale, or with
+#: a red-green colour-vision deficiency).
+AXIS_STYLES = ("-", "--", ":")
 
 #: The book's line colours: Okabe and Ito's palette, told apart by readers with any common colour-vision
 #: deficiency (yellow, the faintest on white, last).
@@ -82,7 +86,8 @@ def draw_frame(ax, T: ArrayLike, label: str = "", length: float = 1.0, linewidth
 
     On a 2D axes only the x and y axes of the frame are drawn, projected
     onto the plane of the page.  The axes are red, green and blue
-    (:data:`AXIS_COLORS`) for x, y and z.
+    (:data:`AXIS_COLORS`) for x, y and z, and also solid, dashed and dotted
+    (:data:`AXIS_STYLES`), so that they are told apart without colour.
 
     Parameters
     ----------
@@ -127,25 +132,27 @@ def draw_frame(ax, T: ArrayLike, label: str = "", length: float = 1.0, linewidth
     >>> _ = draw_frame(ax3, np.eye(4), "B")
     >>> len(ax3.collections), [t.get_text() for t in ax3.texts]  # three arrows in 3D
     (3, ['{B}'])
+    >>> [c.get_linestyle()[0][1] is None for c in ax3.collections]  # x solid; y and z dashed and dotted
+    [True, False, False]
     >>> plt.close(fig); plt.close(fig3)
     """
     # 1e-3, looser than ROTATION_TOL: frames typed from the notes to four decimals must still draw.
     T = as_transform(T, "T", tol=1e-3)
     o = T[:3, 3]
     if _is_3d(ax):
-        for i, color in enumerate(AXIS_COLORS):
+        for i, (color, style) in enumerate(zip(AXIS_COLORS, AXIS_STYLES)):
             d = T[:3, i] * length
-            ax.quiver(*o, *d, color=color, linewidth=linewidth, alpha=alpha, arrow_length_ratio=0.15)
+            ax.quiver(*o, *d, color=color, linestyle=style, linewidth=linewidth, alpha=alpha, arrow_length_ratio=0.15)
         if label:
             ax.text(*(o - 0.15 * length * (T[:3, 0] + T[:3, 1])), f"{{{label}}}", fontsize=11)
     else:
-        for i, color in enumerate(AXIS_COLORS[:2]):
+        for i, (color, style) in enumerate(zip(AXIS_COLORS[:2], AXIS_STYLES)):
             d = T[:2, i] * length
             ax.annotate(
                 "",
                 xy=o[:2] + d,
                 xytext=o[:2],
-                arrowprops=dict(arrowstyle="->", color=color, lw=linewidth, alpha=alpha),
+                arrowprops=dict(arrowstyle="->", color=color, linestyle=style, lw=linewidth, alpha=alpha),
             )
         if label:
             ax.text(
@@ -439,8 +446,8 @@ class ArmDrawing:
         for _ in range(n_triads):
             self.triads.append(
                 [
-                    ax.plot(*np.zeros((2, 3 if self.is_3d else 2)).T, color=c, linewidth=2, alpha=alpha)[0]
-                    for c in AXIS_COLORS[: 3 if self.is_3d else 2]
+                    ax.plot(*np.zeros((2, 3 if self.is_3d else 2)).T, color=c, ls=ls, linewidth=2, alpha=alpha)[0]
+                    for c, ls in zip(AXIS_COLORS[: 3 if self.is_3d else 2], AXIS_STYLES)
                 ]
             )
         self.trace_len = int(trace)

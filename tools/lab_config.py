@@ -10,6 +10,7 @@ ipykernel.  Nothing is written to disk by opening.
 """
 
 import platform
+from pathlib import Path
 
 from jupyter_server.services.contents.largefilemanager import AsyncLargeFileManager
 
@@ -29,5 +30,7 @@ c.ServerApp.contents_manager_class = BookContentsManager
 c.ServerApp.ip = "127.0.0.1"
 c.ServerApp.allow_root = True
 c.ServerApp.root_dir = "notebooks"
-c.LabApp.news_url = None  # no "would you like news?" prompt, and no request for it
+c.LabApp.news_url = None  # no request for news
+# ... and no "would you like to get notified about news?" prompt over the lecture: the book's default settings
+c.LabApp.app_settings_dir = str(Path(__file__).resolve().parent / "lab_settings")
 c.LabApp.check_for_updates_class = "jupyterlab.NeverCheckForUpdate"

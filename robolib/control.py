@@ -1163,20 +1163,20 @@ def _gain_matrix(g, n, name):
     raise ValueError(f"{name} must be a number or a vector of {n} joint gains, got shape {g.shape}")
 
 
-def _computed_torque(model, q, qd, q_d, qd_d, qdd_d, Kp, Kv, g):
-    from . import dynamics
+def _computed_torque(dyn, q, qd, q_d, qd_d, qdd_d, kp, kv, g):
+    """The computed-torque law on floats: M^(q) (q_d'' + Kv e' + Kp e) + V^(q, q') + G^(q).
 
-    M = dynamics.mass_matrix(model, q)
-    e, ed = q_d - q, qd_d - qd
-    return M @ (qdd_d + Kv @ ed + Kp @ e) + dynamics.velocity_terms(model, q, qd) + dynamics.gravity_terms(model, q, g)
+    M^ a + V^ + G^ is the model's Newton-Euler torque for the acceleration a
+    (Craig eq. 6.59), so one pass gives it without forming M^.
+    """
+    a = [c + v * (b1 - b0) + p * (a1 - a0) for c, v, b1, b0, p, a1, a0 in zip(qdd_d, kv, qd_d, qd, kp, q_d, q)]
+    return dyn.torques(q, qd, a, g)
 
 
-def _feedforward(model, q, qd, q_d, qd_d, qdd_d, Kp, Kv, g):
-    from . import dynamics
-
-    M = dynamics.mass_matrix(model, q_d)
-    tau_ff = M @ qdd_d + dynamics.velocity_terms(model, q_d, qd_d) + dynamics.gravity_terms(model, q_d, g)
-    return tau_ff + Kp @ (q_d - q) + Kv @ (qd_d - qd)
+def _feedforward(dyn, q, qd, q_d, qd_d, qdd_d, kp, kv, g):
+    """The feedforward law on floats: M^(q_d) q_d'' + V^(q_d, q_d') + G^(q_d) + Kp e + Kv e'."""
+    tau = dyn.torques(q_d, qd_d, qdd_d, g)
+    return [t + p * (a1 - a0) + v * (b1 - b0) for t, p, a1, a0, v, b1, b0 in zip(tau, kp, q_d, q, kv, qd_d, qd)]
 
 
 def _law_inputs(model, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity):
@@ -1193,7 +1193,10 @@ def _law_inputs(model, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity):
     if g.shape != (3,):
         raise ValueError(f"gravity must have shape (3,), got shape {g.shape}")
     check_finite(g, "gravity")
-    return (model, *vecs, _gain_matrix(kp, n, "kp"), _gain_matrix(kv, n, "kv"), g)
+    from .dynamics import FloatDynamics
+
+    gains = [np.diag(_gain_matrix(k, n, name)).tolist() for k, name in ((kp, "kp"), (kv, "kv"))]
+    return (FloatDynamics(model), *(v.tolist() for v in vecs), *gains, tuple(g.tolist()))
 
 
 def computed_torque_law(
@@ -1254,7 +1257,7 @@ def computed_torque_law(
     >>> bool(np.allclose(tau, gravity_terms(arm, q, (0, -9.81, 0)), rtol=0, atol=1e-12))
     True
     """
-    return _computed_torque(*_law_inputs(model, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity))
+    return np.array(_computed_torque(*_law_inputs(model, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity)))
 
 
 def feedforward_law(
@@ -1314,7 +1317,7 @@ def feedforward_law(
     >>> (off - on).round(12).tolist()
     [1.0, -4.0]
     """
-    return _feedforward(*_law_inputs(model, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity))
+    return np.array(_feedforward(*_law_inputs(model, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity)))
 
 
 def computed_torque(
@@ -1409,7 +1412,7 @@ def computed_torque(
     >>> bool(np.max(np.abs(r.e)) > 0.1)
     True
     """
-    from . import dynamics
+    from .dynamics import FloatDynamics
 
     check_arm(arm)
     model = arm if model is None else model
@@ -1437,19 +1440,22 @@ def computed_torque(
     qd0 = vr[0].copy() if qd0 is None else check_finite(as_float_array(qd0, "qd0").reshape(n), "qd0")
 
     law_fn = _computed_torque if law == "computed-torque" else _feedforward
+    plant, controller = FloatDynamics(arm), FloatDynamics(model)
+    kp_list, kv_list, g_list = np.diag(Kp).tolist(), np.diag(Kv).tolist(), tuple(g.tolist())
+    staged = [a.tolist() for a in staged]
 
     def torque(q_d, qd_d, qdd_d, q, qd):
-        return law_fn(model, q, qd, q_d, qd_d, qdd_d, Kp, Kv, g)
+        return law_fn(controller, q, qd, q_d, qd_d, qdd_d, kp_list, kv_list, g_list)
 
     def rhs(i, stage, y):
-        y = np.asarray(y)
         q, qd = y[:n], y[n:]
-        tau = torque(staged[0][i, stage], staged[1][i, stage], staged[2][i, stage], q, qd)
-        return np.concatenate([qd, dynamics.forward_dynamics(arm, q, qd, tau, g)]).tolist()
+        tau = torque(staged[0][i][stage], staged[1][i][stage], staged[2][i][stage], q, qd)
+        return qd + plant.accelerations(q, qd, tau, g_list)
 
     y = integrate(rhs, np.concatenate([q0, qd0]), steps, h)
     q, qd = y[:, :n], y[:, n:]
-    tau = np.array([torque(qr[i], vr[i], ar[i], q[i], qd[i]) for i in range(steps + 1)])
+    lists = [a.tolist() for a in (qr, vr, ar, q, qd)]
+    tau = np.array([torque(*(a[i] for a in lists)) for i in range(steps + 1)])
     e = qr - q
     z = np.concatenate([np.zeros((1, n)), np.cumsum(0.5 * h * (e[1:] + e[:-1]), axis=0)])
     return Response(t, q, qd, qr, vr, ar, tau, z, label=law)

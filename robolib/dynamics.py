@@ -77,6 +77,7 @@ __all__ = [
     "configuration_space",
     "velocity_products",
     "forward_dynamics",
+    "FloatDynamics",
     "Simulation",
     "simulate",
     "kinetic_energy",
@@ -1561,6 +1562,87 @@ def _fd_scalar(c, q, qd, tau, g, ft=_ZERO3, nt=_ZERO3):
     if x is None:
         raise ValueError(f"the mass matrix is singular at q = {list(q)}: give every moving link some mass or inertia")
     return x
+
+
+class FloatDynamics:
+    """One arm's inverse and forward dynamics on Python floats, for a loop that has checked its inputs.
+
+    :func:`newton_euler` and :func:`forward_dynamics` check every argument on
+    every call, which is most of their cost for a small arm.  A simulation or
+    a controller that calls them thousands of times checks the arm once, when
+    it makes a ``FloatDynamics``, and its own inputs once, before its loop;
+    the methods then check nothing.  They compute what the checked functions
+    compute, with the same code (tests/test_dynamics.py compares them).
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, with its links' mass properties.  It is read when the object
+        is made: change the arm, make a new one.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a SerialArm.
+
+    Examples
+    --------
+    The notes' two-link arm held level (as in :func:`newton_euler`), and
+    released from there (as in :func:`forward_dynamics`):
+
+    >>> from robolib.models import planar_2link
+    >>> dyn = FloatDynamics(planar_2link(1.0, 1.0, 1.0, 1.0))
+    >>> [round(t, 2) for t in dyn.torques([0.0, 0.0], [0.0, 0.0], [0.0, 0.0], (0.0, -9.81, 0.0))]
+    [29.43, 9.81]
+    >>> [round(a, 9) for a in dyn.accelerations([0.0, 0.0], [0.0, 0.0], [0.0, 0.0], (0.0, -9.81, 0.0))]
+    [-9.81, 9.81]
+    """
+
+    __slots__ = ("arm", "n", "_c")
+
+    def __init__(self, arm: SerialArm):
+        check_arm(arm)
+        self.arm, self.n, self._c = arm, arm.n, _ArmData(arm)
+
+    def torques(self, q: list[float], qd: list[float], qdd: list[float], gravity: tuple[float, ...]) -> list[float]:
+        """tau = M(q) qdd + V(q, qd) + G(q), by Newton-Euler (Craig eq. 6.45-6.53), no load at the hand.
+
+        Parameters
+        ----------
+        q, qd, qdd : list of float, length n
+            Joint positions (rad or m), rates and accelerations.
+        gravity : sequence of 3 floats
+            Gravity in the base frame, m/s^2.
+
+        Returns
+        -------
+        list of float
+            The joint torques, N m (N for a prismatic joint).
+        """
+        return _rnea_scalar(self._c, q, qd, qdd, gravity, _ZERO3, _ZERO3)
+
+    def accelerations(self, q: list[float], qd: list[float], tau: list[float],
+                      gravity: tuple[float, ...]) -> list[float]:
+        """qdd = M(q)^-1 (tau - V(q, qd) - G(q)) (Craig eq. 6.115), no load at the hand.
+
+        Parameters
+        ----------
+        q, qd, tau : list of float, length n
+            Joint positions (rad or m), rates and torques (N m or N).
+        gravity : sequence of 3 floats
+            Gravity in the base frame, m/s^2.
+
+        Returns
+        -------
+        list of float
+            The joint accelerations, rad/s^2 (m/s^2 for a prismatic joint).
+
+        Raises
+        ------
+        ValueError
+            If the mass matrix is singular (a moving link without mass or inertia).
+        """
+        return _fd_scalar(self._c, q, qd, tau, gravity)
 
 
 def forward_dynamics(

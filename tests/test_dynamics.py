@@ -8,6 +8,7 @@ from scipy.integrate import solve_ivp
 from arm_strategies import angle, dh_links
 
 from robolib.dynamics import (
+    FloatDynamics,
     box_inertia,
     check_inertia,
     configuration_space,
@@ -160,6 +161,26 @@ def test_kinetic_energy_is_half_qd_M_qd(data):
     arm = data.draw(massive_arms())
     q, qd = _vec(data, arm.n), _vec(data, arm.n)
     assert kinetic_energy(arm, q, qd) == pytest.approx(0.5 * qd @ mass_matrix(arm, q) @ qd, rel=1e-9, abs=1e-12)
+
+
+@given(st.data())
+def test_float_dynamics_equals_the_checked_batch_functions(data):
+    """FloatDynamics (the scalar code, unchecked) against newton_euler and forward_dynamics on a batch (numpy code)."""
+    arm = data.draw(massive_arms())
+    q, qd, qdd, tau = (_vec(data, arm.n) for _ in range(4))
+    g = np.array([0.3, -1.0, -9.81])
+    dyn = FloatDynamics(arm)
+    # A batch of two states takes the vectorised recursion, a code path apart from the scalar one.
+    batch = lambda f, *xs: f(arm, *(np.stack([x, x]) for x in xs), gravity=g)[0]
+    np.testing.assert_allclose(dyn.torques(q.tolist(), qd.tolist(), qdd.tolist(), tuple(g)),
+                               batch(newton_euler, q, qd, qdd), atol=1e-9, rtol=0)
+    np.testing.assert_allclose(dyn.accelerations(q.tolist(), qd.tolist(), tau.tolist(), tuple(g)),
+                               batch(forward_dynamics, q, qd, tau), atol=1e-7, rtol=0)
+
+
+def test_float_dynamics_checks_its_arm_once():
+    with pytest.raises(TypeError, match="arm must be a SerialArm"):
+        FloatDynamics("arm")
 
 
 @settings(max_examples=30, deadline=None)

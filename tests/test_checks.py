@@ -187,6 +187,13 @@ def test_some_answers_against_independent_references():
 
     assert np.allclose(answers.expected("ex-ch02-inverse-rotation")[0], rotx(np.radians(60)).T, rtol=0)
     assert np.allclose(answers.expected("ex-ch02-zxz")[0], [120.0, 40.0, -40.0], rtol=0)  # Z-Y-Z (30, 40, 50) = Z-X-Z (30 + 90, 40, 50 - 90)
+    from scipy.spatial.transform import Rotation
+
+    from robolib.transforms import euler_zyz
+
+    R = euler_zyz(*np.radians([30.0, 40.0, 50.0]))
+    np.testing.assert_allclose(answers.expected("ex-ch02-zxz")[0], Rotation.from_matrix(R).as_euler("ZXZ", degrees=True),
+                               rtol=0, atol=1e-9)
     # the PUMA's largest wrist distance, with Craig's dimensions but a forearm d4 = 0.5 m
     assert np.isclose(answers.expected("ex-ch03-reach")[0], np.sqrt((0.4318 + np.hypot(0.0203, 0.5)) ** 2 + 0.15005**2), rtol=0)
     # eq. 4.14-4.28 by hand: (0, 90, 0) and (90, -90, 90) degrees

@@ -51,12 +51,14 @@ def _ch02_angle_axis():
 
 
 def _ch02_zxz():
-    # scipy's intrinsic "ZXZ" angles (turns about the moving z, x, z): a reference independent of robolib's formulas
-    from scipy.spatial.transform import Rotation
-
+    # Read the Z-X-Z angles off R = Rz(a) Rx(b) Rz(c) directly: r13 = sa sb, r23 = -ca sb, r33 = cb,
+    # r31 = sb sc, r32 = sb cc.  robolib has no Z-X-Z reading, so this is independent of its formulas;
+    # tests/test_checks.py compares it with scipy's intrinsic "ZXZ" (not imported here: it costs a second).
     from ..transforms import euler_zyz
 
-    return Rotation.from_matrix(euler_zyz(*deg([30, 40, 50]))).as_euler("ZXZ", degrees=True)
+    R = euler_zyz(*deg([30, 40, 50]))
+    beta = np.arctan2(np.hypot(R[0, 2], R[1, 2]), R[2, 2])
+    return np.degrees([np.arctan2(R[0, 2], -R[1, 2]), beta, np.arctan2(R[2, 0], R[2, 1])])
 
 
 ANSWERS: dict[str, Answer] = {

@@ -67,6 +67,7 @@ sphinx:
     nb_merge_streams: true  # a print split across output blocks shows as one block
     myst_heading_anchors: 3
     bibtex_reference_style: author_year
+    bibtex_cite_id: "cite-{key}"  # each entry's anchor on the references page, which the notebooks link to
     html_static_path: [book/assets]
     html_css_files: [book.css]
     html_js_files: [a11y.js]

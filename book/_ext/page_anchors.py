@@ -11,8 +11,11 @@ with the anchor::
 
 myst-parser resolves ``file.md#anchor`` only when the anchor is a heading's
 slug.  This extension adds every other id of each page (glossary terms,
-labels) to those slugs, so that such a link resolves to the right place,
-while a misspelt anchor is still a warning, and so an error under ``-W``.
+labels, bibliography entries) to those slugs, so that such a link resolves
+to the right place, while a misspelt anchor is still a warning, and so an
+error under ``-W``.  A citation is written the same way,
+``[Craig, 2005](../book/references.md#cite-craig2005)``: the entries' anchors
+are ``cite-`` and the BibTeX key (``bibtex_cite_id`` in ``_config.yml``).
 """
 
 from docutils import nodes
@@ -25,6 +28,10 @@ def record_page_ids(app, doctree):
         for node_id in node.get("ids", []):
             if node_id not in slugs:
                 slugs[node_id] = (node.line or 0, node_id, node.astext().strip())
+    # The bibliography's entries are placed in the tree only when it is resolved, but their ids are known now.
+    for node_id, node in doctree.ids.items():
+        if node_id not in slugs:
+            slugs[node_id] = (node.line or 0, node_id, node_id)
 
 
 def setup(app):

@@ -25,7 +25,7 @@ from lab_server import lab_server, open_notebook, run_all, wait_until  # noqa: E
 NOTEBOOKS = sorted(p.name for p in (ROOT / "notebooks").glob("*.ipynb"))
 
 # What MyST source looks like when nothing rendered it.
-RAW_MYST = re.compile(r"\{(term|ref|numref|eq|doc|math)\}`|^:::\{|^```\{|^\([\w-]+\)=$", re.M)
+RAW_MYST = re.compile(r"\{(term|ref|numref|eq|doc|math|cite)\}`|^:::\{|^```\{|^\([\w-]+\)=$", re.M)
 
 
 @pytest.fixture(scope="module")

@@ -8,6 +8,9 @@ export PYTHON
 VENV := .venv
 # pytest on every core (pytest-xdist), a test file or notebook per worker: a notebook's cells share one kernel.
 PARALLEL := -n auto --dist loadfile
+# The browser tests share no state between tests (each opens its own page), and a few of them (the
+# notebooks in JupyterLab) take most of the time: tests, not files, are handed to whichever worker is free.
+BROWSER_PARALLEL := -n auto --dist worksteal
 BIN := $(VENV)/bin
 UV_VERSION := 0.13.15
 CHROMIUM := /usr/bin/chromium
@@ -82,7 +85,7 @@ $(AXE): tests/browser/axe/package-lock.json
 	cd tests/browser/axe && npm ci --no-audit --no-fund --loglevel=error
 
 browser: venv $(CHROMIUM) $(AXE)
-	$(BIN)/python -m pytest $(PARALLEL) tests/browser -q
+	$(BIN)/python -m pytest $(BROWSER_PARALLEL) tests/browser -q
 
 # Re-execute notebooks in place in fresh kernels and store their outputs (NB=notebooks/x.ipynb for one).
 execute: venv

@@ -248,6 +248,11 @@ class TaskConstraints:
         -------
         list of tuple of str
             E.g. ``("x", "f_x = 0", "v_x = v_slide", "position")``.
+
+        Examples
+        --------
+        >>> TaskConstraints("pressing", ("y",), ("velocity",), (10.0,)).rows()
+        [('y', 'v_y = 0', 'f_y = 10', 'force')]
         """
         out = []
         for a, kind, value in zip(self.axes, self.natural, self.artificial):
@@ -1180,17 +1185,44 @@ class Wall:
         return R
 
     def coordinates(self, p: ArrayLike) -> tuple[float, float]:
-        """(s, d): how far along X_C and how deep along Y_C the point ``p`` (in {0}) lies, m."""
+        """(s, d): how far along X_C and how deep along Y_C the point ``p`` (in {0}) lies, m.
+
+        s = X_C . (p - point) and d = Y_C . (p - point), the inverse of :meth:`point_at`;
+        ``p`` has shape (2,), m.
+
+        Examples
+        --------
+        A wall along the line x = 1 m, pressed in the +x direction: X_C is +y.
+
+        >>> s, d = Wall((1.0, 0.0), (1.0, 0.0), 1e4).coordinates([1.002, 0.3])
+        >>> round(s, 12), round(d, 12)
+        (0.3, 0.002)
+        """
         p = as_vector(p, 2, "p")
         r = p - self.point
         return float(r @ self.tangent), float(r @ self.normal)
 
     def point_at(self, s: float, d: float = 0.0) -> np.ndarray:
-        """The point at s along the wall and depth d (m), in {0}."""
+        """The point at s along the wall and depth d (m), in {0}: point + s X_C + d Y_C, shape (2,).
+
+        Examples
+        --------
+        >>> Wall((1.0, 0.0), (1.0, 0.0), 1e4).point_at(0.3, 0.002).tolist()
+        [1.002, 0.3]
+        """
         return self.point + as_scalar(s, "s") * self.tangent + as_scalar(d, "d") * self.normal
 
     def force(self, p: ArrayLike) -> float:
-        """f_e = k_e max(d, 0): the force, N, the hand at ``p`` exerts on the wall along Y_C."""
+        """f_e = k_e max(d, 0): the force, N, the hand at ``p`` (shape (2,), m) exerts on the wall along Y_C.
+
+        The wall only pushes: outside it (d <= 0) the force is 0.
+
+        Examples
+        --------
+        >>> wall = Wall((1.0, 0.0), (1.0, 0.0), 1e4)
+        >>> round(wall.force([1.002, 0.3]), 9), wall.force([0.9, 0.3])
+        (20.0, 0.0)
+        """
         return self._force(as_vector(p, 2, "p"))
 
     def _force(self, p):
@@ -1200,18 +1232,42 @@ class Wall:
 
 
 class TipState(tuple):
-    """(p, v, J, bias) of a planar arm's tip: position and velocity in {0} (m, m/s),
-    the 2 x n Jacobian of the position, and J' q' (m/s^2), the tip's acceleration when q'' = 0."""
+    """(p, v, J, bias) of a planar arm's tip, as :func:`tip_kinematics` returns it.
+
+    A tuple, so it unpacks as ``p, v, J, bias = state``, with each part also
+    an attribute.  The tip's acceleration is J q'' + J' q' (Craig eq. 5.64
+    differentiated), and ``bias`` is its second term.
+
+    Parameters
+    ----------
+    p : numpy.ndarray, shape (2,)
+        The tip's position in {0}, m.
+    v : numpy.ndarray, shape (2,)
+        Its velocity in {0}, v = J q', m/s.
+    J : numpy.ndarray, shape (2, n)
+        The Jacobian of the position (the x and y rows of Craig's eq. 5.64 form), m/rad.
+    bias : numpy.ndarray, shape (2,)
+        J' q', the tip's acceleration when q'' = 0, m/s^2.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> state = TipState(np.array([1.8, 0.0]), np.array([0.0, 2.6]), np.array([[0.0, 0.0], [1.8, 0.8]]),
+    ...                  np.array([-4.2, 0.0]))
+    >>> p, v, J, bias = state
+    >>> state.J.shape, state.bias.tolist(), p is state.p
+    ((2, 2), [-4.2, 0.0], True)
+    """
 
     __slots__ = ()
 
     def __new__(cls, p, v, J, bias):
         return super().__new__(cls, (p, v, J, bias))
 
-    p = property(lambda self: self[0])
-    v = property(lambda self: self[1])
-    J = property(lambda self: self[2])
-    bias = property(lambda self: self[3])
+    p = property(lambda self: self[0], doc="The tip's position in {0}, m, shape (2,).")
+    v = property(lambda self: self[1], doc="The tip's velocity J q' in {0}, m/s, shape (2,).")
+    J = property(lambda self: self[2], doc="The Jacobian of the tip's position, shape (2, n).")
+    bias = property(lambda self: self[3], doc="J' q', the tip's acceleration when q'' = 0, m/s^2, shape (2,).")
 
 
 def _check_planar(arm, name="model"):
@@ -1451,6 +1507,34 @@ def _model_terms(model, q, qd, g):
     return M, h
 
 
+def _check_wall_law(model, wall, q, qd, p_d, v_d):
+    """The checks :func:`hybrid_law` and :func:`impedance_law` share: a planar two-joint model, a
+    :class:`Wall`, the measured joint state and the desired tip position and velocity in {0}."""
+    _check_planar(model, "model")
+    if model.n != 2:
+        raise ValueError(f"model must have 2 joints for the planar wall task, got {model.n}")
+    _check_wall(wall)
+    q, qd = as_vector(q, 2, "q"), as_vector(qd, 2, "qd")
+    return q, qd, as_vector(p_d, 2, "p_d"), as_vector(v_d, 2, "v_d")
+
+
+def _wall_frame_errors(model, q, qd, p_d, v_d, R, state=None):
+    """The set-up both wall laws share, on Python floats (no validation).
+
+    Returns the tip's :class:`TipState` (``state`` when given, else computed
+    from ``q`` and ``qd``), R = [X_C Y_C] as nested lists, and the position
+    and velocity errors in {C}, e = R^T (p_d - p) and e' = R^T (v_d - v), as
+    (along X_C, along Y_C) pairs.
+    """
+    if state is None:
+        state = _tip(model, q, qd)
+    (tx, nx), (ty, ny) = R_list = R.tolist()  # the columns of R are X_C and Y_C in {0}
+    (px, py), (vx, vy) = state.p.tolist(), state.v.tolist()
+    ex, ey = p_d[0] - px, p_d[1] - py
+    wx, wy = v_d[0] - vx, v_d[1] - vy
+    return state, R_list, (tx * ex + ty * ey, nx * ex + ny * ey), (tx * wx + ty * wy, nx * wx + ny * wy)
+
+
 def hybrid_law(
     model: SerialArm,
     q: ArrayLike,
@@ -1470,10 +1554,11 @@ def hybrid_law(
     feedforward: Literal["desired", "measured", "none"] = "desired",
     gravity: ArrayLike = PLANAR_GRAVITY,
 ) -> np.ndarray:
-    """The hybrid position/force controller (Raibert and Craig 1981; Craig Section 11.6) of a planar two-joint arm, at one instant.
+    """The hybrid position/force controller (Raibert and Craig 1981; Craig Section 11.6) of a planar two-joint arm.
 
-    In the compliance frame {C} of ``wall`` the position servo and the force
-    servo each compute a Cartesian acceleration,
+    The law at one instant, from the measured state, the force reading and the set points: in the
+    compliance frame {C} of ``wall`` the position servo and the force servo each compute a Cartesian
+    acceleration,
 
         a_pos   = R^T x_d'' + kv e' + kp e,               e = R^T (p_d - p),
         a_force = (kpf / k_e) (f_d - f_e) - kvf R^T v,      (the mass-spring law per unit mass)
@@ -1553,13 +1638,9 @@ def hybrid_law(
     >>> bool(np.allclose(tau, expected, rtol=0, atol=1e-9))
     True
     """
-    _check_planar(model, "model")
-    if model.n != 2:
-        raise ValueError(f"model must have 2 joints for the planar wall task, got {model.n}")
-    _check_wall(wall)
-    q, qd = as_vector(q, 2, "q"), as_vector(qd, 2, "qd")
+    q, qd, p_d, v_d = _check_wall_law(model, wall, q, qd, p_d, v_d)
     f_e, f_d = as_scalar(f_e, "f_e"), as_scalar(f_d, "f_d")
-    p_d, v_d, a_d = as_vector(p_d, 2, "p_d"), as_vector(v_d, 2, "v_d"), as_vector(a_d, 2, "a_d")
+    a_d = as_vector(a_d, 2, "a_d")
     gains = tuple(_gain(g, name) for g, name in ((kp, "kp"), (kv, "kv"), (kpf, "kpf"), (kvf, "kvf")))
     k_hat = wall.stiffness if k_e is None else as_positive(k_e, "k_e")
     S = np.diag([1.0, 0.0]) if selection is None else _check_selection(selection, 2)
@@ -1569,16 +1650,12 @@ def hybrid_law(
 
 def _hybrid(model, q, qd, f_e, p_d, v_d, a_d, f_d, R, kp, kv, kpf, kvf, k_hat, S, feedforward, g, state=None):
     """:func:`hybrid_law` without validation, on Python floats (it runs at every RK4 stage)."""
-    if state is None:
-        state = _tip(model, q, qd)
-    (tx, nx), (ty, ny) = R.tolist()  # the columns of R are X_C and Y_C in {0}
+    state, ((tx, nx), (ty, ny)), (e_t, e_n), (w_t, w_n) = _wall_frame_errors(model, q, qd, p_d, v_d, R, state)
     s_t, s_n = float(S[0, 0]), float(S[1, 1])
-    (px, py), (vx, vy), (bx, by) = state.p.tolist(), state.v.tolist(), state.bias.tolist()
-    ex, ey = p_d[0] - px, p_d[1] - py
-    wx, wy = v_d[0] - vx, v_d[1] - vy
+    (vx, vy), (bx, by) = state.v.tolist(), state.bias.tolist()
     # the position servo in {C}: a_pos = R^T x_d'' + kv e' + kp e
-    a_pos_t = tx * a_d[0] + ty * a_d[1] + kv * (tx * wx + ty * wy) + kp * (tx * ex + ty * ey)
-    a_pos_n = nx * a_d[0] + ny * a_d[1] + kv * (nx * wx + ny * wy) + kp * (nx * ex + ny * ey)
+    a_pos_t = tx * a_d[0] + ty * a_d[1] + kv * w_t + kp * e_t
+    a_pos_n = nx * a_d[0] + ny * a_d[1] + kv * w_n + kp * e_n
     # the force servo in {C}, per unit mass: (kpf / k_e) e_f - kvf v (the desired force along X_C is 0)
     a_f_t = -kvf * (tx * vx + ty * vy)
     a_f_n = kpf / k_hat * (f_d - f_e) - kvf * (nx * vx + ny * vy)
@@ -1629,10 +1706,9 @@ def impedance_law(
 
     Parameters
     ----------
-    model : SerialArm
-        The controller's model: planar, two revolute joints.
-    q, qd : array_like, shape (2,)
-        Joint angles (rad) and rates (rad/s).
+    model, q, qd, gravity
+        As in :func:`hybrid_law`: the planar two-joint model, joint angles and
+        rates, shape (2,) (rad, rad/s), and gravity in {0}, shape (3,) (m/s^2).
     p_d, v_d : array_like, shape (2,)
         The spring's rest point (m) and its velocity (m/s), in {0}.
     wall : Wall
@@ -1641,8 +1717,6 @@ def impedance_law(
         K along X_C and Y_C, N/m, >= 0 (a number for both).
     damping : float or array_like, shape (2,)
         B along X_C and Y_C, N s/m, >= 0.
-    gravity : array_like, shape (3,), optional
-        Gravity in {0}, m/s^2.
 
     Returns
     -------
@@ -1651,15 +1725,14 @@ def impedance_law(
 
     Raises
     ------
-    TypeError
-        If ``model`` is not a SerialArm, ``wall`` not a Wall, or an argument not numeric.
-    ValueError
-        If the model is not a planar two-joint arm, a vector has the wrong
-        shape, or a stiffness or damping is negative.
+    TypeError, ValueError
+        As :func:`hybrid_law` does for the model, the wall and the vectors; ValueError
+        also if a stiffness or damping is negative or not finite.
 
     Examples
     --------
-    At rest 1 mm short of its set point along Y_C, the spring of 2000 N/m pushes with 2 N:
+    On :func:`hybrid_law`'s table, at rest 1 mm short of its set point along Y_C,
+    the spring of 2000 N/m pushes with 2 N:
 
     >>> from robolib.models import planar_2link
     >>> from robolib.dynamics import gravity_terms
@@ -1671,12 +1744,7 @@ def impedance_law(
     >>> bool(np.allclose(tau - gravity_terms(arm, q, (0, -9.81, 0)), J.T @ [0.0, -2.0], rtol=0, atol=1e-9))
     True
     """
-    _check_planar(model, "model")
-    if model.n != 2:
-        raise ValueError(f"model must have 2 joints for the planar wall task, got {model.n}")
-    _check_wall(wall)
-    q, qd = as_vector(q, 2, "q"), as_vector(qd, 2, "qd")
-    p_d, v_d = as_vector(p_d, 2, "p_d"), as_vector(v_d, 2, "v_d")
+    q, qd, p_d, v_d = _check_wall_law(model, wall, q, qd, p_d, v_d)
     K, B = _diag2(stiffness, "stiffness"), _diag2(damping, "damping")
     g = as_vector(gravity, 3, "gravity")
     return _impedance(model, q, qd, p_d, v_d, wall.axes, K, B, g)
@@ -1694,15 +1762,10 @@ def _impedance(model, q, qd, p_d, v_d, R, K, B, g, state=None):
     """:func:`impedance_law` without validation, on Python floats."""
     from . import dynamics
 
-    if state is None:
-        state = _tip(model, q, qd)
-    (tx, nx), (ty, ny) = R.tolist()
-    (px, py), (vx, vy) = state.p.tolist(), state.v.tolist()
-    ex, ey = p_d[0] - px, p_d[1] - py
-    wx, wy = v_d[0] - vx, v_d[1] - vy
-    F_t = K[0] * (tx * ex + ty * ey) + B[0] * (tx * wx + ty * wy)  # the spring and damper in {C}
-    F_n = K[1] * (nx * ex + ny * ey) + B[1] * (nx * wx + ny * wy)
-    Fx, Fy = tx * F_t + nx * F_n, ty * F_t + ny * F_n
+    state, ((tx, nx), (ty, ny)), (e_t, e_n), (w_t, w_n) = _wall_frame_errors(model, q, qd, p_d, v_d, R, state)
+    F_t = K[0] * e_t + B[0] * w_t  # the spring and damper in {C}
+    F_n = K[1] * e_n + B[1] * w_n
+    Fx, Fy = tx * F_t + nx * F_n, ty * F_t + ny * F_n  # R (F_t, F_n), in {0}
     (j00, j01), (j10, j11) = state.J.tolist()
     G = dynamics.gravity_terms(model, q, g).tolist()
     return np.array([j00 * Fx + j10 * Fy + G[0], j01 * Fx + j11 * Fy + G[1]])

@@ -29,7 +29,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ._validate import ROTATION_TOL, as_float_array, as_scalar, as_transform, as_vector, check_arm, check_finite
-from .kinematics import SerialArm, fk, wrap_to_limits
+from .kinematics import SerialArm, fk, limit_values, wrap_to_limits, wrap_to_limits_values
 from .transforms import inverse_transform, to_angle_axis
 from .velocity import jacobian
 
@@ -69,8 +69,16 @@ _PI, _TAU = math.pi, 2 * math.pi
 
 
 def _wrap(angle):
-    """Angles into (-pi, pi]: a float, or an array elementwise (``%`` is ``np.mod`` there, bit for bit)."""
-    return _PI - (_PI - angle) % _TAU
+    """Angles into (-pi, pi]: a float, or an array elementwise (``%`` is ``np.mod`` there, bit for bit).
+
+    pi - (pi - angle) mod 2 pi lies in (-pi, pi] in exact arithmetic, but for an angle just above pi
+    (or an odd multiple of it) the remainder of a tiny negative number rounds up to 2 pi itself, which
+    would give -pi: that one value is turned into pi.
+    """
+    wrapped = _PI - (_PI - angle) % _TAU
+    if isinstance(wrapped, float):
+        return _PI if wrapped <= -_PI else wrapped
+    return np.where(wrapped <= -_PI, _PI, wrapped)
 
 
 # --- the three-link planar arm -------------------------------------------------------------
@@ -454,8 +462,7 @@ class _PumaFloats:
 
     The DH lengths of :func:`_puma_params`; the tool ^6_T T as 12 floats
     (its top three rows) and its inverse (:func:`robolib.transforms.inverse_transform`),
-    or None twice; the joint limits with the middles :func:`robolib.kinematics.wrap_to_limits`
-    shifts towards, and which joints are revolute.
+    or None twice; the joint limits as :func:`robolib.kinematics.limit_values` gives them.
     """
 
     __slots__ = ("links", "tool", "a2", "a3", "d3", "d4", "tool_values", "tool_inverse", "limits")
@@ -468,15 +475,7 @@ class _PumaFloats:
         else:
             self.tool_values = arm.tool[:3].ravel().tolist()
             self.tool_inverse = inverse_transform(arm.tool)
-        self.limits = _limit_values(arm)
-
-
-def _limit_values(arm):
-    """(lower, upper, middle, revolute) of each joint, as :func:`robolib.kinematics.wrap_to_limits` reads them."""
-    return tuple(
-        (lo, hi, 0.5 * (lo + hi) if math.isfinite(lo) and math.isfinite(hi) else 0.0, link.is_revolute)
-        for (lo, hi), link in zip(arm.qlim.tolist(), arm.links)
-    )
+        self.limits = limit_values(arm)
 
 
 def _puma_floats(arm):
@@ -548,31 +547,6 @@ def _distinct_candidates(sols, tol=1e-9):
     repeats another.
     """
     return abs(_wrap(sols[4][0] - sols[0][0])) >= tol and abs(_wrap(sols[2][2] - sols[0][2])) >= tol
-
-
-def _wrap_to_limits_values(sols, limits):
-    """:func:`robolib.kinematics.wrap_to_limits` on solutions as lists of floats: those that fit, shifted.
-
-    ``limits`` is :func:`_limit_values`' (lower, upper, middle, revolute) per
-    joint.  An angle within its limits is kept; one outside is moved by the
-    multiple of 2 pi that brings it nearest the middle, and the solution is
-    dropped if that does not fit either (or the joint is prismatic).
-    """
-    kept = []
-    for q in sols:
-        q = list(q)
-        for j, (lo, hi, mid, revolute) in enumerate(limits):
-            x = q[j]
-            if not lo <= x <= hi:
-                if not revolute:
-                    break
-                x = x - _TAU * round((x - mid) / _TAU)
-                if not lo <= x <= hi:
-                    break
-                q[j] = x
-        else:
-            kept.append(q)
-    return kept
 
 
 def _float_candidates(arm, T, tol, theta4_at_singularity):
@@ -720,7 +694,7 @@ def ik_puma560(
     if polished or not _distinct_candidates(sols):  # rare: at the edge of the workspace
         sols = _dedupe(np.array(sols)).tolist()
     if within_limits:
-        sols = _wrap_to_limits_values(sols, c.limits)
+        sols = wrap_to_limits_values(sols, c.limits)
     return list(np.array(sols)) if sols else []
 
 
@@ -817,7 +791,44 @@ def ik_puma560_batch(
 
 
 def geometric_jacobian(arm, q):
-    """Deprecated: ``(jacobian(arm, q), fk(arm, q))``; call :func:`robolib.velocity.jacobian` and :func:`fk`."""
+    """Deprecated: ``(jacobian(arm, q), fk(arm, q))``; call :func:`robolib.velocity.jacobian` and :func:`fk`.
+
+    Kept so that old code still runs; it warns on every call.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, n joints.
+    q : array_like, shape (n,)
+        Joint values, rad or m.
+
+    Returns
+    -------
+    J : numpy.ndarray, shape (6, n)
+        The Jacobian in the base frame, linear rows first (Craig eq. 5.64 form).
+    T : numpy.ndarray, shape (4, 4)
+        ^0_N T.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`robolib.velocity.jacobian` and :func:`fk` raise.
+
+    Warns
+    -----
+    DeprecationWarning
+        Always.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> from robolib.models import planar_3link
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     J, T = geometric_jacobian(planar_3link(1.0, 1.0, 0.5), [0.0, 0.0, 0.0])
+    >>> J.shape, float(T[0, 3]), caught[0].category.__name__
+    ((6, 3), 2.5, 'DeprecationWarning')
+    """
     import warnings
 
     warnings.warn(

@@ -790,13 +790,99 @@ def wrap_to_limits(arm: SerialArm, q: ArrayLike) -> tuple[np.ndarray, bool | np.
     lim = arm.qlim
     lo, hi = lim[:, 0], lim[:, 1]
     inside = (q2 >= lo) & (q2 <= hi)
-    mid = np.where(np.isfinite(lo) & np.isfinite(hi), 0.5 * (lo + hi), 0.0)
+    bounded = np.isfinite(lo) & np.isfinite(hi)
+    mid = 0.5 * (np.where(bounded, lo, 0.0) + np.where(bounded, hi, 0.0))  # 0 without limits (no -inf + inf)
     shifted = q2 - 2 * np.pi * np.round((q2 - mid) / (2 * np.pi))
     shifted_inside = (shifted >= lo) & (shifted <= hi)
     use = arm._revolute & ~inside & shifted_inside
     out = np.where(use, shifted, q2)
     ok = np.all(inside | use, axis=1)
     return (out, ok) if batched else (out[0], bool(ok[0]))
+
+
+def limit_values(arm: SerialArm) -> tuple[tuple[float, float, float, bool], ...]:
+    """Each joint's limits as :func:`wrap_to_limits` reads them, as Python floats for :func:`wrap_to_limits_values`.
+
+    A building block of the float paths of other modules (the closed-form
+    inverse kinematics of one pose, where numpy's per-call overhead
+    dominates); it does not validate ``arm``.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        The arm, n joints.
+
+    Returns
+    -------
+    tuple of (float, float, float, bool)
+        Per joint (lower, upper, middle, revolute): the limits (rad or m,
+        +-inf where there are none), the middle of the range that
+        :func:`wrap_to_limits` shifts towards (0 where either limit is
+        infinite), and whether the joint is revolute.
+
+    Examples
+    --------
+    >>> from robolib.models import puma560
+    >>> [(round(lo, 4), round(hi, 4), round(mid, 4), rev) for lo, hi, mid, rev in limit_values(puma560())[:2]]
+    [(-2.7925, 2.7925, 0.0, True), (-3.927, 0.7854, -1.5708, True)]
+    >>> limit_values(SerialArm([Link(0, 1, 0)]))
+    ((-inf, inf, 0.0, True),)
+    """
+    return tuple(
+        (lo, hi, 0.5 * (lo + hi) if math.isfinite(lo) and math.isfinite(hi) else 0.0, link.is_revolute)
+        for (lo, hi), link in zip(arm.qlim.tolist(), arm.links)
+    )
+
+
+def wrap_to_limits_values(qs: Iterable[Iterable[float]], limits) -> list[list[float]]:
+    """:func:`wrap_to_limits` on joint vectors given as lists of floats, keeping only those that fit.
+
+    The float path's twin of :func:`wrap_to_limits` (``tests/test_inverse.py``
+    checks the two equal): an angle within its limits is kept; one outside is
+    moved by the multiple of 2 pi that brings it nearest the middle of its
+    range, theta - 2 pi round((theta - middle) / 2 pi), and the joint vector is
+    dropped if that does not fit either, or if a prismatic joint is out of its
+    limits.  No validation: the inputs come from robolib's own computations.
+
+    Parameters
+    ----------
+    qs : iterable of sequences of float
+        Joint vectors, each of n values, rad (revolute) or m (prismatic).
+    limits : sequence of (float, float, float, bool)
+        :func:`limit_values` of the arm.
+
+    Returns
+    -------
+    list of list of float
+        The joint vectors that fit, shifted, in their order.
+
+    Examples
+    --------
+    As :func:`wrap_to_limits`'s example: -200 degrees for the PUMA's theta1
+    becomes 160, while 200 for theta4 cannot be shifted in, so that vector goes:
+
+    >>> from robolib.models import puma560
+    >>> kept = wrap_to_limits_values(np.radians([[-200, 0, 0, 0, 0, 0], [0, 0, 0, 200, 0, 0]]).tolist(),
+    ...                              limit_values(puma560()))
+    >>> np.degrees(kept).round(6).tolist()
+    [[160.0, 0.0, 0.0, 0.0, 0.0, 0.0]]
+    """
+    tau = 2.0 * math.pi
+    kept = []
+    for q in qs:
+        q = list(q)
+        for j, (lo, hi, mid, revolute) in enumerate(limits):
+            x = q[j]
+            if not lo <= x <= hi:
+                if not revolute:
+                    break
+                x = x - tau * round((x - mid) / tau)
+                if not lo <= x <= hi:
+                    break
+                q[j] = x
+        else:
+            kept.append(q)
+    return kept
 
 
 def within_limits(arm: SerialArm, q: ArrayLike) -> bool | np.ndarray:

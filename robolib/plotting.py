@@ -7,6 +7,8 @@ is what sliders need: moving lines is much faster than drawing new ones.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -29,6 +31,8 @@ __all__ = [
     "summing_junction",
     "signal_line",
     "signal_dot",
+    "signal_into_junction",
+    "servo_loop",
     "spring_zigzag",
     "AXIS_COLORS",
     "AXIS_STYLES",
@@ -891,8 +895,22 @@ def summing_junction(ax, x: float, y: float, minus: tuple = ()):
 
 
 def signal_line(ax, xs, ys):
-    """A block diagram's signal line through the points ``xs``, ``ys``, without an arrow head; returns the line.
+    """A block diagram's signal line through the points ``xs``, ``ys``, without an arrow head.
 
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2D axes, in data coordinates.
+    xs, ys : sequence of float
+        The points' coordinates, the same number of each.
+
+    Returns
+    -------
+    matplotlib.lines.Line2D
+        The line, grey, 1.4 points wide.
+
+    Examples
+    --------
     >>> import matplotlib.pyplot as plt
     >>> fig, ax = plt.subplots()
     >>> signal_line(ax, [0, 1, 1], [0, 0, 2]).get_xydata().tolist()
@@ -904,8 +922,22 @@ def signal_line(ax, xs, ys):
 
 
 def signal_dot(ax, x: float, y: float):
-    """The dot where a block diagram's signal branches, at (x, y); returns the marker's line.
+    """The dot where a block diagram's signal branches, at (x, y).
 
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2D axes, in data coordinates.
+    x, y : float
+        Where the signal branches.
+
+    Returns
+    -------
+    matplotlib.lines.Line2D
+        The marker, a grey disc.
+
+    Examples
+    --------
     >>> import matplotlib.pyplot as plt
     >>> fig, ax = plt.subplots()
     >>> signal_dot(ax, 2.0, 1.0).get_marker()
@@ -916,8 +948,128 @@ def signal_dot(ax, x: float, y: float):
     return dot
 
 
+def signal_into_junction(ax, x: float, y: float, xs, ys):
+    """A block diagram's signal that runs through the points ``xs``, ``ys`` and ends in an arrow into a junction.
+
+    The signal line (:func:`signal_line`) joins the points; the last one lies
+    straight above, below, left or right of the summing junction centred on
+    (x, y), and the arrow (:func:`block_arrow`) runs from it to the circle's
+    edge, :data:`JUNCTION_RADIUS` from the centre.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2D axes, in data coordinates.
+    x, y : float
+        The junction's centre.
+    xs, ys : sequence of float
+        The signal's points, the same number of each, at least one; with one
+        point the signal is the arrow alone.
+
+    Returns
+    -------
+    matplotlib.text.Annotation
+        The arrow.
+
+    Raises
+    ------
+    ValueError
+        If ``xs`` and ``ys`` differ in length or are empty, or the last point
+        is not straight above, below, left or right of the junction, outside it.
+
+    Examples
+    --------
+    A signal that comes along y = 2 and turns down into a junction at (3, 0):
+
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> head = signal_into_junction(ax, 3.0, 0.0, [0.0, 3.0], [2.0, 2.0])
+    >>> head.xy, head.xyann, ax.lines[-1].get_xydata().tolist()
+    ((3.0, 0.22), (3.0, 2.0), [[0.0, 2.0], [3.0, 2.0]])
+    >>> plt.close(fig)
+    """
+    xs, ys = [float(v) for v in xs], [float(v) for v in ys]
+    if not xs or len(xs) != len(ys):
+        raise ValueError(f"xs and ys must hold the same number of points, at least one, got {len(xs)} and {len(ys)}")
+    dx, dy = xs[-1] - x, ys[-1] - y
+    if (dx != 0.0) == (dy != 0.0) or max(abs(dx), abs(dy)) <= JUNCTION_RADIUS:
+        raise ValueError(f"the signal's last point {(xs[-1], ys[-1])} must lie straight above, below, left or right "
+                         f"of the junction at {(x, y)}, outside its circle")
+    if len(xs) > 1:
+        signal_line(ax, xs, ys)
+    edge = (x + math.copysign(JUNCTION_RADIUS, dx) if dx else x, y + math.copysign(JUNCTION_RADIUS, dy) if dy else y)
+    return block_arrow(ax, (xs[-1], ys[-1]), edge)
+
+
+def servo_loop(ax, x: float, y: float, x_in: float, x_out: float, feedback, reference: str = "", error: str = ""):
+    """Where a block diagram's servo loop closes: the error e = reference - measured, formed at a summing junction.
+
+    The reference's arrow runs from (x_in, y) into the junction at (x, y),
+    the error's from the junction to (x_out, y), and the measured signal comes
+    back along ``feedback`` (:func:`signal_into_junction`) into the junction's
+    top or bottom, where a minus sign marks that it is subtracted (Craig
+    eq. 9.2, e = x_d - x).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2D axes, in data coordinates.
+    x, y : float
+        The junction's centre.
+    x_in, x_out : float
+        Where the reference's arrow starts (left of the junction) and where
+        the error's arrow ends (right of it): the edges of the blocks they join.
+    feedback : (sequence of float, sequence of float)
+        The points (xs, ys) of the fed-back signal, from the plant's output to
+        a point straight above or below the junction.
+    reference, error : str, optional
+        The names of the two signals (mathtext allowed), written above their arrows.
+
+    Returns
+    -------
+    matplotlib.patches.Circle
+        The junction's circle.
+
+    Raises
+    ------
+    ValueError
+        If the feedback does not end straight above or below the junction.
+
+    Examples
+    --------
+    The position loop of a servo, its measured x fed back from the right over the top:
+
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> circle = servo_loop(ax, 1.0, 0.0, 0.0, 2.0, ([4.0, 4.0, 1.0], [0.0, 1.0, 1.0]), "$x_d$", "$e$")
+    >>> circle.center, [t.get_text() for t in ax.texts if t.get_text()]  # the arrows are texts without text
+    ((1.0, 0.0), ['+', '$-$', '$x_d$', '$e$'])
+    >>> plt.close(fig)
+    """
+    xs, ys = feedback
+    side = "top" if len(ys) and float(ys[-1]) > y else "bottom"
+    if not len(xs) or float(xs[-1]) != x:
+        raise ValueError(f"feedback must end straight above or below the junction at {(x, y)}")
+    circle = summing_junction(ax, x, y, minus=(side,))
+    block_arrow(ax, (x_in, y), (x - JUNCTION_RADIUS, y), reference)
+    block_arrow(ax, (x + JUNCTION_RADIUS, y), (x_out, y), error)
+    signal_into_junction(ax, x, y, xs, ys)
+    return circle
+
+
 def spring_zigzag(x0: float, x1: float, y: float, n: int = 7, h: float = 0.12):
     """The points of a spring's zig-zag from x0 to x1 at height y: n teeth of height h, straight at both ends.
+
+    Parameters
+    ----------
+    x0, x1 : float
+        Where the spring starts and ends, in data coordinates.
+    y : float
+        Its height, the line its straight ends lie on.
+    n : int, optional
+        The number of teeth: tips alternately h above and h below y.
+    h : float, optional
+        The teeth's height.
 
     Returns
     -------

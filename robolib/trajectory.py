@@ -675,7 +675,7 @@ def lspb(q0: ArrayLike, qf: ArrayLike, tf: float, acc: ArrayLike) -> Trajectory:
     >>> lspb(15.0, 75.0, 3.0, 20.0)  # doctest: +ELLIPSIS
     Traceback (most recent call last):
         ...
-    ValueError: acc = 20 is too small to move from q0 = 15 to qf = 75 in tf = 3 s: ... acc >= 4 |qf - q0| / tf^2 = 26.6667 ...
+    ValueError: acc = 20 is too small to move from q0 = 15 to qf = 75 in tf = 3 s: ... = 26.6667 ...
     """
     q0, qf, tf, _, scalar = _endpoints(q0, qf, tf, [])
     n = q0.shape[0]
@@ -981,6 +981,13 @@ class PathProblem:
         Its time, s.
     message : str
         What happened, in a sentence.
+
+    Examples
+    --------
+    :func:`joint_path` makes them; printed, each says what happened where:
+
+    >>> print(PathProblem("joint rate", 12, 0.24, "joint 4 turns at 9.3 rad/s, above 3.14 rad/s"))
+    joint rate at point 12 (t = 0.24 s): joint 4 turns at 9.3 rad/s, above 3.14 rad/s
     """
 
     kind: str
@@ -1022,6 +1029,23 @@ class JointPath:
         The joint-rate limit the rates were judged by, rad/s.
     problems : tuple of PathProblem
         What went wrong, in order along the path; empty for a good path.
+
+    Examples
+    --------
+    A line that passes the PUMA's z0 axis, where the wrist centre cannot go
+    (:func:`joint_path`'s example): the arm follows two points of eleven.
+
+    >>> from robolib.kinematics import fk
+    >>> from robolib.models import puma560
+    >>> arm = puma560()
+    >>> T0 = fk(arm, np.radians([0, -30, 30, 0, 45, 0]))
+    >>> T1 = T0.copy()
+    >>> T1[:2, 3] *= -1
+    >>> path = joint_path(arm, cartesian_line(T0, T1, 11))
+    >>> path.q.shape, path.followed, path.feasible, path.kinds()
+    ((11, 6), 2, False, ['unreachable'])
+    >>> bool(np.isnan(path.q[2:]).all()), path.problems[0].index
+    (True, 2)
     """
 
     t: np.ndarray

@@ -14,7 +14,16 @@ from robolib import inverse as inv  # the private helpers of ik_puma560's float 
 from robolib import transforms as tf
 from robolib._validate import ROTATION_TOL
 from robolib.inverse import NumericIK, ik_numeric, ik_planar3, ik_puma560, ik_puma560_batch, is_puma560_like
-from robolib.kinematics import Link, SerialArm, fk, link_frames, within_limits, wrap_to_limits
+from robolib.kinematics import (
+    Link,
+    SerialArm,
+    fk,
+    limit_values,
+    link_frames,
+    within_limits,
+    wrap_to_limits,
+    wrap_to_limits_values,
+)
 from robolib.models import planar_3link, puma560
 
 angles = st.floats(-np.pi, np.pi, allow_nan=False)
@@ -577,7 +586,26 @@ def test_float_wrap_to_limits_is_wrap_to_limits(links, data):
     arm = SerialArm([replace(link, qlim=lim and tuple(sorted(lim))) for link, lim in zip(links, limits)])
     Q = data.draw(arrays(float, (8, n), elements=st.floats(-8.0, 8.0) | st.sampled_from([np.pi, -np.pi, 0.0])))
     wrapped, ok = wrap_to_limits(arm, Q)
-    assert inv._wrap_to_limits_values(Q.tolist(), inv._limit_values(arm)) == wrapped[ok].tolist()
+    assert wrap_to_limits_values(Q.tolist(), limit_values(arm)) == wrapped[ok].tolist()
+
+
+@pytest.mark.parametrize("angle", [math.pi, -math.pi, math.nextafter(math.pi, 4.0), 3 * math.pi, -3 * math.pi,
+                                   math.nextafter(3 * math.pi, 10.0), math.nextafter(-math.pi, -4.0), 0.0, -0.0])
+def test_wrap_gives_angles_in_minus_pi_exclusive_to_pi_inclusive(angle):
+    # just above an odd multiple of pi, pi - (pi - angle) mod 2 pi rounded to -pi, outside the range
+    for wrapped in (inv._wrap(angle), inv._wrap(np.array([angle, angle]))[1]):
+        assert -math.pi < wrapped <= math.pi, (angle, wrapped)
+        assert abs(math.remainder(float(wrapped) - angle, 2 * math.pi)) <= 4 * math.ulp(angle or 1.0)
+
+
+@settings(max_examples=300, deadline=None)
+@given(k=st.integers(-6, 6), ulps=st.integers(-8, 8))
+def test_wrap_near_odd_multiples_of_pi_stays_in_range_on_floats_and_arrays_alike(k, ulps):
+    angle = (2 * k + 1) * math.pi
+    angle += ulps * math.ulp(angle)  # a few units in the last place either side
+    wrapped = inv._wrap(angle)
+    assert -math.pi < wrapped <= math.pi
+    assert inv._wrap(np.array([angle]))[0] == wrapped  # the array path is the float path, bit for bit
 
 
 def test_poses_on_the_workspace_boundary_give_each_solution_once():

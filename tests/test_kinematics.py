@@ -270,6 +270,30 @@ def test_wrap_to_limits_and_within_limits():
     assert np.all(Q.min(axis=0) >= lim[:, 0]) and np.all(Q.max(axis=0) <= lim[:, 1])
 
 
+def test_wrap_to_limits_of_a_joint_without_limits_keeps_it_and_warns_nothing():
+    import warnings
+
+    # the middle of an unbounded range was 0.5 (-inf + inf): NaN, with a RuntimeWarning, though never used
+    arm = SerialArm([Link(0, 1, 0), Link(0, 1, 0, qlim=(-1.0, 1.0)), Link(0, 0, 0, joint="prismatic")])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        wrapped, ok = wrap_to_limits(arm, [0.5, 1.0 + 2 * np.pi, 3.0])
+        batch, oks = wrap_to_limits(arm, [[0.5, 1.0 + 2 * np.pi, 3.0], [0.5, 2.0, 3.0]])
+    assert ok and wrapped[0] == 0.5 and wrapped[1] == pytest.approx(1.0, abs=1e-15) and wrapped[2] == 3.0
+    assert oks.tolist() == [True, False] and np.array_equal(batch[0], wrapped) and batch[1, 1] == 2.0
+
+
+def test_the_float_limits_are_those_wrap_to_limits_reads():
+    from robolib.kinematics import limit_values, wrap_to_limits_values
+
+    arm = SerialArm([Link(0, 1, 0), Link(0, 1, 0, qlim=(-1.0, 3.0)), Link(0, 0, 0, joint="prismatic", qlim=(0, 1))])
+    assert limit_values(arm) == ((-np.inf, np.inf, 0.0, True), (-1.0, 3.0, 1.0, True), (0.0, 1.0, 0.5, False))
+    Q = [[9.0, 1.0 + 2 * np.pi, 0.5], [9.0, 3.5, 0.5], [0.0, 0.0, 1.5]]
+    wrapped, ok = wrap_to_limits(arm, Q)
+    assert ok.tolist() == [True, False, False]
+    assert wrap_to_limits_values(Q, limit_values(arm)) == wrapped[ok].tolist()
+
+
 def test_common_normal():
     from robolib.kinematics import common_normal
 

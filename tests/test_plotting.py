@@ -7,7 +7,14 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-from robolib.plotting import arrow, block, block_arrow  # noqa: E402
+from robolib.plotting import (  # noqa: E402
+    JUNCTION_RADIUS,
+    arrow,
+    block,
+    block_arrow,
+    servo_loop,
+    signal_into_junction,
+)
 
 
 def test_arrow_goes_from_start_to_start_plus_vec_and_labels_the_legend(ax):
@@ -56,3 +63,38 @@ def test_the_book_style_cycles_through_the_colour_blind_safe_palette():
         colours = mpl.rcParams["axes.prop_cycle"].by_key()["color"]
     assert colours == list(PALETTE) and len(set(PALETTE)) == len(PALETTE) == 8
     assert "#0072B2" in PALETTE and "tab:green" not in colours   # Okabe-Ito, not matplotlib's default red/green pair
+
+
+@pytest.mark.parametrize(
+    "last, head",
+    [((3.0, 2.0), (3.0, JUNCTION_RADIUS)), ((3.0, -2.0), (3.0, -JUNCTION_RADIUS)),
+     ((1.0, 0.0), (3.0 - JUNCTION_RADIUS, 0.0)), ((5.0, 0.0), (3.0 + JUNCTION_RADIUS, 0.0))],
+)
+def test_a_signal_into_a_junction_ends_on_the_circle_on_the_side_it_comes_from(ax, last, head):
+    a = signal_into_junction(ax, 3.0, 0.0, [0.0, last[0]], [last[1], last[1]])
+    assert np.allclose(a.xy, head, rtol=0, atol=1e-15) and a.xyann == last
+    assert ax.lines[-1].get_xydata().tolist() == [[0.0, last[1]], list(last)]
+    n = len(ax.lines)
+    signal_into_junction(ax, 3.0, 0.0, [last[0]], [last[1]])   # one point: the arrow alone
+    assert len(ax.lines) == n
+
+
+@pytest.mark.parametrize("xs, ys", [([1.0], [1.0]), ([3.0], [0.1]), ([], []), ([0.0, 3.0], [1.0])])
+def test_a_signal_that_does_not_end_straight_beside_the_junction_is_refused(ax, xs, ys):
+    with pytest.raises(ValueError, match="straight above|same number"):
+        signal_into_junction(ax, 3.0, 0.0, xs, ys)
+
+
+@pytest.mark.parametrize("y_back, minus_above", [(2.0, True), (-2.0, False)])
+def test_a_servo_loop_subtracts_the_fed_back_signal_on_the_side_it_enters(ax, y_back, minus_above):
+    circle = servo_loop(ax, 1.0, 0.5, 0.0, 2.5, ([4.0, 4.0, 1.0], [0.5, y_back, y_back]), "$x_d$", "$e$")
+    assert circle.center == (1.0, 0.5) and circle.get_radius() == JUNCTION_RADIUS
+    texts = {t.get_text(): t.get_position() for t in ax.texts if t.get_text()}
+    assert (texts["$-$"][1] > 0.5) == minus_above
+    assert np.allclose(texts["$x_d$"], ((1.0 - JUNCTION_RADIUS) / 2, 0.68), rtol=0)  # above the reference's arrow
+    assert np.allclose(texts["$e$"], ((1.0 + JUNCTION_RADIUS + 2.5) / 2, 0.68), rtol=0)  # above the error's
+    arrows = [t for t in ax.texts if not t.get_text()]
+    assert [a.xy for a in arrows] == [(1.0 - JUNCTION_RADIUS, 0.5), (2.5, 0.5),
+                                      (1.0, 0.5 + JUNCTION_RADIUS if minus_above else 0.5 - JUNCTION_RADIUS)]
+    with pytest.raises(ValueError, match="feedback must end"):
+        servo_loop(ax, 1.0, 0.5, 0.0, 2.5, ([4.0, 4.0], [0.5, y_back]))

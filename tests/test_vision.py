@@ -427,6 +427,17 @@ def test_median_filter_with_a_window_larger_than_the_image_repeats_the_edges():
     np.testing.assert_array_equal(vis.median_filter(img, 7), ndimage.median_filter(img, 7, mode="nearest"))
 
 
+@pytest.mark.parametrize("shape", [(1, 1), (1, 6), (3, 3), (4, 9)])
+@pytest.mark.parametrize("size", [5, 7, 15, 101])
+def test_median_filter_with_a_window_larger_than_the_image_is_cv2_median_blur(shape, size):
+    """The docstring says "as in OpenCV": checked against cv2.medianBlur's own call, on windows up to 100 times
+    the image, with both backends."""
+    img = np.random.default_rng(size).integers(0, 256, shape).astype(np.uint8)
+    expected = cv2.medianBlur(img, size).astype(float)
+    np.testing.assert_array_equal(vis.median_filter(img, size), expected)
+    np.testing.assert_array_equal(vis.median_filter(img, size, backend="opencv"), expected)
+
+
 def test_between_class_variance_names_a_non_numeric_histogram():
     with pytest.raises(TypeError, match="hist must be numeric"):
         vis.between_class_variance(["a", "b"])

@@ -2,7 +2,8 @@
 
 Each function draws one diagram on the axes it is given, in the same style
 (:func:`robolib.plotting.block` boxes, :func:`robolib.plotting.block_arrow`
-signals, circles for summing junctions) and returns what it drew, so that a
+signals, circles for summing junctions, and :func:`robolib.plotting.servo_loop`
+where a loop closes on its error) and returns what it drew, so that a
 test can check the diagram without looking at pixels:
 
 * :func:`spring_mass_damper`: the block of Craig eq. 9.34 on its spring and
@@ -30,7 +31,9 @@ from ..plotting import (
     block,
     block_arrow,
     check_axes,
+    servo_loop,
     signal_dot,
+    signal_into_junction,
     signal_line,
     spring_zigzag,
     summing_junction,
@@ -145,9 +148,9 @@ def partitioning_diagram(ax) -> dict:
     }
     junctions = [summing_junction(ax, 6.0, 1.2)]
     block_arrow(ax, (2.75, 1.2), (3.7, 1.2), "$f'$")
-    block_arrow(ax, (4.9, 1.2), (6.0 - JUNCTION_RADIUS, 1.2))
+    signal_into_junction(ax, 6.0, 1.2, [4.9], [1.2])
     block_arrow(ax, (6.0 + JUNCTION_RADIUS, 1.2), (6.8, 1.2), "$f$")
-    block_arrow(ax, (6.0, 0.0), (6.0, 1.2 - JUNCTION_RADIUS))
+    signal_into_junction(ax, 6.0, 1.2, [6.0], [0.0])
     signal_line(ax, [9.4, 10.0, 10.0, 0.2, 0.2], [1.2, 1.2, -1.3, -1.3, 1.2])
     block_arrow(ax, (0.2, 1.2), (0.25, 1.2))
     block_arrow(ax, (6.0, -1.3), (6.0, -0.8))
@@ -180,34 +183,28 @@ def _servo_diagram(ax, arm=False, disturbance=False, integral=False):
     yx, ya, yv = 2.6, 1.2, 0.0           # the rows of x_d, x_d'' and x_d'
     top, bottom = 3.4, -0.9               # the feedback lines of x and of x'
     xs, xm = 2.6, 5.8                     # the error junctions and the servo's junction
+    xr = 13.0                             # where the measured state turns back
     blocks = {"trajectory": block(ax, 0.8, ya, "trajectory\ngenerator", w=1.4, h=3.2, color="0.3")}
-    junctions = {"e": summing_junction(ax, xs, yx, minus=("top",)), "ed": summing_junction(ax, xs, yv, minus=("bottom",)),
+    # the errors e = x_d - x and e' = x_d' - x', the measured state fed back over the top and under the bottom
+    junctions = {"e": servo_loop(ax, xs, yx, 1.5, 3.55, ([xr, xr, xs], [bottom, top, top]), f"${x}_d$", f"${e}$"),
+                 "ed": servo_loop(ax, xs, yv, 1.5, 3.55, ([xr, xs], [bottom, bottom]), f"${xd}_d$", f"${ed}$"),
                  "servo": summing_junction(ax, xm, ya)}
-    block_arrow(ax, (1.5, yx), (xs - JUNCTION_RADIUS, yx), f"${x}_d$")
-    block_arrow(ax, (1.5, ya), (xm - JUNCTION_RADIUS, ya))
+    signal_into_junction(ax, xm, ya, [1.5], [ya])
     ax.text(2.0, ya + 0.18, f"${xdd}_d$", ha="center", fontsize=11)
-    block_arrow(ax, (1.5, yv), (xs - JUNCTION_RADIUS, yv), f"${xd}_d$")
     blocks["kp"] = block(ax, 4.0, yx, f"${kp}$", w=0.9, h=0.6, color="tab:green")
     blocks["kv"] = block(ax, 4.0, yv, f"${kv}$", w=0.9, h=0.6, color="tab:green")
-    block_arrow(ax, (xs + JUNCTION_RADIUS, yx), (3.55, yx))
-    block_arrow(ax, (xs + JUNCTION_RADIUS, yv), (3.55, yv))
-    ax.text(3.03, yx + 0.18, f"${e}$", ha="center", fontsize=11)
-    ax.text(3.03, yv + 0.18, f"${ed}$", ha="center", fontsize=11)
     if integral:
         blocks["ki"] = block(ax, 4.0, 1.85, f"${ki}\\int {e}\\,dt$", w=1.1, h=0.55, color="tab:green")
         signal_line(ax, [3.3, 3.3], [yx, 1.85])
         signal_dot(ax, 3.3, yx)
         block_arrow(ax, (3.3, 1.85), (3.45, 1.85))
         junctions["integral"] = summing_junction(ax, 5.0, yx)
-        block_arrow(ax, (4.45, yx), (5.0 - JUNCTION_RADIUS, yx))
-        signal_line(ax, [4.55, 5.0], [1.85, 1.85])
-        block_arrow(ax, (5.0, 1.85), (5.0, yx - JUNCTION_RADIUS))
-        signal_line(ax, [5.0 + JUNCTION_RADIUS, xm], [yx, yx])
+        signal_into_junction(ax, 5.0, yx, [4.45], [yx])
+        signal_into_junction(ax, 5.0, yx, [4.55, 5.0], [1.85, 1.85])
+        signal_into_junction(ax, xm, ya, [5.0 + JUNCTION_RADIUS, xm], [yx, yx])
     else:
-        signal_line(ax, [4.45, xm], [yx, yx])
-    block_arrow(ax, (xm, yx), (xm, ya + JUNCTION_RADIUS))
-    signal_line(ax, [4.45, xm], [yv, yv])
-    block_arrow(ax, (xm, yv), (xm, ya - JUNCTION_RADIUS))
+        signal_into_junction(ax, xm, ya, [4.45, xm], [yx, yx])
+    signal_into_junction(ax, xm, ya, [4.45, xm], [yv, yv])
     # the model-based part
     xa, wa = 7.35, 1.5 if arm else 1.1
     blocks["alpha"] = block(ax, xa, ya, alpha, w=wa, h=0.6)
@@ -215,9 +212,9 @@ def _servo_diagram(ax, arm=False, disturbance=False, integral=False):
     ax.text(6.35, ya + 0.18, f"${fp}$", ha="center", fontsize=11)
     xb = 8.7
     junctions["beta"] = summing_junction(ax, xb, ya)
-    block_arrow(ax, (xa + wa / 2, ya), (xb - JUNCTION_RADIUS, ya))
+    signal_into_junction(ax, xb, ya, [xa + wa / 2], [ya])
     blocks["beta"] = block(ax, xb, 0.0, beta, w=bw, h=0.6)
-    block_arrow(ax, (xb, 0.3), (xb, ya - JUNCTION_RADIUS))
+    signal_into_junction(ax, xb, ya, [xb], [0.3])
     block_arrow(ax, (xb, bottom), (xb, -0.3))
     signal_dot(ax, xb, bottom)
     xp, wp = 11.65, 2.3
@@ -225,20 +222,15 @@ def _servo_diagram(ax, arm=False, disturbance=False, integral=False):
         xdist = 10.0
         junctions["disturbance"] = summing_junction(ax, xdist, ya, minus=("top",))
         block_arrow(ax, (xb + JUNCTION_RADIUS, ya), (xdist - JUNCTION_RADIUS, ya), f"${f}$")
-        block_arrow(ax, (xdist, 2.45), (xdist, ya + JUNCTION_RADIUS))
+        signal_into_junction(ax, xdist, ya, [xdist], [2.45])
         ax.text(xdist + 0.12, 2.5, "$f_{dist}$", ha="left", va="bottom", fontsize=12, color="tab:red")
         block_arrow(ax, (xdist + JUNCTION_RADIUS, ya), (xp - wp / 2, ya))
     else:
         block_arrow(ax, (xb + JUNCTION_RADIUS, ya), (xp - wp / 2, ya))
         ax.text((xb + bw / 2 + 0.1 + xp - wp / 2) / 2, ya + 0.18, f"${f}$", ha="center", fontsize=11)
     blocks["plant"] = block(ax, xp, ya, plant, w=wp, h=1.2 if disturbance else 1.0, color="0.3")
-    # the feedback of the measured state
-    xr = 13.0
+    # the measured state, out of the plant to where it turns back to the error junctions
     signal_line(ax, [xp + wp / 2, xr], [ya, ya])
-    signal_line(ax, [xr, xr, xs, xs], [bottom, top, top, top])
-    block_arrow(ax, (xs, top), (xs, yx + JUNCTION_RADIUS))
-    signal_line(ax, [xr, xs], [bottom, bottom])
-    block_arrow(ax, (xs, bottom), (xs, yv - JUNCTION_RADIUS))
     signal_dot(ax, xr, ya)
     ax.text(7.5, top + 0.08, f"${x}$", ha="center", va="bottom", fontsize=12)
     ax.text(11.0, bottom - 0.1, f"${x},\\ {xd}$", ha="center", va="top", fontsize=12)

@@ -38,7 +38,9 @@ from ..plotting import (
     block_arrow,
     check_axes,
     draw_arm,
+    servo_loop,
     signal_dot,
+    signal_into_junction,
     signal_line,
     spring_zigzag,
     summing_junction,
@@ -389,29 +391,30 @@ def hybrid_diagram(ax) -> dict:
     yp, yf, ym = 3.0, 0.0, 1.5  # the position row, the force row, the middle
     top, bottom = 4.1, -1.1
     xj = 1.5
-    junctions = {"position": summing_junction(ax, xj, yp, minus=("top",)), "force": summing_junction(ax, xj, yf, minus=("bottom",))}
-    block_arrow(ax, (0.1, yp), (xj - JUNCTION_RADIUS, yp), "$x_d$")
-    block_arrow(ax, (0.1, yf), (xj - JUNCTION_RADIUS, yf), "$f_d$")
+    xa, wa = 13.85, 1.5  # the arm's block
+    xr = xa + wa / 2 + 0.35  # where the measurements turn back
+    # the errors: the position (and rate) from the joint sensors over the top, f_e from the force sensor underneath
+    junctions = {
+        "position": servo_loop(ax, xj, yp, 0.1, 2.45, ([xa + wa / 2, xr, xr, xj], [ym + 0.3, ym + 0.3, top, top]),
+                               "$x_d$", "$e$"),
+        "force": servo_loop(ax, xj, yf, 0.1, 2.45,
+                            ([xa + wa / 2, xr + 0.2, xr + 0.2, xj], [ym - 0.3, ym - 0.3, bottom, bottom]),
+                            "$f_d$", "$e_f$"),
+    }
     blocks = {
         "position": block(ax, 3.9, yp, "position servo\n$R^T\\ddot x_d + K_v\\dot e + K_p e$", w=2.9, h=1.0,
                           color="tab:green"),
         "force": block(ax, 3.9, yf, "force servo\n$k_{pf}\\,e_f/k_e - k_{vf}R^T\\dot x$", w=2.9, h=1.0,
                        color="tab:orange"),
     }
-    block_arrow(ax, (xj + JUNCTION_RADIUS, yp), (2.45, yp))
-    block_arrow(ax, (xj + JUNCTION_RADIUS, yf), (2.45, yf))
-    ax.text(2.0, yp + 0.18, "$e$", ha="center", fontsize=11)
-    ax.text(2.0, yf + 0.18, "$e_f$", ha="center", fontsize=11)
     blocks["S"] = block(ax, 6.3, yp, "$S$", w=0.8, h=0.7, color="tab:green")
     blocks["I-S"] = block(ax, 6.3, yf, "$I - S$", w=1.0, h=0.7, color="tab:orange")
     block_arrow(ax, (5.35, yp), (5.9, yp))
     block_arrow(ax, (5.35, yf), (5.8, yf))
     xs = 7.6
     junctions["sum"] = summing_junction(ax, xs, ym)
-    signal_line(ax, [6.7, xs], [yp, yp])
-    block_arrow(ax, (xs, yp), (xs, ym + JUNCTION_RADIUS))
-    signal_line(ax, [6.8, xs], [yf, yf])
-    block_arrow(ax, (xs, yf), (xs, ym - JUNCTION_RADIUS))
+    signal_into_junction(ax, xs, ym, [6.7, xs], [yp, yp])
+    signal_into_junction(ax, xs, ym, [6.8, xs], [yf, yf])
     xd, wd = 10.45, 4.5
     blocks["decoupling"] = block(
         ax, xd, ym,
@@ -419,19 +422,12 @@ def hybrid_diagram(ax) -> dict:
         w=wd, h=1.5, color="tab:blue")
     block_arrow(ax, (xs + JUNCTION_RADIUS, ym), (xd - wd / 2, ym))
     ax.text(7.95, ym + 0.2, "$a^*$", ha="center", fontsize=11)
-    xa, wa = 13.85, 1.5
     blocks["arm"] = block(ax, xa, ym, "arm\nand wall", w=wa, h=1.1, color="0.3")
     block_arrow(ax, (xd + wd / 2, ym), (xa - wa / 2, ym), "$\\tau$")
     # f_d fed forward to the decoupling block
     signal_line(ax, [0.6, 0.6, xd], [yf, -0.6, -0.6])
     signal_dot(ax, 0.6, yf)
     block_arrow(ax, (xd, -0.6), (xd, ym - 0.75))
-    # the feedback: the position (and rate) from the joint sensors, f_e from the force sensor
-    xr = xa + wa / 2 + 0.35
-    signal_line(ax, [xa + wa / 2, xr, xr, xj], [ym + 0.3, ym + 0.3, top, top])
-    block_arrow(ax, (xj, top), (xj, yp + JUNCTION_RADIUS))
-    signal_line(ax, [xa + wa / 2, xr + 0.2, xr + 0.2, xj], [ym - 0.3, ym - 0.3, bottom, bottom])
-    block_arrow(ax, (xj, bottom), (xj, yf - JUNCTION_RADIUS))
     ax.text(8.0, top + 0.08, "$x,\\ \\dot x$ (joint sensors, $R^T$ into {C})", ha="center", va="bottom", fontsize=11)
     ax.text(8.0, bottom - 0.1, "$f_e$ (force sensor)", ha="center", va="top", fontsize=11)
     ax.set(xlim=(-0.1, 15.4), ylim=(-1.7, 4.6))
@@ -469,6 +465,22 @@ def wall_task_figure(fig, arm, wall, runs: Sequence[tuple[str, object]],
         If ``fig`` is not a matplotlib Figure.
     ValueError
         If there are no runs.
+
+    Examples
+    --------
+    A tenth of a second of the hybrid controller pressing on a table with 10 N:
+
+    >>> from robolib.control import quintic_trajectory
+    >>> from robolib.force import Wall, wall_task
+    >>> from robolib.models import planar_2link
+    >>> arm = planar_2link(1.0, 0.8, m1=2.0, m2=1.5)
+    >>> table = Wall((0.0, -0.5), (0.0, -1.0), 1e4)
+    >>> run = wall_task(arm, table, quintic_trajectory(0.6, 0.62, 0.1), f_d=10.0, duration=0.1, dt=0.005)
+    >>> fig = plt.figure(figsize=(7.4, 6))
+    >>> drawn = wall_task_figure(fig, arm, table, [("hybrid", run)], snapshots=(0.0, 0.1))
+    >>> sorted(drawn["lines"]), drawn["force"].get_ylabel()
+    (['hybrid'], 'contact force $f_e$ (N)')
+    >>> plt.close(fig)
     """
     from matplotlib.figure import Figure
 

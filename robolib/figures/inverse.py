@@ -126,6 +126,11 @@ def puma_eight_solutions(fig, arm, solutions: Sequence[ArrayLike], T: ArrayLike)
     list of (Axes, bool)
         Each subplot and whether its solution is within the limits.
 
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a SerialArm.
+
     Examples
     --------
     >>> import matplotlib; matplotlib.use("Agg")

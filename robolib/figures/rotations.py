@@ -395,6 +395,13 @@ def draw_operators(axes, P1_moved: ArrayLike, Q: ArrayLike, P1: ArrayLike, angle
     dict
         ``"P2 moved"`` and ``"P2 turned"``: where the two operators take the points.
 
+    Raises
+    ------
+    TypeError
+        If ``angle`` is not a real number.
+    ValueError
+        If ``angle`` is not finite.
+
     Examples
     --------
     >>> import matplotlib; matplotlib.use("Agg")

@@ -418,6 +418,11 @@ def square_wave_panels(ax_time: Axes, ax_freq: Axes, series, n, amplitude) -> li
     list of matplotlib.lines.Line2D
         The partial sums for n up to 1, 3, 7 and 15, then the pi/4 square wave.
 
+    Raises
+    ------
+    TypeError
+        If ``ax_time`` or ``ax_freq`` is not matplotlib Axes.
+
     Examples
     --------
     >>> import matplotlib.pyplot as plt
@@ -460,6 +465,11 @@ def pixel_row_panels(ax_signal: Axes, ax_rebuilt: Axes, pixels, row, rebuilt: di
     -------
     list of matplotlib.lines.Line2D
         One per rebuilt row, in the order of ``rebuilt``.
+
+    Raises
+    ------
+    TypeError
+        If ``ax_signal`` or ``ax_rebuilt`` is not matplotlib Axes.
 
     Examples
     --------

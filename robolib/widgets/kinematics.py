@@ -576,7 +576,8 @@ def fk_web(
     data = {
         "arm": arm_data(arm),
         "sliders": sliders,
-        "view": {"planar": planar, "reach": _reach(arm), "frameLength": view.drawing.frame_length, "elev": 22, "azim": -58},
+        "view": {"planar": planar, "reach": _reach(arm), "frameLength": view.drawing.frame_length, "elev": 22,
+                 "azim": -58},
         "digits": 4,
         "trace": int(trace),
         "label": f"Drawing of {name} at the sliders' joint values"
@@ -729,6 +730,28 @@ class PlanarIKView(_View):
         )
 
 
+def _goal_sliders(kind, goal, view=None, length_step=0.005):
+    """The goal sliders that an inverse-kinematics explorer and its kernel-free twin share.
+
+    Rows (name, label, lo, hi, step, value, unit), in the order of
+    :func:`robolib.widgets.web.slider`'s arguments: for ``kind="planar"``
+    x and y in m over +-1.1 (L1 + L2) of ``view`` (a :class:`PlanarIKView`)
+    and phi in degrees from the goal's radians; for ``"puma"`` x, y, z in m
+    over +-0.9 and the Z-Y-Z Euler angles alpha, beta, gamma in degrees.
+    ``length_step`` is the step of the sliders in m.
+    """
+    if kind == "planar":
+        reach = 1.1 * (view.L1 + view.L2)
+        return [("x", "x (m)", -reach, reach, length_step, float(goal[0]), "m"),
+                ("y", "y (m)", -reach, reach, length_step, float(goal[1]), "m"),
+                ("phi", "φ (deg)", -180.0, 180.0, 1.0, float(np.degrees(goal[2])), "degrees")]
+    limits = [(-0.9, 0.9)] * 3 + [(-180.0, 180.0), (0.0, 180.0), (-180.0, 180.0)]
+    names = [("x", "x (m)"), ("y", "y (m)"), ("z", "z (m)"), ("alpha", "α (deg)"), ("beta", "β (deg)"),
+             ("gamma", "γ (deg)")]
+    return [(name, label, lo, hi, length_step if i < 3 else 1.0, float(v), "m" if i < 3 else "degrees")
+            for i, ((name, label), (lo, hi), v) in enumerate(zip(names, limits, goal))]
+
+
 def ik_explorer(arm: SerialArm, goal: tuple[float, float, float] = (0.12, 0.14, np.radians(100))):
     """Live inverse kinematics of the planar arm: sliders for the goal (x, y, phi), every solution drawn.
 
@@ -764,10 +787,8 @@ def ik_explorer(arm: SerialArm, goal: tuple[float, float, float] = (0.12, 0.14, 
 
     view = PlanarIKView(arm, goal).enable_blit()
     image = w.Image(value=view.png(), format="png")
-    reach = 1.1 * (view.L1 + view.L2)
-    sx = w.FloatSlider(value=goal[0], min=-reach, max=reach, step=0.002, description="x (m)")
-    sy = w.FloatSlider(value=goal[1], min=-reach, max=reach, step=0.002, description="y (m)")
-    sp = w.FloatSlider(value=float(np.degrees(goal[2])), min=-180, max=180, step=1.0, description="φ (deg)")
+    sx, sy, sp = [w.FloatSlider(value=v, min=lo, max=hi, step=st, description=label)
+                  for _, label, lo, hi, st, v, _ in _goal_sliders("planar", goal, view, length_step=0.002)]
 
     def on_change(_):
         view.update(sx.value, sy.value, np.radians(sp.value))
@@ -974,18 +995,8 @@ def puma_ik_explorer(arm: SerialArm, goal: tuple[float, ...] = (0.45, 0.15, -0.2
     view = PumaIKView(arm).enable_blit()
     view.update(_puma_goal(*goal))
     image = w.Image(value=view.png(), format="png")
-    specs = [
-        ("x (m)", -0.9, 0.9, 0.005),
-        ("y (m)", -0.9, 0.9, 0.005),
-        ("z (m)", -0.9, 0.9, 0.005),
-        ("α (deg)", -180, 180, 1),
-        ("β (deg)", 0, 180, 1),
-        ("γ (deg)", -180, 180, 1),
-    ]
-    sliders = [
-        w.FloatSlider(value=float(v), min=lo, max=hi, step=st, description=d)
-        for v, (d, lo, hi, st) in zip(goal, specs)
-    ]
+    sliders = [w.FloatSlider(value=v, min=lo, max=hi, step=st, description=label)
+               for _, label, lo, hi, st, v, _ in _goal_sliders("puma", goal)]
 
     def on_change(_):
         view.update(_puma_goal(*[s.value for s in sliders]))
@@ -1090,21 +1101,18 @@ def ik_web(
 
     Examples
     --------
+    The sliders of :func:`ik_explorer`, with x and y in steps of 1 mm:
+
     >>> import matplotlib; matplotlib.use("Agg")
     >>> from robolib.models import planar_3link
     >>> e = ik_web(planar_3link(0.1, 0.1, 0.05))
-    >>> [(s["label"], s["min"], s["max"], s["value"]) for s in e.data["sliders"]]
-    [('x (m)', -0.22, 0.22, 0.12), ('y (m)', -0.22, 0.22, 0.14), ('φ (deg)', -180.0, 180.0, 100.0)]
+    >>> [(s["name"], round(s["max"], 3), s["step"], s["value"]) for s in e.data["sliders"]], e.kind
+    ([('x', 0.22, 0.001, 0.12), ('y', 0.22, 0.001, 0.14), ('phi', 180.0, 1.0, 100.0)], 'ik_planar')
     """
     from .web import arm_data, setting_text, slider, web_explorer
 
     view = PlanarIKView(arm, goal, figsize=(4.8, 4.3))
-    reach = 1.1 * (view.L1 + view.L2)
-    sliders = [
-        slider("x", "x (m)", -reach, reach, 0.001, goal[0], "m"),
-        slider("y", "y (m)", -reach, reach, 0.001, goal[1], "m"),
-        slider("phi", "φ (deg)", -180.0, 180.0, 1.0, float(np.degrees(goal[2])), "degrees"),
-    ]
+    sliders = [slider(*spec) for spec in _goal_sliders("planar", goal, view, length_step=0.001)]
     view.update(sliders[0]["value"], sliders[1]["value"], np.radians(sliders[2]["value"]))
     data = {
         "arm": arm_data(arm), "L1": view.L1, "L2": view.L2, "reach": _reach(arm), "sliders": sliders,
@@ -1169,20 +1177,13 @@ def puma_ik_web(
     from .web import arm_data, setting_text, slider, web_explorer
 
     view = PumaIKView(arm, figsize=(5.2, 4.8))
-    specs = [
-        ("x", "x (m)", -0.9, 0.9, 0.005, "m"),
-        ("y", "y (m)", -0.9, 0.9, 0.005, "m"),
-        ("z", "z (m)", -0.9, 0.9, 0.005, "m"),
-        ("alpha", "α (deg)", -180.0, 180.0, 1.0, "degrees"),
-        ("beta", "β (deg)", 0.0, 180.0, 1.0, "degrees"),
-        ("gamma", "γ (deg)", -180.0, 180.0, 1.0, "degrees"),
-    ]
-    sliders = [slider(n, label, lo, hi, st, v, unit) for v, (n, label, lo, hi, st, unit) in zip(goal, specs)]
+    sliders = [slider(*spec) for spec in _goal_sliders("puma", goal)]
     view.update(_puma_goal(*[s["value"] for s in sliders]))
     table = arm.dh_table()
     data = {
         "arm": arm_data(arm),
-        "puma": {"a2": float(table[2, 1]), "a3": float(table[3, 1]), "d3": float(table[2, 2]), "d4": float(table[3, 2])},
+        "puma": {"a2": float(table[2, 1]), "a3": float(table[3, 1]), "d3": float(table[2, 2]),
+                 "d4": float(table[3, 2])},
         "view": {"reach": _reach(arm), "elev": 20, "azim": -60},
         "sliders": sliders,
         "label": "The PUMA 560 drawn once for each inverse-kinematics solution within its joint limits, in 3-D, "

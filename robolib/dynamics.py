@@ -1578,7 +1578,8 @@ class FloatDynamics:
     ----------
     arm : SerialArm
         The arm, with its links' mass properties.  It is read when the object
-        is made: change the arm, make a new one.
+        is made (and kept, so that making another for the same arm costs little):
+        change the arm, make a new one.
 
     Raises
     ------
@@ -1602,7 +1603,7 @@ class FloatDynamics:
 
     def __init__(self, arm: SerialArm):
         check_arm(arm)
-        self.arm, self.n, self._c = arm, arm.n, _ArmData(arm)
+        self.arm, self.n, self._c = arm, arm.n, _data(arm)
 
     def torques(self, q: list[float], qd: list[float], qdd: list[float], gravity: tuple[float, ...]) -> list[float]:
         """tau = M(q) qdd + V(q, qd) + G(q), by Newton-Euler (Craig eq. 6.45-6.53), no load at the hand.

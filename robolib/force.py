@@ -1499,12 +1499,13 @@ def _in_frame(x, name):
     return as_vector(arr, 2, name)
 
 
-def _model_terms(model, q, qd, g):
-    from . import dynamics
+def _model_torques(model, q, qd, qdd, g):
+    """M^(q) qdd + V^(q, qd) + G^(q) on floats: the model's Newton-Euler torque for qdd (Craig eq. 6.59),
+    one pass with nothing checked and no M formed."""
+    from .dynamics import FloatDynamics
 
-    M = dynamics.mass_matrix(model, q).tolist()
-    h = dynamics.newton_euler(model, q, qd, (0.0,) * model.n, g).tolist()  # V + G
-    return M, h
+    floats = [v.tolist() if isinstance(v, np.ndarray) else [float(c) for c in v] for v in (q, qd, qdd, g)]
+    return FloatDynamics(model).torques(*floats)
 
 
 def _check_wall_law(model, wall, q, qd, p_d, v_d):
@@ -1669,14 +1670,9 @@ def _hybrid(model, q, qd, f_e, p_d, v_d, a_d, f_d, R, kp, kv, kpf, kvf, k_hat, S
     if abs(det) <= 1e-12 * (j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11):
         raise ValueError(f"the Jacobian is singular at q = {list(q)}: the hand cannot move in every direction")
     qdd0, qdd1 = (j11 * ax - j01 * ay) / det, (j00 * ay - j10 * ax) / det  # J^-1 (R a* - J' q')
-    M, h = _model_terms(model, q, qd, g)
+    tau = _model_torques(model, q, qd, (qdd0, qdd1), g)  # M^ qdd + V^ + G^
     Fx, Fy = nx * F_n, ny * F_n
-    return np.array(
-        [
-            M[0][0] * qdd0 + M[0][1] * qdd1 + h[0] + j00 * Fx + j10 * Fy,
-            M[1][0] * qdd0 + M[1][1] * qdd1 + h[1] + j01 * Fx + j11 * Fy,
-        ]
-    )
+    return np.array([tau[0] + j00 * Fx + j10 * Fy, tau[1] + j01 * Fx + j11 * Fy])
 
 
 def impedance_law(
@@ -1760,14 +1756,12 @@ def _diag2(x, name):
 
 def _impedance(model, q, qd, p_d, v_d, R, K, B, g, state=None):
     """:func:`impedance_law` without validation, on Python floats."""
-    from . import dynamics
-
     state, ((tx, nx), (ty, ny)), (e_t, e_n), (w_t, w_n) = _wall_frame_errors(model, q, qd, p_d, v_d, R, state)
     F_t = K[0] * e_t + B[0] * w_t  # the spring and damper in {C}
     F_n = K[1] * e_n + B[1] * w_n
     Fx, Fy = tx * F_t + nx * F_n, ty * F_t + ny * F_n  # R (F_t, F_n), in {0}
     (j00, j01), (j10, j11) = state.J.tolist()
-    G = dynamics.gravity_terms(model, q, g).tolist()
+    G = _model_torques(model, q, (0.0, 0.0), (0.0, 0.0), g)
     return np.array([j00 * Fx + j10 * Fy + G[0], j01 * Fx + j11 * Fy + G[1]])
 
 

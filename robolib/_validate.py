@@ -25,7 +25,17 @@ def _describe(x):
 
 
 def as_float_array(x, name):
-    """``x`` as a float ndarray; non-numeric input is a ``TypeError``."""
+    """``x`` as a float ndarray; non-numeric input is a ``TypeError``.
+
+    Examples
+    --------
+    >>> as_float_array([1, 2], "q")
+    array([1., 2.])
+    >>> as_float_array("1", "q")
+    Traceback (most recent call last):
+        ...
+    TypeError: q must be numeric, got str '1'
+    """
     if isinstance(x, (str, bytes)) or x is None:
         raise TypeError(f"{name} must be numeric, got {type(x).__name__} {x!r}")
     try:
@@ -36,13 +46,32 @@ def as_float_array(x, name):
 
 
 def check_finite(arr, name):
+    """``arr`` itself if every entry is finite, else a ``ValueError`` naming it.
+
+    Examples
+    --------
+    >>> check_finite(np.array([1.0, np.inf]), "qd")
+    Traceback (most recent call last):
+        ...
+    ValueError: qd must be finite, got a value that is NaN or infinite: array([ 1., inf])
+    """
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite, got a value that is NaN or infinite: {arr!r}")
     return arr
 
 
 def as_scalar(x, name):
-    """A finite real number."""
+    """A finite real number.
+
+    Examples
+    --------
+    >>> as_scalar(np.float32(0.5), "dt")
+    0.5
+    >>> as_scalar([0.5], "dt")
+    Traceback (most recent call last):
+        ...
+    TypeError: dt must be a real number, got list of shape (1,)
+    """
     if isinstance(x, (bool, str, bytes)) or x is None or not (isinstance(x, numbers.Real) or np.ndim(x) == 0):
         raise TypeError(f"{name} must be a real number, got {_describe(x)}")
     value = float(as_float_array(x, name))
@@ -51,7 +80,17 @@ def as_scalar(x, name):
 
 
 def as_vector(x, n, name):
-    """A finite float vector of shape ``(n,)``."""
+    """A finite float vector of shape ``(n,)``.
+
+    Examples
+    --------
+    >>> as_vector((0, 0, -9.81), 3, "gravity")
+    array([ 0.  ,  0.  , -9.81])
+    >>> as_vector([0, -9.81], 3, "gravity")
+    Traceback (most recent call last):
+        ...
+    ValueError: gravity must have shape (3,), got shape (2,)
+    """
     arr = as_float_array(x, name)
     if arr.shape != (n,):
         raise ValueError(f"{name} must have shape ({n},), got shape {arr.shape}")
@@ -59,7 +98,15 @@ def as_vector(x, n, name):
 
 
 def as_matrix(x, shape, name):
-    """A finite float array of exactly ``shape``."""
+    """A finite float array of exactly ``shape``.
+
+    Examples
+    --------
+    >>> as_matrix(np.eye(2), (3, 3), "R")
+    Traceback (most recent call last):
+        ...
+    ValueError: R must have shape (3, 3), got shape (2, 2)
+    """
     arr = as_float_array(x, name)
     if arr.shape != tuple(shape):
         raise ValueError(f"{name} must have shape {tuple(shape)}, got shape {arr.shape}")
@@ -67,7 +114,17 @@ def as_matrix(x, shape, name):
 
 
 def as_rotation(R, name="R", tol=ROTATION_TOL):
-    """A proper rotation matrix: 3 x 3, finite, orthonormal within ``tol``, det = +1."""
+    """A proper rotation matrix: 3 x 3, finite, orthonormal within ``tol``, det = +1.
+
+    Examples
+    --------
+    A reflection is orthonormal but not a rotation:
+
+    >>> as_rotation(np.diag([1.0, 1.0, -1.0]))
+    Traceback (most recent call last):
+        ...
+    ValueError: R must be a proper rotation with det = +1, got a reflection (det = -1)
+    """
     R = as_matrix(R, (3, 3), name)
     err = np.max(np.abs(R @ R.T - np.eye(3)))
     if err > tol:
@@ -85,6 +142,16 @@ def as_transform(T, name="T", tol=ROTATION_TOL, batch=False):
 
     With ``batch=True``, ``T`` may also be a stack (m, 4, 4); the result is
     then always (m, 4, 4), and a message names the first bad one, ``T[k]``.
+
+    Examples
+    --------
+    >>> as_transform(np.eye(4), batch=True).shape
+    (1, 4, 4)
+    >>> bad = np.stack([np.eye(4), np.diag([2.0, 1.0, 1.0, 1.0])])
+    >>> as_transform(bad, batch=True)
+    Traceback (most recent call last):
+        ...
+    ValueError: the rotation block of T[1] must be orthonormal (max |R R^T - I| <= 1e-06), got 3
     """
     if batch:
         return _as_transform_stack(T, name, tol)
@@ -120,7 +187,13 @@ def _as_transform_stack(T, name, tol):
 
 
 def as_float_list(x, n, name):
-    """A finite vector of shape (n,) as a list of Python floats, for the single-state fast paths."""
+    """A finite vector of shape (n,) as a list of Python floats, for the single-state fast paths.
+
+    Examples
+    --------
+    >>> as_float_list(np.array([1, 2]), 2, "q")
+    [1.0, 2.0]
+    """
     arr = as_float_array(x, name)
     if arr.shape != (n,):
         raise ValueError(f"{name} must have shape ({n},), got shape {arr.shape}")
@@ -134,6 +207,16 @@ def as_joint_array(q, n, name="q", check=True):
     """Joint values of shape ``(n,)`` or a batch ``(m, n)``; returns ``(q2d, batched)``.
 
     ``check=False`` only reshapes, for callers in a loop that validated ``q`` already.
+
+    Examples
+    --------
+    >>> q2, batched = as_joint_array([0.1, 0.2], 2)
+    >>> q2.shape, batched
+    ((1, 2), False)
+    >>> as_joint_array([[0.1, 0.2, 0.3]], 2)
+    Traceback (most recent call last):
+        ...
+    ValueError: q must have shape (2,) or (m, 2), got shape (1, 3)
     """
     if not check:
         arr = np.asarray(q, dtype=float)
@@ -147,7 +230,15 @@ def as_joint_array(q, n, name="q", check=True):
 
 
 def as_positive(x, name):
-    """A finite real number > 0."""
+    """A finite real number > 0.
+
+    Examples
+    --------
+    >>> as_positive(0, "dt")
+    Traceback (most recent call last):
+        ...
+    ValueError: dt must be > 0, got 0.0
+    """
     value = as_scalar(x, name)
     if value <= 0:
         raise ValueError(f"{name} must be > 0, got {value}")
@@ -155,7 +246,15 @@ def as_positive(x, name):
 
 
 def as_nonnegative(x, name):
-    """A finite real number >= 0."""
+    """A finite real number >= 0.
+
+    Examples
+    --------
+    >>> as_nonnegative(-1, "ki")
+    Traceback (most recent call last):
+        ...
+    ValueError: ki must be >= 0, got -1.0
+    """
     value = as_scalar(x, name)
     if value < 0:
         raise ValueError(f"{name} must be >= 0, got {value}")
@@ -163,7 +262,15 @@ def as_nonnegative(x, name):
 
 
 def check_arm(arm, name="arm"):
-    """``arm`` must be a :class:`robolib.kinematics.SerialArm`; returns it."""
+    """``arm`` must be a :class:`robolib.kinematics.SerialArm`; returns it.
+
+    Examples
+    --------
+    >>> check_arm("puma", "model")
+    Traceback (most recent call last):
+        ...
+    TypeError: model must be a SerialArm, got str
+    """
     from .kinematics import SerialArm  # here, not at the top: kinematics itself imports this module
 
     if not isinstance(arm, SerialArm):

@@ -7,21 +7,25 @@ update (the computation, ported from robolib, and the new SVG or canvas
 drawing) and forces the page's layout.  The goal is one frame at 60 Hz, 16.7 ms; the
 median and the 95th percentile are reported (the slowest move, printed too,
 is mostly the machine's other work or a garbage collection).
-Run `make book` first; without a built book this benchmark yields nothing.
+Chapter 6's explorer simulates 2 s of the arm (200 RK4 steps of its forward
+dynamics) on every torque move.  Run `make book` first (or name another build
+with ``BOOK_HTML``); without a built book this benchmark yields nothing.
 """
 
+import os
 import sys
 from pathlib import Path
 
 from harness import Row
 
 ROOT = Path(__file__).resolve().parents[1]
-HTML = ROOT / "_build" / "html"
+HTML = Path(os.environ.get("BOOK_HTML", ROOT / "_build" / "html"))  # the built book, or another build of it
 sys.path.insert(0, str(ROOT / "tests" / "browser"))
 from conftest import CHROMIUM, CHROMIUM_ARGS, serve  # noqa: E402
 
 PAGES = ["ch02_spatial_descriptions", "ch03_forward_kinematics", "ch04_inverse_kinematics",
-         "ch05_jacobians_statics", "ch09_linear_control", "robot_vision"]
+         "ch05_jacobians_statics", "ch06_dynamics", "ch07_trajectory_generation", "ch09_linear_control",
+         "ch11_force_control", "robot_vision"]
 FRAME = 1 / 60
 MOVES = 200
 

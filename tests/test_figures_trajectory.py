@@ -129,21 +129,30 @@ def test_bad_input_is_named(ax):
         figs.tool_paths(ax, {"flat": [[0, 0], [1, 1]]})
 
 
-def test_the_via_scrubber_has_a_frame_per_value_and_draws_robolibs_paths():
-    """The kernel-free explorer of Chapter 7: each frame is the three schemes through the moved via point."""
-    import base64
-    import json
-    import re
-
-    from robolib.widgets.trajectory import SCHEME_NAMES, via_paths, via_scrubber
+def test_the_via_explorer_gives_the_page_the_points_and_a_slider_for_each_of_them():
+    """The kernel-free explorer of Chapter 7: its JSON holds the points, times and sliders the page computes from."""
+    from robolib.widgets import web
+    from robolib.widgets.trajectory import SCHEME_NAMES, SCHEMES, via_paths, via_web
 
     points, times = [10.0, 40.0, 60.0, 20.0, 30.0], [0.0, 1.0, 2.5, 3.5, 5.0]
-    s = via_scrubber(points, times, 2, [30.0, 90.0], alt="three schemes", acc=150.0, figsize=(4.0, 4.0))
-    data = json.loads(re.search(r'robolib-scrubber-data">(.*?)</script>', s.html).group(1))
-    assert data["labels"] == ["30", "90"] and len(set(data["frames"])) == 2
-    assert base64.b64decode(data["frames"][0].split(",")[1])[1:4] == b"PNG"
-    assert 'alt="three schemes"' in s.html and "via 2 (deg)" in s.html
-    # what a frame draws is robolib's paths through the moved point
+    e = via_web(points, times, acc=150.0, span=50.0)
+    assert isinstance(e, web.WebExplorer) and e.kind == "via" and e.still[1:4] == b"PNG"
+    d = e.data
+    assert d["points"] == points and d["times"] == times and d["acc"] == 150.0 and d["timed"] == 2
+    assert [row[:2] for row in d["schemes"]] == [[s, SCHEME_NAMES[s]] for s in SCHEMES]
+    by_name = {s["name"]: s for s in d["sliders"]}
+    assert list(by_name) == ["via1", "via2", "via3", "time2", "acc", "t"]
+    for i in (1, 2, 3):  # each interior point on its own slider, span degrees either side, in degrees
+        s = by_name[f"via{i}"]
+        assert (s["min"], s["value"], s["max"], s["label"]) == (points[i] - 50, points[i], points[i] + 50, f"via {i} (deg)")
+    assert times[1] < by_name["time2"]["min"] < 2.5 < by_name["time2"]["max"] < times[3]  # the times stay in order
+    assert (by_name["acc"]["value"], by_name["t"]["min"], by_name["t"]["max"], by_name["t"]["value"]) == (150.0, 0.0, 5.0, 2.5)
+    assert "via points 40, 60, 20 degrees" in e.caption and "time of via 2" in e.caption
+    # another via point's time on the slider, and a starting time
+    e = via_web(points, times, acc=150.0, timed=1, t=0.5)
+    assert e.data["timed"] == 1 and [s["name"] for s in e.data["sliders"]][3] == "time1"
+    assert e.data["sliders"][-1]["value"] == 0.5
+    # what the page computes is via_paths: robolib's paths through the moved point
     moved = via_paths([10.0, 40.0, 90.0, 20.0, 30.0], times, 150.0)
     assert list(moved) == list(SCHEME_NAMES.values())
     np.testing.assert_allclose(moved[SCHEME_NAMES["continuous"]](2.5)[0], 90.0, rtol=0, atol=1e-12)
@@ -153,11 +162,17 @@ def test_the_via_scrubber_has_a_frame_per_value_and_draws_robolibs_paths():
     assert v[2] == 0.0
 
 
-def test_the_via_scrubber_refuses_an_end_point_and_too_slow_a_blend():
-    from robolib.widgets.trajectory import via_paths, via_scrubber
+def test_the_via_explorer_refuses_an_end_point_too_slow_a_blend_and_two_joints():
+    from robolib.widgets.trajectory import via_paths, via_web
 
-    with pytest.raises(ValueError, match="via must be an interior via point, 1 to 3, got 4"):
-        via_scrubber([10.0, 40.0, 60.0, 20.0, 30.0], [0.0, 1.0, 2.5, 3.5, 5.0], 4, [0.0, 1.0], alt="x")
+    with pytest.raises(ValueError, match="timed must be an interior via point, 1 to 3, got 4"):
+        via_web([10.0, 40.0, 60.0, 20.0, 30.0], [0.0, 1.0, 2.5, 3.5, 5.0], timed=4)
     with pytest.raises(ValueError, match="too small for an LSPB through the points as given"):
-        via_scrubber([10.0, 100.0, 60.0], [0.0, 1.0, 2.0], 1, [0.0, 1.0], alt="x", acc=150.0)
+        via_web([10.0, 100.0, 60.0], [0.0, 1.0, 2.0], acc=150.0)
     assert "linear segments, parabolic blends" not in via_paths([10.0, 100.0, 60.0], [0.0, 1.0, 2.0], 150.0)
+    with pytest.raises(ValueError, match="acc must lie in acc_range"):
+        via_web(acc=2000.0)
+    with pytest.raises(ValueError, match="at least 3 points"):
+        via_web([10.0, 40.0], [0.0, 1.0])
+    with pytest.raises(ValueError, match="one joint's via points"):
+        via_web([[10.0, 0.0], [40.0, 1.0], [60.0, 2.0]], [0.0, 1.0, 2.0])

@@ -643,35 +643,38 @@ def test_the_live_explorer_redraws_and_updates_its_hint_when_a_slider_moves():
     assert hint.value == "no critical damping: k' = 0"
 
 
-def test_the_kernel_free_scrubber_holds_one_frame_of_the_explorer_per_stiffness():
-    import base64
-    import re
-
-    import cv2
+def test_the_kernel_free_explorer_starts_critically_damped_on_its_sliders():
+    """force_web: the page gets the plant and sliders on which the tuned gains and round stiffnesses lie exactly."""
     import matplotlib
 
     matplotlib.use("Agg")
-    from robolib.widgets import Scrubber
-    from robolib.widgets.force import ForceExplorer, force_scrubber
+    from robolib import control as ctl
+    from robolib.widgets import web
+    from robolib.widgets.force import force_web
 
-    values = [1000.0, 5000.0, 80000.0]
-    s = force_scrubber(k_e_values=values, initial=5000.0)
-    assert isinstance(s, Scrubber)
-    frames = re.search(r'robolib-scrubber-data">(.*?)</script>', s.html).group(1)
-    pngs = [base64.b64decode(f) for f in re.findall(r"base64,([A-Za-z0-9+/=]+)", frames)]
-    assert len(pngs) == len(values) and len(set(pngs)) == len(values)        # one picture per value, all different
-    assert 'max="2"' in s.html and 'value="1"' in s.html                       # it starts at 5000 N/m, the middle
-    # kvf defaults to critical at the initial k_e, 2 sqrt(400 + 5000 / 2), and each frame is the explorer's picture
-    kvf = 2 * math.sqrt(400.0 + 5000.0 / 2.0)
-    assert f"kvf = {kvf:.4g}" in s.html
-    ex = ForceExplorer(2.0, 10.0, k_e_max=max(values), kpf_max=400.0, kvf_max=kvf)
-    shown = cv2.imdecode(np.frombuffer(pngs[2], np.uint8), cv2.IMREAD_COLOR)
-    again = cv2.imdecode(np.frombuffer(ex.render(80000.0, 400.0, kvf), np.uint8), cv2.IMREAD_COLOR)
-    assert np.array_equal(shown, again)
-    alt = re.search(r'alt="([^"]*)"', s.html).group(1)
-    assert "overdamped at 1000" in alt and "critically damped at 5000" in alt and "underdamped at 80000" in alt
-    assert s.still[1:4] == b"PNG"
-    with pytest.raises(ValueError, match="at least 2"):
-        force_scrubber(k_e_values=[5000.0])
+    e = force_web(m=2.0, f_d=10.0, k_e=5000.0, kpf=400.0)
+    assert isinstance(e, web.WebExplorer) and e.kind == "force" and e.still[1:4] == b"PNG"
+    d = e.data
+    ke, kpf, kvf = d["sliders"]
+    assert (ke["label"], kpf["label"], kvf["label"]) == ("k_e (N/m)", "kpf (1/s²)", "kvf (1/s)")
+    # k_e on preferred numbers, 20 per decade from 100 to 100 000 N/m: equal ratios, and the chapter's surfaces on it
+    values = np.array(ke["values"])
+    assert values[0] == 100.0 and values[-1] == 1e5 and len(values) == 61
+    assert np.all(np.abs(np.diff(np.log10(values)) - 0.05) < 0.012)
+    assert {5000.0, 20000.0, 80000.0} <= set(ke["values"]) and ke["values"][ke["value"]] == 5000.0
+    # kvf starts at 2 sqrt(400 + 5000 / 2), exactly: critically damped, as robolib classifies it
+    start = kvf["values"][kvf["value"]]
+    assert start == 2 * math.sqrt(400.0 + 5000.0 / 2.0) and kpf["value"] == 400.0
+    assert ctl.classify(1.0, *fo.force_closed_loop(2.0, 5000.0, 400.0, start)) == "critically damped"
+    assert np.array_equal(np.diff(kvf["values"][:100]), np.ones(99))  # and otherwise steps of 1 / s
+    assert d["feedforward"] == "desired" and [o[0] for o in d["options"]] == list(fo.FEEDFORWARD)
+    assert (d["m"], d["fd"]) == (2.0, 10.0)
+    assert "k_e (newtons per metre, on a logarithmic scale)" in e.caption
+    e = force_web(kvf=40.0, feedforward="measured", k_e=20000.0)
+    assert e.data["sliders"][2]["values"][e.data["sliders"][2]["value"]] == 40.0 and e.data["feedforward"] == "measured"
+    with pytest.raises(ValueError, match="must start on their sliders"):
+        force_web(kvf=400.0)
+    with pytest.raises(ValueError, match="feedforward"):
+        force_web(feedforward="both")
     with pytest.raises(ValueError, match="k_e"):
-        force_scrubber(k_e_values=[5000.0, -1.0])
+        force_web(k_e=-1.0)

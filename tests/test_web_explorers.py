@@ -5,8 +5,10 @@ output as JSON; book/assets/explorers.js reads it and computes in the page.
 These tests check the Python side (deterministic HTML, a fixed plain-text
 line, a PNG still, sliders with units), and run the page's mathematics in
 Node (when ``node`` is on the PATH) on many seeded random inputs against
-robolib: fk, ik_planar3, ik_puma560, the Chapter 2 readings, the PD roots
-and response, the histogram and the 2-D FFT.  tests/browser/test_explorers.py
+robolib: fk, ik_planar3, ik_puma560, the Chapter 2 readings, Newton-Euler,
+the mass matrix, the forward dynamics and the simulation of Chapter 6, the
+via-point paths of Chapter 7, the PD roots and response, the force loop of
+Chapter 11, the histogram and the 2-D FFT.  tests/browser/test_explorers.py
 does the same through the sliders of the built pages.
 """
 
@@ -36,9 +38,11 @@ SCRIPT = ROOT / "book" / "assets" / "explorers.js"
 
 def _explorers():
     from robolib.widgets.control import pd_web
-    from robolib.widgets.dynamics import ellipse_web
+    from robolib.widgets.dynamics import ellipse_web, torque_web
+    from robolib.widgets.force import force_web
     from robolib.widgets.kinematics import fk_web, ik_web, puma_ik_web
     from robolib.widgets.transforms import rotation_web
+    from robolib.widgets.trajectory import via_web
     from robolib.widgets.vision import filter_web, threshold_web
 
     img = (np.add.outer(np.arange(12), np.arange(16)) * 7 % 256).astype(np.uint8)
@@ -49,7 +53,10 @@ def _explorers():
         "ik puma": lambda: puma_ik_web(puma560()),
         "rotation": lambda: rotation_web(30, 45, 20),
         "ellipse": lambda: ellipse_web(planar_2link(1.0, 0.6), np.radians([30, 60])),
+        "torque": lambda: torque_web(planar_2link(1.0, 1.0, 1.0, 1.0), [0.0, 0.0], tau=[20.0, 9.81], duration=0.5),
+        "via": lambda: via_web(),
         "pd": lambda: pd_web(),
+        "force": lambda: force_web(),
         "threshold": lambda: threshold_web(img),
         "filter": lambda: filter_web(img),
     }
@@ -89,6 +96,9 @@ def test_every_slider_is_labelled_with_its_unit_and_starts_on_its_grid(built, na
         assert s["min"] <= s["value"] <= s["max"]
         k = (s["value"] - s["min"]) / s["step"]
         assert abs(k - round(k)) < 1e-6, (s["name"], s["value"])
+        if s.get("scale") == "table":  # the range input holds an index into increasing values
+            assert (s["min"], s["max"], s["step"]) == (0.0, len(s["values"]) - 1.0, 1.0) and isinstance(s["value"], int)
+            assert all(b > a for a, b in zip(s["values"], s["values"][1:]))
 
 
 def test_every_kind_is_built_by_the_page_script():
@@ -257,3 +267,179 @@ def test_the_page_filters_are_robolibs(shape):
         g = vis._mask(vis._radius(h, w, False), 0.15, "lowpass", shape, 2)
         (out,) = node([["filterReal", [F.real.ravel().tolist(), F.imag.ravel().tolist(), g.ravel().tolist(), h, w]]])
         assert np.allclose(np.reshape(out, (h, w)), vis.frequency_filter(img, 0.15, "lowpass", shape, 2), rtol=0, atol=1e-9)
+
+
+def _random_massive_arm(rng, n):
+    """An arm of n links with random DH parameters, revolute and prismatic joints, masses and rotated box inertias."""
+    from robolib.dynamics import box_inertia, rotate_inertia
+    from robolib.kinematics import Link, SerialArm
+    from robolib.transforms import rot_axis
+
+    links = []
+    for i in range(n):
+        mass = float(rng.uniform(0.2, 4.0))
+        inertia = rotate_inertia(box_inertia(mass, *rng.uniform(0.05, 0.4, 3)), rot_axis(rng.normal(size=3), rng.uniform(-3, 3)))
+        links.append(Link(float(rng.choice([0.0, np.pi / 2, -np.pi / 2, rng.uniform(-3, 3)])), float(rng.uniform(0, 0.5)),
+                          float(rng.uniform(-0.3, 0.3)), float(rng.uniform(-3, 3)),
+                          joint="prismatic" if i and rng.random() < 0.3 else "revolute",
+                          mass=mass, com=rng.uniform(-0.3, 0.3, 3), inertia=inertia))
+    return SerialArm(links)
+
+
+@needs_node
+def test_the_page_dynamics_is_robolibs():
+    """Newton-Euler, the mass matrix and the forward dynamics of the page on random arms, against robolib.dynamics."""
+    from robolib import dynamics as dy
+
+    rng = np.random.default_rng(6)
+    arms = [planar_2link(1.0, 1.0, 1.0, 1.0), puma560()] + [_random_massive_arm(rng, n) for n in (1, 2, 3, 4, 6)]
+    for arm in arms:
+        (spec,) = node([["prepareDynamics", [web.arm_dynamics_data(arm)]]])
+        states = [rng.uniform(-2, 2, (4, arm.n)) for _ in range(8)]
+        g = rng.normal(size=3) * 5
+        calls = []
+        for q, qd, qdd, tau in states:
+            calls += [["newtonEuler", [spec, q.tolist(), qd.tolist(), qdd.tolist(), g.tolist()]],
+                      ["massMatrix", [spec, q.tolist()]],
+                      ["forwardDynamics", [spec, q.tolist(), qd.tolist(), tau.tolist(), g.tolist()]]]
+        out = node(calls)
+        for (q, qd, qdd, tau), ne, M, fd in zip(states, out[0::3], out[1::3], out[2::3]):
+            assert np.allclose(ne, dy.newton_euler(arm, q, qd, qdd, gravity=g), rtol=0, atol=1e-11), arm.name
+            assert np.allclose(M, dy.mass_matrix(arm, q), rtol=0, atol=1e-12), arm.name
+            assert np.allclose(fd, dy.forward_dynamics(arm, q, qd, tau, gravity=g), rtol=1e-9, atol=1e-9), arm.name
+
+
+@needs_node
+@pytest.mark.parametrize("method", ["rk4", "euler"])
+def test_the_page_simulation_is_robolibs_step_for_step(method):
+    from robolib.dynamics import simulate
+
+    rng = np.random.default_rng(7)
+    arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    (spec,) = node([["prepareDynamics", [web.arm_dynamics_data(arm)]]])
+    g = [0.0, -9.81, 0.0]
+    cases = [([29.43, 9.81], [0.0, 0.0]), ([0.0, 0.0], [0.3, -0.5])] + [
+        (rng.uniform(-50, 50, 2).tolist(), rng.uniform(-1, 1, 2).tolist()) for _ in range(4)]
+    out = node([["simulateArm", [spec, tau, q0, [0.0, 0.0], 0.01, 200, method, g]] for tau, q0 in cases])
+    for (tau, q0), sim in zip(cases, out):
+        want = simulate(arm, tau, q0, [0.0, 0.0], 0.01, 2.0, method, g, progress=False)
+        assert np.allclose(sim["q"], want.q, rtol=0, atol=1e-9), (tau, q0, np.abs(np.array(sim["q"]) - want.q).max())
+        assert np.allclose(sim["qd"], want.qd, rtol=0, atol=1e-8), (tau, q0)
+
+
+def _via_cases(rng, count):
+    cases = [([10.0, 40.0, 60.0, 20.0, 30.0], [0.0, 1.0, 2.5, 3.5, 5.0], 150.0),
+             ([0.0, 1.0, 0.0], [0.0, 1.0, 2.0], 20.0), ([10.0, 100.0, 60.0], [0.0, 1.0, 2.0], 150.0),  # too small
+             ([0.0, 0.0, 5.0, 5.0], [0.0, 1.0, 2.0, 3.0], 40.0), ([10.0, 40.0, 60.0], [0.0, 1.0, 2.0], 70.0)]
+    for _ in range(count):
+        k = int(rng.integers(3, 8))
+        times = np.cumsum(np.r_[rng.uniform(0, 1), rng.uniform(0.3, 2.0, k - 1)])
+        cases.append((rng.uniform(-90, 90, k).round(0).tolist(), times.tolist(), float(rng.choice([30.0, 100.0, 400.0, 2000.0]))))
+    return cases
+
+
+@needs_node
+def test_the_page_via_paths_are_robolibs():
+    """cubic_via (both velocity rules) and lspb_via of the page against robolib.trajectory, refusals included."""
+    from robolib import trajectory as tr
+
+    rng = np.random.default_rng(8)
+    cases = _via_cases(rng, 60)
+    calls = []
+    for P, T, acc in cases:
+        calls += [["cubicVia", [P, T, "heuristic"]], ["cubicVia", [P, T, "continuous"]], ["lspbVia", [P, T, acc]]]
+    out = node(calls)
+    probes = []
+    for (P, T, acc), h, c, lsp in zip(cases, out[0::3], out[1::3], out[2::3]):
+        ts = np.r_[np.linspace(T[0] - 0.5, T[-1] + 0.5, 37), T, rng.uniform(T[0], T[-1], 5)]
+        for got, scheme in ((h, "heuristic"), (c, "continuous")):
+            want = tr.cubic_via(P, T, scheme)
+            assert np.allclose(got["velocities"], want.info["velocities"][:, 0], rtol=0, atol=1e-9), (P, T, scheme)
+            probes.append((want, got, ts))
+        try:
+            want = tr.lspb_via(P, T, acc)
+        except ValueError as exc:
+            assert "too small" in str(exc) and "error" in lsp, (P, T, acc, lsp)
+            continue
+        assert "error" not in lsp, (P, T, acc, lsp["error"])
+        for key, name in (("blendTimes", "blend_times"), ("velocities", "velocities"), ("linearTimes", "linear_times")):
+            assert np.allclose(lsp[key], want.info[name][:, 0], rtol=0, atol=1e-9), (P, T, acc, key)
+        probes.append((want, lsp, np.r_[ts, np.ravel(want.breaks)]))
+    values = node([["evalPath", [got, float(t)]] for _, got, ts in probes for t in ts])
+    peaks = node([["pathPeaks", [got]] for _, got, _ in probes])
+    i = 0
+    for (want, got, ts), peak in zip(probes, peaks):
+        q, qd, qdd = want(ts)
+        page = np.array(values[i:i + len(ts)])
+        i += len(ts)
+        assert np.allclose(page[:, 0], q, rtol=0, atol=1e-9) and np.allclose(page[:, 1], qd, rtol=0, atol=1e-9)
+        assert np.allclose(page[:, 2], qdd, rtol=0, atol=1e-9), want.kind
+        # the exact peaks are those of a dense sampling, with both sides of every break
+        dense = np.r_[np.linspace(want.t0, want.tf, 20001), want.breaks[:, 0], want.breaks[:, 0] - 1e-9]
+        dense = dense[(dense >= want.t0) & (dense <= want.tf)]
+        _, qd, qdd = want(dense)
+        assert abs(peak["speed"] - np.abs(qd).max()) < 1e-4 * max(1.0, np.abs(qd).max()), (want.kind, peak)
+        assert abs(peak["acc"] - np.abs(qdd).max()) < 1e-5 * max(1.0, np.abs(qdd).max()), (want.kind, peak)
+
+
+@needs_node
+def test_the_page_force_loop_is_robolibs():
+    from robolib import force as fo
+
+    rng = np.random.default_rng(9)
+    cases = [(2.0, 5000.0, 400.0, 2 * np.sqrt(2900.0), "desired"), (2.0, 5000.0, 400.0, 40.0, "measured"),
+             (2.0, 80000.0, 400.0, 107.7, "desired"), (2.0, 1000.0, 0.0, 0.0, "none"), (2.0, 5000.0, 0.0, 30.0, "measured")]
+    cases += [(float(rng.uniform(0.5, 5)), float(10 ** rng.uniform(2, 5)), float(rng.uniform(0, 2000)),
+               float(rng.uniform(0, 300)), str(rng.choice(fo.FEEDFORWARD))) for _ in range(80)]
+    t = np.linspace(0, 0.5, 41).tolist()
+    calls = []
+    for m, ke, kpf, kvf, ff in cases:
+        calls += [["forceClosedLoop", [m, ke, kpf, kvf, ff]], ["forceSteadyStateError", [m, ke, kpf, 10.0, 1.5, ff]],
+                  ["criticalForceGain", [m, ke, kpf, ff]], ["forceStepResponse", [m, ke, kpf, kvf, 10.0, t, ff]]]
+    out = node(calls)
+    for (m, ke, kpf, kvf, ff), cl, ess, crit, fe in zip(cases, out[0::4], out[1::4], out[2::4], out[3::4]):
+        b, k = fo.force_closed_loop(m, ke, kpf, kvf, ff)
+        assert np.isclose(cl["b"], b, rtol=1e-15, atol=0) and np.isclose(cl["k"], k, rtol=1e-15, atol=0)
+        if k > 0:
+            assert np.isclose(ess, fo.force_steady_state_error(m, ke, kpf, 10.0, 1.5, ff), rtol=1e-12, atol=1e-12)
+            assert np.isclose(crit, fo.critical_force_gains(m, ke, kpf, ff)[1], rtol=1e-15, atol=0)
+            want = fo.force_step_response(m, ke, kpf, kvf, 10.0, t, feedforward=ff)
+            assert np.allclose(fe, want, rtol=0, atol=1e-9), (m, ke, kpf, kvf, ff)
+        else:  # no rest state: robolib refuses, the page says NaN
+            assert ess is None and crit is None
+            with pytest.raises(ValueError, match="must be > 0"):
+                fo.force_steady_state_error(m, ke, kpf, 10.0, 1.5, ff)
+
+
+def test_the_torque_explorer_gives_the_page_the_arm_its_masses_and_the_holding_torques():
+    from robolib.dynamics import gravity_terms
+    from robolib.kinematics import Link, SerialArm
+    from robolib.widgets.dynamics import torque_web
+
+    arm = planar_2link(1.0, 0.8, 1.5, 0.5)
+    e = torque_web(arm, [0.3, -0.2], tau=[10.0, -3.2], tau_max=40.0, duration=1.0, dt=0.02)
+    d = e.data
+    assert e.kind == "torque" and e.still[1:4] == b"PNG"
+    assert d["arm"]["mass"] == [1.5, 0.5] and np.allclose(d["arm"]["com"], [l.com for l in arm.links], rtol=0, atol=0)
+    assert np.array_equal(np.reshape(d["arm"]["inertia"], (2, 3, 3)), [l.inertia for l in arm.links])
+    assert d["arm"]["dh"] == arm.dh_table().tolist() and d["q0"] == [0.3, -0.2]
+    G = gravity_terms(arm, [0.3, -0.2], (0.0, -9.81, 0.0))
+    assert d["G"] == G.tolist() and (d["steps"], d["dt"], d["method"], d["every"]) == (50, 0.02, "rk4", 5)
+    tau1, tau2, t = d["sliders"]
+    for s, g, start in ((tau1, G[0], 10.0), (tau2, G[1], -3.0)):  # -3.2 is not a stop: the nearest, -3.0, is
+        assert g in s["values"] and s["values"][0] == -40.0 and s["values"][-1] == 40.0
+        assert len(s["values"]) == 162 and s["values"][s["value"]] == start
+    assert (t["label"], t["min"], t["max"], t["step"], t["value"]) == ("time t (s)", 0.0, 1.0, 0.02, 1.0)
+    assert f"holding torques G = ({G[0]:.2f}, {G[1]:.2f}) N m" in e.caption
+    assert "RK4 steps of 20 ms" in e.caption
+    assert torque_web(arm, [0.0, 0.0]).data["sliders"][0]["values"][0] == -50.0  # by default it starts holding
+    start = torque_web(arm, [0.0, 0.0]).data["sliders"]
+    assert [s["values"][s["value"]] for s in start[:2]] == gravity_terms(arm, [0.0, 0.0], (0.0, -9.81, 0.0)).tolist()
+    with pytest.raises(ValueError, match="within ±tau_max"):
+        torque_web(arm, [0.0, 0.0], tau=[60.0, 0.0])
+    with pytest.raises(ValueError, match="whole number of steps"):
+        torque_web(arm, [0.0, 0.0], duration=1.005)
+    with pytest.raises(ValueError, match="planar"):
+        torque_web(SerialArm([Link(np.pi / 2, 0, 0, mass=1.0), Link(0, 1, 0, mass=1.0)]), [0.0, 0.0])
+    with pytest.raises(ValueError, match=r"q0 must have shape \(2,\)"):
+        torque_web(arm, [0.0, 0.0, 0.0])

@@ -11,7 +11,12 @@
  *   Ch 3  robolib.kinematics: the modified DH chain of Craig eq. 3.6 (fk, link_frames), plotting.arm_skeleton
  *   Ch 4  robolib.inverse: ik_planar3 (eq. 4.14-4.28), ik_puma560 (eq. 4.64-4.83)
  *   Ch 5  robolib.velocity: jacobian, manipulability, velocity_ellipse, force_ellipse
+ *   Ch 6  robolib.dynamics: newton_euler (eq. 6.45-6.53), mass_matrix, forward_dynamics (eq. 6.115) and simulate
+ *         (RK4, or the Euler scheme of eq. 6.117, as robolib.integrate steps them)
+ *   Ch 7  robolib.trajectory: cubic_via (heuristic and continuous via velocities, eq. 7.11), lspb_via (eq. 7.24-7.26)
+ *         and the evaluation of a piecewise Trajectory
  *   Ch 9  robolib.control: closed_loop, characteristic_roots, classify, free_response
+ *   Ch 11 robolib.force: force_closed_loop, force_steady_state_error, critical_force_gains, force_step_response
  *   Vision robolib.vision: histogram, threshold, the frequency-domain filters (an FFT of any size)
  *
  * tests/browser/test_explorers.py moves the sliders and checks every printed
@@ -340,6 +345,297 @@
     return { s: [s1, s2], U: [[Math.cos(ang), -Math.sin(ang)], [Math.sin(ang), Math.cos(ang)]] };
   }
 
+  // ------------------------------------------------------------------ Chapter 6: robolib.dynamics
+
+  /** What the scalar recursion needs (robolib.dynamics._ArmData), from web.arm_dynamics_data's JSON. */
+  function prepareDynamics(spec) {
+    var c = { n: spec.dh.length, ca: [], sa: [], a: [], d: [], th: [], rev: [], m: spec.mass, pc: spec.com, I: spec.inertia };
+    spec.dh.forEach(function (row, i) {
+      c.ca.push(Math.cos(row[0]));
+      c.sa.push(Math.sin(row[0]));
+      c.a.push(row[1]);
+      c.d.push(row[2]);
+      c.th.push(row[3]);
+      c.rev.push(spec.joints.charAt(i) === "R");
+    });
+    return c;
+  }
+  /** dynamics._link_terms: each link's (cos theta, sin theta, cos alpha, sin alpha) and i-1_P_i (eq. 3.6). */
+  function linkTerms(c, q) {
+    var rot = [], pos = [];
+    for (var i = 0; i < c.n; i++) {
+      var ca = c.ca[i], sa = c.sa[i], th, d;
+      if (c.rev[i]) { th = c.th[i] + q[i]; d = c.d[i]; } else { th = c.th[i]; d = c.d[i] + q[i]; }
+      rot.push([Math.cos(th), Math.sin(th), ca, sa]);
+      pos.push([c.a[i], -sa * d, ca * d]);
+    }
+    return [rot, pos];
+  }
+  /** dynamics._inward_scalar without a load at the tip: f_i, n_i from link N down to `stop` (eq. 6.51-6.53). */
+  function inwardScalar(c, rot, pos, Fs, Ns, stop) {
+    var n = c.n, fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0, px = 0, py = 0, pz = 0, out = [];
+    for (var k = 0; k < n; k++) out.push(0);
+    for (var i = n - 1; i >= stop; i--) {
+      if (i < n - 1) {
+        var r = rot[i + 1], ct = r[0], st = r[1], ca = r[2], sa = r[3];
+        px = pos[i + 1][0]; py = pos[i + 1][1]; pz = pos[i + 1][2];
+        var t = st * fx + ct * fy;
+        var nfx = ct * fx - st * fy, nfy = ca * t - sa * fz, nfz = sa * t + ca * fz;
+        fx = nfx; fy = nfy; fz = nfz;
+        t = st * mx + ct * my;
+        var nmx = ct * mx - st * my, nmy = ca * t - sa * mz, nmz = sa * t + ca * mz;
+        mx = nmx; my = nmy; mz = nmz;
+      }
+      var F = Fs[i], pc = c.pc[i], N = Ns[i];
+      var Fx = F[0], Fy = F[1], Fz = F[2], qx = pc[0], qy = pc[1], qz = pc[2];
+      var ax = N[0] + mx + qy * Fz - qz * Fy + py * fz - pz * fy;
+      var ay = N[1] + my + qz * Fx - qx * Fz + pz * fx - px * fz;
+      var az = N[2] + mz + qx * Fy - qy * Fx + px * fy - py * fx;
+      mx = ax; my = ay; mz = az;
+      fx = fx + Fx; fy = fy + Fy; fz = fz + Fz;
+      out[i] = c.rev[i] ? mz : fz;
+    }
+    return out;
+  }
+  /** dynamics._rnea_scalar: Newton-Euler for one state (Craig eq. 6.45-6.53), gravity g as a base acceleration -g. */
+  function newtonEuler(c, q, qd, qdd, g, kin) {
+    var rot = kin[0], pos = kin[1], n = c.n;
+    var wx = 0, wy = 0, wz = 0, ex = 0, ey = 0, ez = 0, ax = -g[0], ay = -g[1], az = -g[2];
+    var Fs = [], Ns = [];
+    for (var i = 0; i < n; i++) {
+      var r = rot[i], ct = r[0], st = r[1], ca = r[2], sa = r[3], px = pos[i][0], py = pos[i][1], pz = pos[i][2];
+      var cx = wy * pz - wz * py, cy = wz * px - wx * pz, cz = wx * py - wy * px; // (6.47) before rotating
+      var ux = ey * pz - ez * py + wy * cz - wz * cy + ax;
+      var uy = ez * px - ex * pz + wz * cx - wx * cz + ay;
+      var uz = ex * py - ey * px + wx * cy - wy * cx + az;
+      var s = ca * wy + sa * wz, nx = ct * wx + st * s, ny = -st * wx + ct * s, nz = ca * wz - sa * wy;
+      wx = nx; wy = ny; wz = nz;
+      s = ca * ey + sa * ez; nx = ct * ex + st * s; ny = -st * ex + ct * s; nz = ca * ez - sa * ey;
+      ex = nx; ey = ny; ez = nz;
+      s = ca * uy + sa * uz; ax = ct * ux + st * s; ay = -st * ux + ct * s; az = ca * uz - sa * uy;
+      if (c.rev[i]) { // (6.45), (6.46)
+        nx = ex + wy * qd[i]; ny = ey - wx * qd[i];
+        ex = nx; ey = ny;
+        ez += qdd[i];
+        wz += qd[i];
+      } else { // (6.35)
+        nx = ax + 2.0 * wy * qd[i]; ny = ay - 2.0 * wx * qd[i];
+        ax = nx; ay = ny;
+        az += qdd[i];
+      }
+      var pc = c.pc[i], qx = pc[0], qy = pc[1], qz = pc[2], mi = c.m[i]; // (6.48)-(6.50)
+      cx = wy * qz - wz * qy; cy = wz * qx - wx * qz; cz = wx * qy - wy * qx;
+      Fs.push([mi * (ey * qz - ez * qy + wy * cz - wz * cy + ax), mi * (ez * qx - ex * qz + wz * cx - wx * cz + ay),
+        mi * (ex * qy - ey * qx + wx * cy - wy * cx + az)]);
+      var I = c.I[i];
+      var hx = I[0] * wx + I[1] * wy + I[2] * wz, hy = I[3] * wx + I[4] * wy + I[5] * wz, hz = I[6] * wx + I[7] * wy + I[8] * wz;
+      Ns.push([I[0] * ex + I[1] * ey + I[2] * ez + wy * hz - wz * hy, I[3] * ex + I[4] * ey + I[5] * ez + wz * hx - wx * hz,
+        I[6] * ex + I[7] * ey + I[8] * ez + wx * hy - wy * hx]);
+    }
+    return inwardScalar(c, rot, pos, Fs, Ns, 0);
+  }
+  /** dynamics._mass_matrix_scalar: M(q) column by column, Walker and Orin's unit-vector method at rest. */
+  function massMatrix(c, kin) {
+    var rot = kin[0], pos = kin[1], n = c.n, M = [], i, j;
+    for (i = 0; i < n; i++) { M.push([]); for (j = 0; j < n; j++) M[i].push(0); }
+    for (j = 0; j < n; j++) {
+      var ex = 0, ey = 0, ez = 0, ax = 0, ay = 0, az = 0;
+      if (c.rev[j]) ez = 1; else az = 1;
+      var Fs = [], Ns = [];
+      for (i = 0; i < j; i++) { Fs.push(null); Ns.push(null); }
+      for (i = j; i < n; i++) {
+        if (i > j) {
+          var r = rot[i], ct = r[0], st = r[1], ca = r[2], sa = r[3], px = pos[i][0], py = pos[i][1], pz = pos[i][2];
+          var ux = ey * pz - ez * py + ax, uy = ez * px - ex * pz + ay, uz = ex * py - ey * px + az;
+          var s = ca * ey + sa * ez, nx = ct * ex + st * s, ny = -st * ex + ct * s, nz = ca * ez - sa * ey;
+          ex = nx; ey = ny; ez = nz;
+          s = ca * uy + sa * uz; ax = ct * ux + st * s; ay = -st * ux + ct * s; az = ca * uz - sa * uy;
+        }
+        var pc = c.pc[i], qx = pc[0], qy = pc[1], qz = pc[2], mi = c.m[i], I = c.I[i];
+        Fs.push([mi * (ey * qz - ez * qy + ax), mi * (ez * qx - ex * qz + ay), mi * (ex * qy - ey * qx + az)]);
+        Ns.push([I[0] * ex + I[1] * ey + I[2] * ez, I[3] * ex + I[4] * ey + I[5] * ez, I[6] * ex + I[7] * ey + I[8] * ez]);
+      }
+      var col = inwardScalar(c, rot, pos, Fs, Ns, j);
+      for (i = j; i < n; i++) { M[i][j] = col[i]; M[j][i] = col[i]; }
+    }
+    return M;
+  }
+  /** dynamics._solve_spd: M x = b for a small symmetric positive-definite M, by Cholesky; null if not PD. */
+  function solveSPD(M, b) {
+    var n = b.length, i, j, k, s;
+    if (n === 1) return M[0][0] > 0 ? [b[0] / M[0][0]] : null;
+    if (n === 2) {
+      var a = M[0][0], o = M[0][1], d = M[1][1], det = a * d - o * o;
+      if (a <= 0 || det <= 0) return null;
+      return [(d * b[0] - o * b[1]) / det, (a * b[1] - o * b[0]) / det];
+    }
+    var L = [];
+    for (i = 0; i < n; i++) { L.push([]); for (j = 0; j < n; j++) L[i].push(0); }
+    for (i = 0; i < n; i++) {
+      for (j = 0; j <= i; j++) {
+        s = M[i][j];
+        for (k = 0; k < j; k++) s -= L[i][k] * L[j][k];
+        if (i === j) { if (s <= 0) return null; L[i][i] = Math.sqrt(s); } else L[i][j] = s / L[j][j];
+      }
+    }
+    var y = [], x = [];
+    for (i = 0; i < n; i++) { s = b[i]; for (k = 0; k < i; k++) s -= L[i][k] * y[k]; y.push(s / L[i][i]); x.push(0); }
+    for (i = n - 1; i >= 0; i--) { s = y[i]; for (k = i + 1; k < n; k++) s -= L[k][i] * x[k]; x[i] = s / L[i][i]; }
+    return x;
+  }
+  /** dynamics.forward_dynamics on one state (Craig eq. 6.115): qdd = M^-1 (tau - V - G). */
+  function forwardDynamics(c, q, qd, tau, g) {
+    var kin = linkTerms(c, q), zero = [];
+    for (var i = 0; i < c.n; i++) zero.push(0);
+    var bias = newtonEuler(c, q, qd, zero, g, kin), M = massMatrix(c, kin);
+    var x = solveSPD(M, tau.map(function (t, k) { return t - bias[k]; }));
+    if (x === null) throw new Error("the mass matrix is singular");
+    return x;
+  }
+  /** dynamics.simulate with constant torques: `steps` steps of dt from (q0, qd0) with RK4 or the Euler scheme of
+   *  eq. 6.117 (integrate.rk4_step, euler_step); returns {q: [...], qd: [...]} on the grid 0, dt, ..., steps dt. */
+  function simulateArm(c, tau, q0, qd0, dt, steps, method, g) {
+    var n = c.n, y = q0.concat(qd0), Q = [q0.slice()], QD = [qd0.slice()], i, k;
+    function deriv(state) {
+      var a = forwardDynamics(c, state.slice(0, n), state.slice(n), tau, g);
+      return state.slice(n).concat(a);
+    }
+    function shifted(s, h, d) { return s.map(function (v, j) { return v + h * d[j]; }); }
+    for (i = 0; i < steps; i++) {
+      if (method === "euler") {
+        var a = deriv(y).slice(n), nq = [], nqd = [];
+        for (k = 0; k < n; k++) { nq.push(y[k] + y[n + k] * dt + 0.5 * a[k] * dt * dt); nqd.push(y[n + k] + a[k] * dt); }
+        y = nq.concat(nqd);
+      } else {
+        var k1 = deriv(y), k2 = deriv(shifted(y, 0.5 * dt, k1)), k3 = deriv(shifted(y, 0.5 * dt, k2)), k4 = deriv(shifted(y, dt, k3));
+        y = y.map(function (v, j) { return v + dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]); });
+      }
+      Q.push(y.slice(0, n));
+      QD.push(y.slice(n));
+    }
+    return { q: Q, qd: QD };
+  }
+
+  // ------------------------------------------------------------------ Chapter 7: robolib.trajectory
+
+  /** trajectory._cubic_coeffs: the cubic with end positions and velocities (Craig eq. 7.11), a0 .. a3. */
+  function cubicCoeffs(q0, qf, tf, qd0, qdf) {
+    var d = qf - q0;
+    return [q0, qd0, 3 * d / (tf * tf) - (2 * qd0 + qdf) / tf, -2 * d / Math.pow(tf, 3) + (qd0 + qdf) / (tf * tf)];
+  }
+  /** trajectory._heuristic_velocities: Craig's rule, the mean of the neighbouring slopes, or 0 where the slope
+   *  changes sign (or is flat); at rest at the ends. */
+  function heuristicVelocities(P, T) {
+    var k = P.length, slopes = [], v = [0], i;
+    for (i = 0; i < k - 1; i++) slopes.push((P[i + 1] - P[i]) / (T[i + 1] - T[i]));
+    for (i = 1; i < k - 1; i++) v.push(slopes[i - 1] * slopes[i] > 0 ? 0.5 * (slopes[i - 1] + slopes[i]) : 0);
+    v.push(0);
+    return v;
+  }
+  /** trajectory._continuous_velocities: the via velocities of the clamped cubic spline (one tridiagonal system,
+   *  solved as trajectory._solve_tridiagonal does), at rest at the ends. */
+  function continuousVelocities(P, T) {
+    var k = P.length, v = [], i;
+    for (i = 0; i < k; i++) v.push(0);
+    if (k < 3) return v;
+    var inv = [], d = [];
+    for (i = 0; i < k - 1; i++) { inv.push(1.0 / (T[i + 1] - T[i])); d.push(P[i + 1] - P[i]); }
+    var m = k - 2, lower = inv.slice(0, m), upper = inv.slice(1), diag = [], rhs = [];
+    for (i = 0; i < m; i++) {
+      diag.push(2.0 * (inv[i] + inv[i + 1]));
+      rhs.push(3.0 * (d[i] * (inv[i] * inv[i]) + d[i + 1] * (inv[i + 1] * inv[i + 1])));
+    }
+    var c = [upper[0] / diag[0]], dd = [rhs[0] / diag[0]];
+    for (i = 1; i < m; i++) {
+      var denom = diag[i] - lower[i] * c[i - 1];
+      c.push(i < m - 1 ? upper[i] / denom : 0.0);
+      dd.push((rhs[i] - lower[i] * dd[i - 1]) / denom);
+    }
+    var x = new Array(m);
+    x[m - 1] = dd[m - 1];
+    for (i = m - 2; i >= 0; i--) x[i] = dd[i] - c[i] * x[i + 1];
+    for (i = 0; i < m; i++) v[i + 1] = x[i];
+    return v;
+  }
+  /** trajectory.cubic_via for one joint: {breaks, pieces (a0 .. a3 in the local time), velocities}. */
+  function cubicVia(P, T, velocities) {
+    var V = velocities === "continuous" ? continuousVelocities(P, T) : heuristicVelocities(P, T), pieces = [];
+    for (var i = 0; i < P.length - 1; i++) pieces.push(cubicCoeffs(P[i], P[i + 1], T[i + 1] - T[i], V[i], V[i + 1]));
+    return { breaks: T.slice(), pieces: pieces, velocities: V };
+  }
+  /** trajectory.lspb_via for one joint with one blend acceleration `acc` (Craig eq. 7.24-7.26, with the first and
+   *  last segments as Craig makes them): {breaks, pieces, blendTimes, velocities, linearTimes}, or {error} where
+   *  robolib refuses (an acceleration too small: an end blend that cannot reach its line, or overlapping blends). */
+  function lspbVia(P, T, acc) {
+    var k = P.length, i, td = [], v = [], tb = [], as = [];
+    for (i = 0; i < k - 1; i++) { td.push(T[i + 1] - T[i]); v.push((P[i + 1] - P[i]) / td[i]); }
+    for (i = 0; i < k; i++) { tb.push(0); as.push(0); }
+    var ends = [["first", 0, 1, td[0]], ["last", k - 1, k - 2, td[k - 2]]];
+    for (var e = 0; e < 2; e++) {
+      var a = ends[e][1], b = ends[e][2], dt = ends[e][3], dist = Math.abs(P[b] - P[a]);
+      var arg = dt * dt - 2.0 * dist / acc;
+      if (arg < 0) return { error: "the " + ends[e][0] + " blend cannot reach its line", least: 2.0 * dist / (dt * dt) };
+      tb[a] = dt - Math.sqrt(arg);
+      var seg = e === 0 ? 0 : k - 2;
+      v[seg] = (P[b] - P[a]) / (dt - tb[a] / 2) * (e === 0 ? 1 : -1);
+      as[a] = Math.sign(P[b] - P[a]) * acc;
+    }
+    for (i = 1; i < k - 1; i++) {
+      var dv = v[i] - v[i - 1];
+      as[i] = Math.sign(dv) * acc;
+      tb[i] = Math.abs(dv) / acc;
+    }
+    var linear = [], worst = 0, tdMax = Math.max.apply(null, td);
+    for (i = 0; i < k - 1; i++) linear.push(td[i] - tb[i] / 2 - tb[i + 1] / 2);
+    linear[0] -= tb[0] / 2;
+    linear[k - 2] -= tb[k - 1] / 2;
+    for (i = 0; i < k - 1; i++) if (linear[i] < linear[worst]) worst = i;
+    if (linear[worst] < -1e-12 * tdMax) return { error: "the blends of segment " + worst + " → " + (worst + 1) + " would overlap" };
+    var breaks = [T[0], T[0] + tb[0]];
+    for (i = 1; i < k - 1; i++) breaks.push(T[i] - tb[i] / 2, T[i] + tb[i] / 2);
+    breaks.push(T[k - 1] - tb[k - 1], T[k - 1]);
+    function onLine(s, t) { var at = s === 0 ? T[1] : T[s], aq = s === 0 ? P[1] : P[s]; return aq + v[s] * (t - at); }
+    var pieces = [[P[0], 0, as[0] / 2]];
+    for (var s2 = 0; s2 < k - 1; s2++) {
+      pieces.push([onLine(s2, breaks[2 * s2 + 1]), v[s2], 0]);
+      pieces.push([onLine(s2, breaks[2 * s2 + 2]), v[s2], as[s2 + 1] / 2]);
+    }
+    return { breaks: breaks, pieces: pieces, blendTimes: tb, velocities: v, linearTimes: linear.map(function (x) { return Math.max(x, 0); }) };
+  }
+  function horner(c, tau) {
+    var out = 0;
+    for (var j = c.length - 1; j >= 0; j--) out = out * tau + c[j];
+    return out;
+  }
+  /** Trajectory.__call__ for one joint: [q, qd, qdd] at t; at a break the later piece (the limit from the right),
+   *  and outside [t0, tf] the end velocity with zero acceleration. */
+  function evalPath(path, t) {
+    var b = path.breaks, last = b.length - 1, tc = Math.min(Math.max(t, b[0]), b[last]), idx = 0;
+    for (var i = 1; i < last; i++) if (b[i] <= tc) idx++;
+    var c = path.pieces[idx], tau = tc - b[idx], d1 = [], d2 = [];
+    for (var j = 1; j < c.length; j++) d1.push(c[j] * j);
+    for (j = 1; j < d1.length; j++) d2.push(d1[j] * j);
+    var q = horner(c, tau), qd = horner(d1, tau), qdd = horner(d2, tau);
+    if (t < b[0] || t > b[last]) return [q + qd * (t - tc), qd, 0];
+    return [q, qd, qdd];
+  }
+  /** The largest |qd| and |qdd| of a piecewise path, exactly: at the ends of each piece, and where a cubic's
+   *  velocity turns. */
+  function pathPeaks(path) {
+    var v = 0, a = 0;
+    path.pieces.forEach(function (c, i) {
+      var L = path.breaks[i + 1] - path.breaks[i];
+      if (!(L > 0)) return;
+      var c2 = c[2] || 0, c3 = c[3] || 0, taus = [0, L];
+      if (c3 !== 0) { var vert = -c2 / (3 * c3); if (vert > 0 && vert < L) taus.push(vert); }
+      taus.forEach(function (tau) {
+        v = Math.max(v, Math.abs(c[1] + 2 * c2 * tau + 3 * c3 * tau * tau));
+        a = Math.max(a, Math.abs(2 * c2 + 6 * c3 * tau));
+      });
+    });
+    return { speed: v, acc: a };
+  }
+
   // ------------------------------------------------------------------ Chapter 9: robolib.control
 
   var DAMPING_TOL = 1e-9;
@@ -375,6 +671,33 @@
     }
     var lam = s1.re, mu = s1.im, e1 = x0, e2 = (v0 - lam * x0) / mu;
     return ts.map(function (t) { return Math.exp(lam * t) * (e1 * Math.cos(mu * t) + e2 * Math.sin(mu * t)); });
+  }
+
+  // ------------------------------------------------------------------ Chapter 11: robolib.force
+
+  /** force.force_closed_loop: e'' + b' e' + k' e = (k_e / m) r, with b' = kvf and k' = kpf + k_e / m, or kpf alone
+   *  when beta = f_e ("measured"); {b, k}. */
+  function forceClosedLoop(m, ke, kpf, kvf, feedforward) {
+    return { b: kvf, k: feedforward === "measured" ? kpf : kpf + ke / m };
+  }
+  /** force.force_steady_state_error: e_f at rest under a constant f_d and f_dist; NaN where k' <= 0 (no rest state). */
+  function forceSteadyStateError(m, ke, kpf, fd, fdist, feedforward) {
+    var kc = feedforward === "measured" ? kpf : kpf + ke / m;
+    if (!(kc > 0)) return NaN;
+    return ke / m * (fdist + (feedforward === "none" ? fd : 0)) / kc;
+  }
+  /** force.force_step_response from light contact at rest (x0 = 0, xd0 = 0): f_e(t) = f_d - (e_ss + the free
+   *  response of s^2 + b' s + k' from e(0) - e_ss), with control.free_response. */
+  function forceStepResponse(m, ke, kpf, kvf, fd, ts, feedforward) {
+    var cl = forceClosedLoop(m, ke, kpf, kvf, feedforward);
+    var ess = forceSteadyStateError(m, ke, kpf, fd, 0, feedforward);
+    var e = freeResponse(1, cl.b, cl.k, fd - ke * 0 - ess, -ke * 0, ts);
+    return e.map(function (x) { return fd - (ess + x); });
+  }
+  /** force.critical_force_gains: the kvf = 2 sqrt(k') that makes the loop critically damped; NaN where k' <= 0. */
+  function criticalForceGain(m, ke, kpf, feedforward) {
+    var kc = feedforward === "measured" ? kpf : kpf + ke / m;
+    return kc > 0 ? 2.0 * Math.sqrt(kc) : NaN;
   }
 
   // ------------------------------------------------------------------ vision: robolib.vision
@@ -571,14 +894,20 @@
     });
     var out = el("output", { for: id, "aria-hidden": "true" });
     var row = el("div", { class: "rx-slider" }, [el("label", { for: id, text: spec.label }), input, out]);
-    function show() { // a logarithmic slider (scale "log10") holds the exponent and shows the number
-      var v = parseFloat(input.value), text = fmt(spec.scale === "log10" ? Math.pow(10, v) : v, spec.digits);
+    // A logarithmic slider (scale "log10") holds the exponent and shows the number; a slider over a table
+    // (scale "table", robolib.widgets.web.table_slider) holds the index and shows, and gives, the table's value.
+    function value() {
+      var v = parseFloat(input.value);
+      return spec.scale === "table" ? spec.values[Math.min(spec.values.length - 1, Math.max(0, Math.round(v)))] : v;
+    }
+    function show() {
+      var v = value(), text = fmt(spec.scale === "log10" ? Math.pow(10, v) : v, spec.digits);
       out.textContent = text;
       input.setAttribute("aria-valuetext", text + (spec.unit ? " " + spec.unit : ""));
     }
     input.addEventListener("input", function () { show(); onInput(); });
     show();
-    return { row: row, input: input, spec: spec, value: function () { return parseFloat(input.value); }, show: show };
+    return { row: row, input: input, spec: spec, value: value, show: show };
   }
 
   var clipCount = 0;
@@ -602,14 +931,29 @@
     };
     var grid = sv("g", { stroke: "#d9d9d9", "stroke-width": 1 }, svg);
     var labels = sv("g", { fill: "#222", "font-size": 15, "font-family": "sans-serif" }, svg);
+    var ygrid = sv("g", {}, grid), ylabels = sv("g", {}, labels);
     niceTicks(x0, x1, o.xticks || 5).forEach(function (v) {
       sv("line", { x1: P.X(v), x2: P.X(v), y1: m.t, y2: m.t + ph }, grid);
       sv("text", { x: P.X(v), y: m.t + ph + 18, "text-anchor": "middle", text: tickLabel(v) }, labels);
     });
-    niceTicks(y0, y1, o.yticks || 5).forEach(function (v) {
-      sv("line", { x1: m.l, x2: m.l + pw, y1: P.Y(v), y2: P.Y(v) }, grid);
-      sv("text", { x: m.l - 5, y: P.Y(v) + 4, "text-anchor": "end", text: tickLabel(v) }, labels);
-    });
+    function yTicks() {
+      ygrid.textContent = "";
+      ylabels.textContent = "";
+      niceTicks(y0, y1, o.yticks || 5).forEach(function (v) {
+        sv("line", { x1: m.l, x2: m.l + pw, y1: P.Y(v), y2: P.Y(v) }, ygrid);
+        sv("text", { x: m.l - 5, y: P.Y(v) + 4, "text-anchor": "end", text: tickLabel(v) }, ylabels);
+      });
+    }
+    yTicks();
+    /** A new range for the y axis (not for an `equal` plot), with its ticks; callers redraw their curves after it. */
+    P.setY = function (lo, hi) {
+      if (lo === y0 && hi === y1) return false;
+      y0 = lo;
+      y1 = hi;
+      yTicks();
+      return true;
+    };
+    P.ylim = function () { return [y0, y1]; };
     sv("rect", { x: m.l, y: m.t, width: pw, height: ph, fill: "none", stroke: "#444" }, svg);
     sv("text", { x: m.l + pw / 2, y: H - 6, "text-anchor": "middle", text: o.xlabel }, labels);
     sv("text", { x: 14, y: m.t + ph / 2, "text-anchor": "middle", transform: "rotate(-90 14 " + (m.t + ph / 2) + ")",
@@ -1189,6 +1533,277 @@
     };
   };
 
+  // ------------------------------------------------------------------ shared by the time plots below
+
+  var PALETTE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7"]; // robolib.plotting.PALETTE, as the book's figures
+  var STYLES = ["", "8 4", "9 3 2 3", "2 3"]; // and figures.trajectory.STYLES: solid, dashed, dash-dot, dotted
+  function swatch(color, dash, width) {
+    var s = sv("svg", { width: 30, height: 10, "aria-hidden": "true", class: "rx-swatch" });
+    sv("line", { x1: 1, y1: 5, x2: 29, y2: 5, stroke: color, "stroke-width": width || 3, "stroke-dasharray": dash || null }, s);
+    return s;
+  }
+  /** Fit a plot's y range to [lo, hi] with a margin, keeping the current range while the data fills enough of
+   *  it (so the axes do not jitter as a slider moves); true when the range changed. */
+  function fitY(P, lo, hi, minSpan) {
+    var span = Math.max(hi - lo, minSpan), cur = P.ylim(), curSpan = cur[1] - cur[0];
+    if (lo >= cur[0] && hi <= cur[1] && span >= 0.45 * curSpan && curSpan > 0) return false;
+    var pad = 0.1 * span, mid = (hi + lo) / 2;
+    return P.setY(Math.min(lo - pad, mid - span / 2 - pad), Math.max(hi + pad, mid + span / 2 + pad));
+  }
+  function vline(P, x, attrs) {
+    var l = sv("line", Object.assign({ stroke: "#888", "stroke-width": 1 }, attrs || {}), P.layer);
+    return {
+      el: l,
+      at: function (xv) { var lim = P.ylim(); setAttrs(l, { x1: P.X(xv), x2: P.X(xv), y1: P.Y(lim[0]), y2: P.Y(lim[1]) }); },
+    };
+  }
+  function hline(P) {
+    var l = sv("line", { stroke: "#888", "stroke-width": 1 }, P.layer);
+    return { at: function (yv, x0, x1) { setAttrs(l, { x1: P.X(x0), x2: P.X(x1), y1: P.Y(yv), y2: P.Y(yv) }); } };
+  }
+  function dot(P, color, r) {
+    var c = sv("circle", { r: r || 4.5, fill: "#fff", stroke: color, "stroke-width": 2 }, P.layer);
+    return {
+      at: function (x, y) {
+        if (!isFinite(y)) { c.style.display = "none"; return; }
+        c.style.display = "";
+        setAttrs(c, { cx: P.X(x).toFixed(2), cy: P.Y(y).toFixed(2) });
+      },
+    };
+  }
+
+  // ------------------------------------------------------------------ Ch 6: a torque-driven arm
+
+  KINDS.torque = function (ex, d) {
+    var arm = prepareArm(d.arm), dyn = prepareDynamics(d.arm), n = arm.n, lim = 1.15 * d.reach;
+    ex.addSliders(d.sliders);
+    ex.body.classList.add("rx-wide");
+    var pair = el("div", { class: "rx-pair" });
+    ex.figure.appendChild(pair);
+    var A = Plot2D(pair, { W: 400, H: 400, xlim: [-lim, lim], ylim: [-lim, lim], equal: true, xlabel: "x (m)", ylabel: "y (m)",
+      label: d.labelArm });
+    var Q = Plot2D(pair, { W: 460, H: 400, xlim: [0, d.dt * d.steps], ylim: [-90, 90], xlabel: "time t (s)",
+      ylabel: "joint angle (deg)", label: d.labelAngles });
+    // gravity's direction, as an arrow in the corner
+    var gn = Math.hypot(d.gravity[0], d.gravity[1]) || 1, gx = d.gravity[0] / gn, gy = d.gravity[1] / gn;
+    var gc = [0.82 * lim, -0.55 * lim], gl = 0.25 * lim;
+    sv("line", { x1: A.X(gc[0] - gx * gl / 2), y1: A.Y(gc[1] - gy * gl / 2), x2: A.X(gc[0] + gx * gl / 2),
+      y2: A.Y(gc[1] + gy * gl / 2), stroke: "#666", "stroke-width": 1.5, "marker-end": "url(#" + ex.id + "-arrow)" }, A.layer);
+    var defs = sv("defs", {}, A.svg), mk = sv("marker", { id: ex.id + "-arrow", viewBox: "0 0 10 10", refX: 8, refY: 5,
+      markerWidth: 7, markerHeight: 7, orient: "auto-start-reverse" }, defs);
+    sv("path", { d: "M0 0L10 5L0 10z", fill: "#666" }, mk);
+    sv("text", { x: A.X(gc[0]) - 10, y: A.Y(gc[1]) + 5, "text-anchor": "end", fill: "#555", "font-size": 15,
+      "font-style": "italic", text: "g" }, A.layer);
+    var strobe = sv("g", { fill: "none", "stroke-linecap": "round", "stroke-linejoin": "round" }, A.layer);
+    var poses = [];
+    for (var k = 0; k * d.every <= d.steps; k++) poses.push(sv("polyline", { "stroke-width": 2 }, strobe));
+    var path = sv("polyline", { fill: "none", stroke: "#9467bd", "stroke-width": 1.6, "stroke-dasharray": "1.5 3" }, A.layer);
+    var shape = ArmShape(A.layer, "#222", "", 6, 2 * n + 2);
+    var zero = hline(Q), cursor = vline(Q, 0, { "stroke-dasharray": "4 3", stroke: "#555" });
+    var curves = [], marks = [];
+    for (var i = 0; i < n; i++) {
+      curves.push(sv("polyline", { fill: "none", stroke: PALETTE[i % 4], "stroke-width": 2.4, "stroke-dasharray": STYLES[i % 4] || null }, Q.layer));
+      marks.push(dot(Q, PALETTE[i % 4]));
+    }
+    var legend = el("p", { class: "rx-legend" });
+    for (i = 0; i < n; i++) legend.appendChild(el("span", {}, [swatch(PALETTE[i % 4], STYLES[i % 4]), " θ" + (i + 1)]));
+    legend.appendChild(el("span", {}, [swatch("#9467bd", "1.5 3", 2), " the tip's path; grey: the arm every " +
+      fmt(d.dt * d.every, 2) + " s, lighter is earlier; dark: the arm at the time t of its slider"]));
+    ex.figure.appendChild(legend);
+    line(ex.readout, ["holding torques G(θ₀) = (" + d.G.map(function (g) { return fmt(g, 2); }).join(", ") +
+      ") N m: with them the arm stays at rest"]);
+    var tab = el("table", { class: "rx-solutions" });
+    tab.appendChild(el("caption", { text: "The arm at time t" }));
+    var head = el("tr", {}, [el("th", { scope: "col", text: "joint" }), el("th", { scope: "col", text: "θ (deg)" }),
+      el("th", { scope: "col", text: "θ̇ (deg/s)" })]);
+    tab.appendChild(el("thead", {}, [head]));
+    var tb = el("tbody");
+    for (i = 0; i < n; i++) {
+      tb.appendChild(el("tr", {}, [el("th", { scope: "row" }, [swatch(PALETTE[i % 4], STYLES[i % 4]), " " + (i + 1)]),
+        el("td", {}, [ex.slot("q" + (i + 1))]), el("td", {}, [ex.slot("qd" + (i + 1))])]));
+    }
+    tab.appendChild(tb);
+    scroller(ex.readout, tab, "the arm at time t");
+    line(ex.readout, ["at t = ", ex.slot("t"), " s the tip is at x = ", ex.slot("x"), " m, y = ", ex.slot("y"), " m"]);
+    line(ex.readout, ["at the end, t = " + fmt(d.dt * d.steps, 2) + " s: θ = (", ex.slot("qend"), ") deg"]);
+    line(ex.readout, ["RK4 steps of Δt = " + fmt(d.dt * 1000, 0) + " ms from rest at θ₀ = (" +
+      d.q0.map(function (q) { return fmt(q / D2R, 1); }).join(", ") + ") deg, as robolib.dynamics.simulate does"]);
+    var cache = { key: null, sim: null };
+    ex.update = function () {
+      var v = ex.values(), tau = [];
+      for (var j = 0; j < n; j++) tau.push(v["tau" + (j + 1)]);
+      var key = tau.join(","), sim;
+      if (cache.key === key) sim = cache.sim;
+      else {
+        var zeros = d.q0.map(function () { return 0; });
+        sim = simulateArm(dyn, tau, d.q0.slice(), zeros, d.dt, d.steps, d.method, d.gravity);
+        cache.key = key; cache.sim = sim;
+      }
+      var step = Math.min(d.steps, Math.max(0, Math.round(v.t / d.dt))), ts = [];
+      for (j = 0; j <= d.steps; j++) ts.push(j * d.dt);
+      ex.state = { tau: tau, t: ts, q: sim.q, qd: sim.qd, step: step };
+      // the strobe, the tip's path and the arm at the cursor
+      poses.forEach(function (pl, m) {
+        var s = Math.min(m * d.every, d.steps), shade = Math.round(255 * (0.85 - 0.4 * m / Math.max(poses.length - 1, 1)));
+        var pts = skeleton(arm, linkFrames(arm, sim.q[s])).map(function (p) { return [A.X(p[0]), A.Y(p[1])]; });
+        setAttrs(pl, { points: pointsAttr(pts), stroke: "rgb(" + shade + "," + shade + "," + shade + ")" });
+      });
+      var tips = [];
+      for (j = 0; j <= d.steps; j += 2) { var F = fk(arm, sim.q[j]); tips.push([F[0][3], F[1][3]]); }
+      path.setAttribute("points", A.pts(tips));
+      var frames = linkFrames(arm, sim.q[step]), T = frames[frames.length - 1];
+      shape.draw(skeleton(arm, frames).map(function (p) { return [A.X(p[0]), A.Y(p[1])]; }));
+      // the angles against time
+      var lo = Infinity, hi = -Infinity, deg = [];
+      for (j = 0; j < n; j++) {
+        deg.push(sim.q.map(function (q) { return q[j] / D2R; }));
+        deg[j].forEach(function (x) { lo = Math.min(lo, x); hi = Math.max(hi, x); });
+      }
+      var pad = Math.max(10, 0.08 * (hi - lo));
+      Q.setY(lo - pad, hi + pad);
+      zero.at(0, 0, d.dt * d.steps);
+      cursor.at(step * d.dt);
+      for (j = 0; j < n; j++) {
+        curves[j].setAttribute("points", Q.pts(ts.map(function (t, m) { return [t, deg[j][m]]; })));
+        marks[j].at(step * d.dt, deg[j][step]);
+        ex.put("q" + (j + 1), fmt(deg[j][step], 2));
+        ex.put("qd" + (j + 1), fmt(sim.qd[step][j] / D2R, 2));
+      }
+      ex.put("t", fmt(step * d.dt, 2));
+      ex.put("x", fmt(T[0][3], 3));
+      ex.put("y", fmt(T[1][3], 3));
+      ex.put("qend", deg.map(function (x) { return fmt(x[d.steps], 2); }).join(", "));
+      ex.announce("Torques " + tau.map(function (x) { return fmt(x, 2); }).join(" and ") + " newton metres: after " +
+        fmt(d.dt * d.steps, 1) + " s the joint angles are " + deg.map(function (x) { return fmt(x[d.steps], 1); }).join(" and ") +
+        " degrees.");
+    };
+  };
+
+  // ------------------------------------------------------------------ Ch 7: via points
+
+  KINDS.via = function (ex, d) {
+    var k = d.points.length, T0 = d.times[0], Tf = d.times[k - 1];
+    ex.addSliders(d.sliders);
+    ex.body.classList.add("rx-wide-readout");
+    var ts = [];
+    for (var i = 0; i < d.samples; i++) ts.push(T0 + (Tf - T0) * i / (d.samples - 1));
+    var titles = ["position", "velocity", "acceleration"], units = ["q (deg)", "q̇ (deg/s)", "q̈ (deg/s²)"];
+    var labels = [d.labelQ, d.labelV, d.labelA];
+    var plots = titles.map(function (title, j) {
+      return Plot2D(ex.figure, { W: 440, H: 175, xlim: [T0, Tf], ylim: [-1, 1], xlabel: j === 2 ? "time t (s)" : "",
+        ylabel: units[j], title: title, label: labels[j], yticks: 4 });
+    });
+    var zeros = plots.map(hline), cursors = plots.map(function (P) { return vline(P, 0, { stroke: "#555", "stroke-dasharray": "4 3" }); });
+    var viaLines = plots.map(function (P) {
+      return d.times.map(function () { return vline(P, 0, { stroke: "#bbb", "stroke-dasharray": "1.5 3" }); });
+    });
+    var schemes = d.schemes.map(function (s) { return s[0]; });
+    var curves = plots.map(function (P) {
+      return schemes.map(function (s, j) {
+        return sv("polyline", { fill: "none", stroke: PALETTE[j], "stroke-width": 2.4, "stroke-dasharray": STYLES[j] || null }, P.layer);
+      });
+    });
+    var viaDots = d.points.map(function () { return dot(plots[0], "#111", 5); });
+    var legend = el("p", { class: "rx-legend" });
+    d.schemes.forEach(function (s, j) { legend.appendChild(el("span", {}, [swatch(PALETTE[j], STYLES[j]), " " + s[1]])); });
+    legend.appendChild(el("span", {}, ["○ the via points; dotted: their times; dashed: the time t of its slider"]));
+    ex.figure.appendChild(legend);
+    // the readout: each scheme at time t, and its peaks
+    var tab = el("table", { class: "rx-solutions" });
+    tab.appendChild(el("caption", {}, ["At t = ", ex.slot("t"), " s, and the peaks over the whole path"]));
+    var cols = ["q (deg)", "q̇ (deg/s)", "q̈ (deg/s²)", "peak |q̇| (deg/s)", "peak |q̈| (deg/s²)"];
+    tab.appendChild(el("thead", {}, [el("tr", {}, [el("th", { scope: "col", text: "scheme" })].concat(cols.map(function (c) {
+      return el("th", { scope: "col", text: c });
+    })))]));
+    var tb = el("tbody");
+    d.schemes.forEach(function (s, j) {
+      tb.appendChild(el("tr", {}, [el("th", { scope: "row" }, [swatch(PALETTE[j], STYLES[j]), " " + (s[2] || s[1])])].concat(
+        ["q", "qd", "qdd", "vmax", "amax"].map(function (key) { return el("td", {}, [ex.slot(key + "." + s[0])]); }))));
+    });
+    tab.appendChild(tb);
+    scroller(ex.readout, tab, "the schemes at time t");
+    var inner = [];
+    for (i = 1; i < k - 1; i++) inner.push(i);
+    function list(prefix) {
+      var parts = [];
+      inner.forEach(function (i, j) { if (j) parts.push(", "); parts.push(ex.slot(prefix + i)); });
+      return parts;
+    }
+    line(ex.readout, ["velocities at the via points " + inner.join(", ") + " (deg/s): heuristic "].concat(list("vh"),
+      ["; continuous acceleration "], list("vc")));
+    var blendParts = ["LSPB blend times (s): "];
+    d.points.forEach(function (_, i) { if (i) blendParts.push(", "); blendParts.push(ex.slot("tb" + i)); });
+    line(ex.readout, blendParts);
+    line(ex.readout, [ex.slot("lspb")]).classList.add("rx-status");
+    ex.update = function () {
+      var v = ex.values(), P = d.points.slice(), T = d.times.slice();
+      for (var i = 1; i < k - 1; i++) if (v["via" + i] !== undefined) P[i] = v["via" + i];
+      if (d.timed !== null && d.timed !== undefined) T[d.timed] = v["time" + d.timed];
+      var paths = { heuristic: cubicVia(P, T, "heuristic"), continuous: cubicVia(P, T, "continuous"), lspb: lspbVia(P, T, v.acc) };
+      var t = Math.min(Math.max(v.t, T0), Tf);
+      var lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity], drawn = {};
+      P.forEach(function (p) { lo[0] = Math.min(lo[0], p); hi[0] = Math.max(hi[0], p); });
+      schemes.forEach(function (s) {
+        if (paths[s].error) return;
+        drawn[s] = dense(paths[s]);
+        for (var j = 0; j < 3; j++) drawn[s].y[j].forEach(function (y) { lo[j] = Math.min(lo[j], y); hi[j] = Math.max(hi[j], y); });
+      });
+      [10, 10, 20].forEach(function (minSpan, j) { fitY(plots[j], lo[j], hi[j], minSpan); });
+      var state = { points: P, times: T, acc: v.acc, t: t, paths: {}, ts: ts };
+      plots.forEach(function (Pl, j) {
+        zeros[j].at(0, T0, Tf);
+        cursors[j].at(t);
+        T.forEach(function (tv, m) { viaLines[j][m].at(tv); });
+      });
+      P.forEach(function (p, m) { viaDots[m].at(T[m], p); });
+      schemes.forEach(function (s, j) {
+        var path = paths[s];
+        state.paths[s] = path;
+        for (var c = 0; c < 3; c++) {
+          curves[c][j].setAttribute("points", drawn[s] ? plots[c].pts(drawn[s].t.map(function (tt, m) { return [tt, drawn[s].y[c][m]]; })) : "");
+        }
+        if (path.error) {
+          ["q", "qd", "qdd", "vmax", "amax"].forEach(function (key) { ex.put(key + "." + s, "—"); });
+          return;
+        }
+        var r = evalPath(path, t), pk = pathPeaks(path);
+        path.peaks = pk;
+        ex.put("q." + s, fmt(r[0], 2));
+        ex.put("qd." + s, fmt(r[1], 2));
+        ex.put("qdd." + s, fmt(r[2], 2));
+        ex.put("vmax." + s, fmt(pk.speed, 2));
+        ex.put("amax." + s, fmt(pk.acc, 2));
+      });
+      ex.state = state;
+      ex.put("t", fmt(t, 2));
+      inner.forEach(function (i) {
+        ex.put("vh" + i, fmt(paths.heuristic.velocities[i], 2));
+        ex.put("vc" + i, fmt(paths.continuous.velocities[i], 2));
+      });
+      var L = paths.lspb;
+      d.points.forEach(function (_, i) { ex.put("tb" + i, L.error ? "—" : fmt(L.blendTimes[i], 3)); });
+      ex.put("lspb", L.error ? "LSPB: " + fmt(v.acc, 0) + " deg/s² is too small for these points: " + L.error +
+        (L.least ? " (it needs at least " + fmt(L.least, 1) + " deg/s²)" : "") + "." : "");
+      ex.announce(schemes.map(function (s, j) {
+        return paths[s].error ? "LSPB impossible at this acceleration" : d.schemes[j][1] + ": peak speed " + fmt(paths[s].peaks.speed, 1) + " degrees per second";
+      }).join("; ") + ".");
+    };
+    /** q, qd and qdd at the sample times and at both sides of every break (where a heuristic path's acceleration
+     *  jumps), in time order. */
+    function dense(path) {
+      var b = path.breaks, times = ts.slice(), out = { t: [], y: [[], [], []] };
+      for (var i = 1; i < b.length - 1; i++) times.push(b[i] - 1e-9 * (Tf - T0), b[i]);
+      times.sort(function (x, y) { return x - y; });
+      times.forEach(function (tt) {
+        if (tt < T0 || tt > Tf) return;
+        var r = evalPath(path, tt);
+        out.t.push(tt);
+        for (var j = 0; j < 3; j++) out.y[j].push(r[j]);
+      });
+      return out;
+    }
+  };
+
   // ------------------------------------------------------------------ Ch 9: PD gains
 
   KINDS.pd = function (ex, d) {
@@ -1260,6 +1875,102 @@
       ex.put("x2", fmt(probe[2], 4));
       ex.announce(kind + "; roots " + complexText(roots[0]) + " and " + complexText(roots[1]) + ".");
     };
+  };
+
+  // ------------------------------------------------------------------ Ch 11: force control of a mass on a spring
+
+  KINDS.force = function (ex, d) {
+    ex.addSliders(d.sliders);
+    var sel = el("select", { id: ex.id + "-feedforward" });
+    d.options.forEach(function (o) { sel.appendChild(el("option", { value: o[0], text: o[1] })); });
+    sel.value = d.feedforward;
+    sel.addEventListener("change", function () { ex.onInput(); });
+    ex.selects = { feedforward: sel };
+    ex.controls.appendChild(el("div", { class: "rx-select" }, [el("label", { for: sel.id, text: "feedforward (β) " }), sel]));
+    ex.body.classList.add("rx-wide");
+    var pair = el("div", { class: "rx-pair" });
+    ex.figure.appendChild(pair);
+    var reMin = -1.05 * d.kvfMax, imMax = 1.1 * Math.sqrt(d.kpfMax + d.keMax / d.m);
+    var S = Plot2D(pair, { W: 320, H: 320, xlim: [reMin, 0.08 * Math.abs(reMin)], ylim: [-imMax, imMax], xticks: 4,
+      xlabel: "real part (1/s)", ylabel: "imaginary part (rad/s)", title: "closed-loop roots", label: d.labelRoots });
+    var F = Plot2D(pair, { W: 440, H: 320, xlim: [0, d.duration], ylim: [-0.05 * d.fd, 2.05 * d.fd], xlabel: "time (s)",
+      ylabel: "contact force f_e (N)", title: "f_e(t) after f_d = " + d.fd + " N is commanded", label: d.labelResponse });
+    sv("line", { x1: S.X(reMin), x2: S.X(1e4), y1: S.Y(0), y2: S.Y(0), stroke: "#888" }, S.layer);
+    sv("line", { x1: S.X(0), x2: S.X(0), y1: S.Y(imMax), y2: S.Y(-imMax), stroke: "#888" }, S.layer);
+    sv("line", { x1: F.X(0), x2: F.X(d.duration), y1: F.Y(d.fd), y2: F.Y(d.fd), stroke: "#444", "stroke-width": 1.5,
+      "stroke-dasharray": "2 3" }, F.layer);
+    var rest = sv("line", { stroke: "#8c8c8c", "stroke-width": 1.5, "stroke-dasharray": "7 4" }, F.layer);
+    var marks = [0, 1].map(function () { return sv("path", { stroke: "#333", "stroke-width": 3.5, fill: "none" }, S.layer); });
+    var curve = sv("polyline", { fill: "none", stroke: "#333", "stroke-width": 2.8 }, F.layer);
+    var legend = el("p", { class: "rx-legend" }, [
+      el("span", {}, [swatch("#444", "2 3", 2), " the desired force f_d"]),
+      el("span", {}, [swatch("#8c8c8c", "7 4", 2), " where the force comes to rest, f_d − e_ss"]),
+      el("span", {}, ["The roots and the curve are coloured by the damping: orange underdamped, green critically damped, " +
+        "blue overdamped, red undamped."])]);
+    ex.figure.appendChild(legend);
+    var CLASS = { underdamped: "#E69F00", "critically damped": "#009E73", overdamped: "#0072B2", undamped: "#D55E00" };
+    var ts = [];
+    for (var i = 0; i < d.samples; i++) ts.push(d.duration * i / (d.samples - 1));
+    line(ex.readout, ["the loop e_f″ + b′ e_f′ + k′ e_f = 0 with b′ = k", el("sub", { text: "vf" }), " = ", ex.slot("bp"),
+      " 1/s and k′ = ", ex.slot("kp"), " 1/s²"]);
+    line(ex.readout, ["roots s", el("sub", { text: "1" }), " = ", ex.slot("s1"), ", s", el("sub", { text: "2" }), " = ",
+      ex.slot("s2"), " (1/s)"]);
+    line(ex.readout, ["ζ = ", ex.slot("zeta"), ", ω", el("sub", { text: "n" }), " = ", ex.slot("wn"), " rad/s: ", ex.slot("kind")])
+      .classList.add("rx-status");
+    line(ex.readout, ["at rest f_e = ", ex.slot("rest"), " N (steady-state error e_ss = ", ex.slot("ess"), " N)"]);
+    var probeParts = [];
+    d.probes.forEach(function (p, j) { probeParts.push((j ? ", " : "") + "f_e(" + p + " s) = ", ex.slot("f" + j)); });
+    line(ex.readout, probeParts.concat([" N; the largest f_e drawn is ", ex.slot("peak"), " N"]));
+    line(ex.readout, ["critically damped at this k", el("sub", { text: "e" }), " with k", el("sub", { text: "vf" }),
+      " = 2√k′ = ", ex.slot("critical"), " 1/s"]);
+    function complexText(s) {
+      return s.im === 0 ? fmt(s.re, 3) : fmt(s.re, 3) + (s.im < 0 ? " − " : " + ") + fmt(Math.abs(s.im), 3) + "i";
+    }
+    ex.update = function () {
+      var v = ex.values(), ff = sel.value, cl = forceClosedLoop(d.m, v.ke, v.kpf, v.kvf, ff);
+      ex.state = { ke: v.ke, kpf: v.kpf, kvf: v.kvf, feedforward: ff, b: cl.b, k: cl.k, t: ts };
+      ex.put("bp", fmt(cl.b, 2));
+      ex.put("kp", fmt(cl.k, 2));
+      var crit = criticalForceGain(d.m, v.ke, v.kpf, ff);
+      ex.put("critical", isFinite(crit) ? fmt(crit, 2) : "— (k′ = 0)");
+      if (!(cl.k > 0)) { // beta = f_e with kpf = 0: nothing pulls the force towards f_d
+        var r2 = [{ re: 0, im: 0 }, { re: -cl.b, im: 0 }];
+        r2.forEach(function (s, j) { drawMark(marks[j], s, "#D55E00"); });
+        ["s1", "s2"].forEach(function (key, j) { ex.put(key, complexText(r2[j])); });
+        ["zeta", "wn", "rest", "ess", "peak"].concat(d.probes.map(function (_, j) { return "f" + j; }))
+          .forEach(function (key) { ex.put(key, "—"); });
+        ex.put("kind", "k′ = 0: no rest state");
+        curve.setAttribute("points", "");
+        setAttrs(rest, { x1: 0, x2: 0, y1: 0, y2: 0 });
+        ex.state.kind = "no rest state";
+        ex.announce("k prime is zero: no rest state.");
+        return;
+      }
+      var kind = classify(1, cl.b, cl.k), roots = charRoots(1, cl.b, cl.k), color = CLASS[kind] || "#333";
+      var fe = forceStepResponse(d.m, v.ke, v.kpf, v.kvf, d.fd, ts, ff);
+      var probe = forceStepResponse(d.m, v.ke, v.kpf, v.kvf, d.fd, d.probes, ff);
+      var ess = forceSteadyStateError(d.m, v.ke, v.kpf, d.fd, 0, ff);
+      Object.assign(ex.state, { kind: kind, roots: roots, fe: fe, probe: probe, ess: ess });
+      roots.forEach(function (s, j) { drawMark(marks[j], s, color); });
+      curve.setAttribute("points", F.pts(ts.map(function (t, j) { return [t, fe[j]]; })));
+      curve.setAttribute("stroke", color);
+      setAttrs(rest, { x1: F.X(0), x2: F.X(d.duration), y1: F.Y(d.fd - ess), y2: F.Y(d.fd - ess) });
+      ex.put("s1", complexText(roots[0]));
+      ex.put("s2", complexText(roots[1]));
+      ex.put("zeta", fmt(cl.b / (2 * Math.sqrt(cl.k)), 4));
+      ex.put("wn", fmt(Math.sqrt(cl.k), 3));
+      ex.put("kind", kind);
+      ex.put("rest", fmt(d.fd - ess, 3));
+      ex.put("ess", fmt(ess, 3));
+      probe.forEach(function (f, j) { ex.put("f" + j, fmt(f, 3)); });
+      ex.put("peak", fmt(Math.max.apply(null, fe), 3));
+      ex.announce(kind + ": the force settles at " + fmt(d.fd - ess, 2) + " newtons; the largest is " + fmt(Math.max.apply(null, fe), 2) + ".");
+    };
+    function drawMark(mark, s, color) {
+      var cx = S.X(s.re), cy = S.Y(s.im), r = 7;
+      mark.setAttribute("d", "M" + (cx - r) + " " + (cy - r) + "L" + (cx + r) + " " + (cy + r) + "M" + (cx - r) + " " + (cy + r) + "L" + (cx + r) + " " + (cy - r));
+      mark.setAttribute("stroke", color);
+    }
   };
 
   // ------------------------------------------------------------------ vision: threshold
@@ -1456,6 +2167,11 @@
       prepareArm: prepareArm, linkFrames: linkFrames, fk: fk, skeleton: skeleton, ikPlanar3: ikPlanar3, ikPuma560: ikPuma560,
       linearJacobian: linearJacobian, svd2: svd2, charRoots: charRoots, classify: classify, freeResponse: freeResponse,
       histogram: histogram, makeFFT: makeFFT, fft2: fft2, filterReal: filterReal,
+      prepareDynamics: prepareDynamics, newtonEuler: function (c, q, qd, qdd, g) { return newtonEuler(c, q, qd, qdd, g, linkTerms(c, q)); },
+      massMatrix: function (c, q) { return massMatrix(c, linkTerms(c, q)); }, forwardDynamics: forwardDynamics,
+      simulateArm: simulateArm, cubicVia: cubicVia, lspbVia: lspbVia, evalPath: evalPath, pathPeaks: pathPeaks,
+      forceClosedLoop: forceClosedLoop, forceSteadyStateError: forceSteadyStateError, forceStepResponse: forceStepResponse,
+      criticalForceGain: criticalForceGain,
     },
   };
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", boot);

@@ -3,16 +3,17 @@
 A live slider calls Python on every move, so it needs a running kernel.  The
 HTML book has none.  There, each chapter's explorer has a counterpart that
 computes in the reader's page: ``fk_web``, ``ik_web``, ``puma_ik_web``,
-``rotation_web``, ``ellipse_web``, ``pd_web``, ``threshold_web`` and
-``filter_web`` return a :class:`robolib.widgets.web.WebExplorer`, which holds
-only the data the page needs (a DH table, joint limits, gains, an image's
-pixels) as JSON, with a PNG still for the PDF.  One JavaScript module,
+``rotation_web``, ``ellipse_web``, ``torque_web``, ``via_web``, ``pd_web``,
+``force_web``, ``threshold_web`` and ``filter_web`` return a
+:class:`robolib.widgets.web.WebExplorer`, which holds only the data the page
+needs (a DH table and mass properties, joint limits, via points, gains, an
+image's pixels) as JSON, with a PNG still for the PDF.  One JavaScript module,
 ``book/assets/explorers.js``, ports the robolib functions they show and draws
 the sliders, the picture and the live readout; ``tests/browser/test_explorers.py``
 checks its numbers against robolib's.
 
 :func:`scrubber` is the older way, kept for what is not worth computing in the
-page (the Chapter 6 torque simulation): it renders one picture per value of a
+page (no chapter uses it now): it renders one picture per value of a
 parameter ahead of time and embeds them, with a range input and a few lines
 of inline JavaScript that swap the picture.  The output is self-contained: it
 makes no network request and works offline.
@@ -316,9 +317,14 @@ _EXPLORERS = {
     "ellipse_web": "dynamics",
     "torque_explorer": "dynamics",
     "torque_scrubber": "dynamics",
+    "torque_web": "dynamics",
+    "via_explorer": "trajectory",
+    "via_web": "trajectory",
     "pd_explorer": "control",
     "pd_scrubber": "control",
     "pd_web": "control",
+    "force_explorer": "force",
+    "force_web": "force",
     "threshold_explorer": "vision",
     "threshold_scrubber": "vision",
     "threshold_web": "vision",

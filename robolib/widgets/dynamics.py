@@ -6,10 +6,12 @@
   unit joint rates |qd| = 1 can produce, and its **force ellipse**, the tip
   forces F that unit joint torques |J^T F| = 1 can hold.  The two share
   their axes, with reciprocal lengths.
-* :func:`torque_explorer` (live) and :func:`torque_scrubber` (kernel-free):
-  constant joint torques drive a simulation (RK4, :func:`robolib.dynamics.simulate`)
-  of a planar arm under gravity (2 s at 10 ms steps by default); the figure
-  shows the arm every 0.1 s and the joint angles against time.
+* :func:`torque_explorer` (live), :func:`torque_web` (computed in the HTML
+  book's page, which ports the Newton-Euler forward dynamics and the RK4 steps)
+  and :func:`torque_scrubber` (pre-rendered, kept for callers): constant joint
+  torques drive a simulation (RK4, :func:`robolib.dynamics.simulate`) of a
+  planar arm under gravity (2 s at 10 ms steps by default); the figure shows
+  the arm every 0.1 s and the joint angles against time.
 
 Each view draws into a plain matplotlib ``Figure`` on the Agg canvas; the
 live explorers show it as a PNG in an ``ipywidgets.Image``.
@@ -38,6 +40,7 @@ __all__ = [
     "TorqueView",
     "torque_explorer",
     "torque_scrubber",
+    "torque_web",
 ]
 
 #: Colour of the velocity ellipse and its axes.
@@ -546,7 +549,7 @@ class TorqueView:
 def torque_explorer(arm: SerialArm, q0: ArrayLike, tau_max: float = 40.0, **view_options):
     """Live: one slider per joint torque (N m, constant in time); the simulated motion is redrawn on each move.
 
-    Needs a running kernel; :func:`torque_scrubber` is the kernel-free counterpart.
+    Needs a running kernel; :func:`torque_web` is the kernel-free counterpart.
     The sliders update on release (``continuous_update=False``), since each
     move runs a simulation.
 
@@ -661,6 +664,125 @@ def torque_scrubber(
         view.update(t)
 
     return scrubber(view.fig, update, list(values), f"τ{joint + 1} (N m)", fmt="{:.1f}", alt=alt)
+
+
+def torque_web(
+    arm: SerialArm,
+    q0: ArrayLike,
+    tau: ArrayLike | None = None,
+    tau_max: float = 50.0,
+    duration: float = 2.0,
+    dt: float = 0.01,
+    gravity: ArrayLike = (0.0, -9.81, 0.0),
+    strobe: float = 0.1,
+    title: str | None = None,
+    caption: str | None = None,
+):
+    """Kernel-free torque-driven simulation that computes in the page: a slider per joint torque, and a time.
+
+    The HTML book's counterpart of :func:`torque_explorer`.  The page gets the
+    arm's DH table and mass properties as JSON and runs its own port of
+    :func:`robolib.dynamics.simulate`: Newton-Euler (Craig eq. 6.45-6.53) for
+    V + G, the mass matrix column by column, the forward dynamics qdd =
+    M^-1 (tau - V - G) (eq. 6.115), and RK4 steps of ``dt`` from rest at
+    ``q0``, as :mod:`robolib.integrate` takes them, on every move.  It draws
+    the arm every ``strobe`` seconds and at the time t of its slider, the
+    tip's path and the joint angles against time, and prints the angles and
+    rates at t and at the end.
+
+    Each torque slider moves in steps of 0.5 N m from -``tau_max`` to
+    ``tau_max``, with the holding torque G_i(q0) as one more stop, so that the
+    torques that keep the arm still are exactly on the sliders.
+
+    Parameters
+    ----------
+    arm : SerialArm
+        A planar arm with revolute joints and masses.
+    q0 : array_like
+        The starting joint angles, rad, shape (n,); the arm starts at rest.
+    tau : array_like, optional
+        The starting torques, N m, shape (n,) (each the nearest stop of its
+        slider); default the holding torques G(q0).
+    tau_max : float, optional
+        The torque sliders' ends, N m.
+    duration : float, optional
+        Simulated time, s, a whole number of steps ``dt``.
+    dt : float, optional
+        The RK4 step, s.
+    gravity : array_like, optional
+        Gravity in the base frame, m/s^2, shape (3,).
+    strobe : float, optional
+        Time between the drawn poses, s.
+    title, caption : str, optional
+        The explorer's title and text description.
+
+    Returns
+    -------
+    robolib.widgets.web.WebExplorer
+        Kind ``"torque"``, with the PNG still of :class:`TorqueView` at the starting torques.
+
+    Raises
+    ------
+    TypeError
+        If ``arm`` is not a ``SerialArm`` or an argument is not numeric.
+    ValueError
+        If the arm is not planar with revolute joints, a shape is wrong,
+        ``duration`` is not a whole number of steps, or a torque lies beyond
+        ``tau_max``.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import planar_2link
+    >>> e = torque_web(planar_2link(1.0, 1.0), [0.0, 0.0], tau=[20.0, 9.81], duration=0.5)
+    >>> [(s["label"], s["values"][s["value"]]) for s in e.data["sliders"][:2]], e.data["steps"]
+    ([('τ1 (N m)', 20.0), ('τ2 (N m)', 9.81)], 50)
+    >>> [round(g, 2) for g in e.data["G"]], e.data["sliders"][2]["label"]
+    ([29.43, 9.81], 'time t (s)')
+    """
+    from .._validate import as_nonnegative, as_positive
+    from ..dynamics import gravity_terms
+    from .web import arm_dynamics_data, setting_text, slider, table_slider, web_explorer
+
+    _check_planar(arm)
+    q0 = as_vector(q0, arm.n, "q0")
+    g = as_vector(gravity, 3, "gravity")
+    dt, duration = as_positive(dt, "dt"), as_positive(duration, "duration")
+    tau_max, strobe = as_positive(tau_max, "tau_max"), as_nonnegative(strobe, "strobe")
+    steps = int(round(duration / dt))
+    if abs(steps * dt - duration) > 1e-9 * duration:
+        raise ValueError(f"duration must be a whole number of steps dt, got duration = {duration:g} s and dt = {dt:g} s")
+    G = gravity_terms(arm, q0, g)
+    tau = G if tau is None else as_vector(tau, arm.n, "tau")
+    if np.any(np.abs(tau) > tau_max) or np.any(np.abs(G) > tau_max):
+        raise ValueError(f"the torques and the holding torques G(q0) = {G.round(4).tolist()} must lie within "
+                         f"±tau_max = {tau_max:g} N m, got tau = {tau.tolist()}")
+    grid = np.round(np.arange(-tau_max, tau_max + 0.25, 0.5), 9)
+    sliders = [table_slider(f"tau{i + 1}", f"τ{i + 1} (N m)", sorted(set(grid.tolist()) | {float(G[i])}), tau[i],
+                            "newton metres", 2) for i in range(arm.n)]
+    tau = np.array([s["values"][s["value"]] for s in sliders])
+    sliders.append(slider("t", "time t (s)", 0.0, steps * dt, dt, steps * dt, "seconds", 2))
+    view = TorqueView(arm, q0, duration=duration, dt=dt, gravity=tuple(g), strobe=strobe, figsize=(8.8, 4.0))
+    view.update(tau)
+    data = {
+        "arm": arm_dynamics_data(arm), "q0": q0, "gravity": g, "dt": dt, "steps": steps, "method": "rk4",
+        "every": view.every, "reach": _reach(arm), "G": G, "sliders": sliders,
+        "labelArm": "The arm at rest at the start, every tenth of a second after it and at the time t, with the tip's path",
+        "labelAngles": "The joint angles against time, with the time t marked",
+    }
+    title = title or "A torque-driven arm, simulated in the page"
+    caption = caption or (
+        f"The {arm.n}-link planar arm starts at rest at joint angles "
+        + ", ".join(f"{np.degrees(q):g}" for q in q0)
+        + " degrees, under gravity, driven by constant joint torques that the sliders set (newton metres); the "
+        f"holding torques G = ({', '.join(f'{x:.2f}' for x in G)}) N m are stops on the sliders. The page simulates "
+        f"{duration:g} s of its motion with the forward dynamics of Craig eq. 6.115 (Newton-Euler and the mass "
+        f"matrix) in RK4 steps of {dt * 1000:g} ms, as robolib.dynamics.simulate does, on every move. Left, the arm "
+        f"every {view.every * dt:g} s (lighter is earlier), at the time t that a third slider sets (dark) and the "
+        "tip's path; right, the joint angles against time with t marked. Below, each joint's angle and rate at t, "
+        "where the tip is, and the angles at the end."
+    )
+    return web_explorer("torque", data, title, caption, view.fig, setting_text(sliders[:-1]))
 
 
 def ellipse_web(

@@ -8,15 +8,15 @@ the desired force steps from 0 to f_d, in closed form
 matplotlib figure, moves only its lines and sends a PNG to an
 ``ipywidgets.Image``, as :mod:`robolib.widgets.control` does; it needs a kernel.
 
-:func:`force_scrubber` is its kernel-free counterpart for the HTML book: one
-picture per value of k_e at fixed gains, embedded with a range input in the
-same HTML as :func:`robolib.widgets.scrubber` makes (so the book's styles and
-browser tests apply to it).  It renders each frame by redrawing only the
-changing lines of one figure, which is about ten times faster than the
-general scrubber's full redraw and crop per frame.
+:func:`force_web` is its kernel-free counterpart for the HTML book: the same
+sliders and menu, with the roots and the response computed in the reader's
+page (``book/assets/explorers.js`` ports the closed loop and its closed-form
+step response).
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -24,7 +24,7 @@ from .. import control as ctl
 from .. import force as fo
 from .._validate import as_positive
 
-__all__ = ["ForceExplorer", "force_explorer", "force_scrubber"]
+__all__ = ["ForceExplorer", "force_explorer", "force_web"]
 
 _COLORS = {
     "underdamped": "tab:orange",
@@ -327,28 +327,38 @@ def force_explorer(
     return box
 
 
-#: The environment stiffnesses (N/m) :func:`force_scrubber` shows by default, from a soft pad to stiff metal.
-SCRUB_STIFFNESSES = (500.0, 1000.0, 2000.0, 5000.0, 10000.0, 20000.0, 50000.0, 100000.0)
-
-
-def force_scrubber(
+def force_web(
     m: float = 2.0,
     f_d: float = 10.0,
+    k_e: float = 5000.0,
     kpf: float = 400.0,
     kvf: float | None = None,
     feedforward: str = "desired",
-    k_e_values=None,
-    initial: float = 5000.0,
+    k_e_range: tuple[float, float] = (100.0, 1e5),
+    kpf_max: float = 2000.0,
+    kvf_max: float = 300.0,
     duration: float = 0.5,
+    probes: tuple[float, ...] = (0.02, 0.05, 0.1),
+    title: str | None = None,
+    caption: str | None = None,
 ):
-    """The kernel-free counterpart of :func:`force_explorer`: a slider over k_e at fixed gains.
+    """Kernel-free force control that computes in the page: k_e, kpf and kvf sliders and a menu for beta.
 
-    One picture of :class:`ForceExplorer` per environment stiffness in
-    ``k_e_values``, pre-rendered and embedded as a :class:`robolib.widgets.Scrubber`
-    that works in the HTML book without a kernel.  By default kvf is the
-    value that makes the loop critically damped at ``initial``
-    (:func:`robolib.force.critical_force_gains`), so the slider shows what
-    happens to gains tuned on one surface when the surface changes.
+    The HTML book's counterpart of :func:`force_explorer`.  The page gets the
+    mass, the desired force and the sliders as JSON and runs its own port of
+    :func:`robolib.force.force_closed_loop`,
+    :func:`~robolib.force.force_steady_state_error`,
+    :func:`~robolib.force.critical_force_gains` and the closed form of
+    :func:`~robolib.force.force_step_response` (the free response of
+    s^2 + b' s + k' of :func:`robolib.control.free_response`, and the name of
+    its damping by :func:`robolib.control.classify`) on every move (Craig
+    Section 11.5).
+
+    k_e moves over the preferred numbers from ``k_e_range[0]`` to
+    ``k_e_range[1]`` (twenty per decade, :func:`robolib.widgets.web.renard_series`):
+    round values on a logarithmic scale.  kpf moves in steps of 10 / s^2, kvf in
+    steps of 1 / s with ``kvf`` itself as one more stop, so that the gains
+    tuned critical on one surface are exactly on the slider.
 
     Parameters
     ----------
@@ -356,74 +366,94 @@ def force_scrubber(
         The mass, kg, > 0.
     f_d : float, optional
         The desired force, N, > 0.
+    k_e : float, optional
+        The starting stiffness, N/m: the nearest of the slider's values.
     kpf : float, optional
-        The force-error gain, 1/s^2.
+        The starting force-error gain, 1/s^2, on the slider's grid of 10.
     kvf : float, optional
-        The force-rate gain, 1/s; default critical at ``initial``.
+        The starting force-rate gain, 1/s; default critical at ``k_e``
+        (:func:`robolib.force.critical_force_gains`).
     feedforward : {"desired", "measured", "none"}, optional
-        The law's term beta.
-    k_e_values : sequence of float, optional
-        The stiffnesses, N/m, at least 2; default :data:`SCRUB_STIFFNESSES`.
-    initial : float, optional
-        The k_e shown first (the nearest of the values), N/m.
+        The starting beta.
+    k_e_range : (float, float), optional
+        The stiffness slider's ends, N/m.
+    kpf_max, kvf_max : float, optional
+        The gain sliders' upper ends (they start at 0).
     duration : float, optional
-        The response's length, s.
+        The response's length, s (400 samples).
+    probes : tuple of float, optional
+        Times, s, at which the readout prints f_e.
+    title, caption : str, optional
+        The explorer's title and text description.
 
     Returns
     -------
-    robolib.widgets.Scrubber
-        Its ``html`` holds one frame per value, its ``still`` the PNG at ``initial``.
+    robolib.widgets.web.WebExplorer
+        Kind ``"force"``, with the PNG still of :class:`ForceExplorer` at the starting values.
 
     Raises
     ------
     TypeError
         If an argument is not a real number.
     ValueError
-        If fewer than 2 values are given, or a value is out of range (as
-        :class:`ForceExplorer` and :func:`robolib.force.force_closed_loop`).
+        If an argument is out of range (as :class:`ForceExplorer` and
+        :func:`robolib.force.force_closed_loop`), ``feedforward`` is unknown,
+        or a starting gain lies beyond its slider.
 
     Examples
     --------
     >>> import matplotlib; matplotlib.use("Agg")
-    >>> s = force_scrubber(k_e_values=[2000.0, 20000.0])
-    >>> s.html.count("data:image/png;base64,"), 'type="range"' in s.html, s.still[1:4]
-    (3, True, b'PNG')
-    >>> force_scrubber(k_e_values=[5000.0])
-    Traceback (most recent call last):
-        ...
-    ValueError: k_e_values must hold at least 2 stiffnesses, got 1
+    >>> e = force_web()
+    >>> ke, kpf, kvf = e.data["sliders"]
+    >>> ke["values"][ke["value"]], kpf["value"], round(kvf["values"][kvf["value"]], 4)
+    (5000.0, 400.0, 107.7033)
+    >>> len(ke["values"]), ke["values"][:4], kvf["values"][106:110]
+    (61, [100.0, 112.0, 125.0, 140.0], [106.0, 107.0, 107.70329614269008, 108.0])
     """
-    import base64
+    from .web import renard_series, slider, table_slider, web_explorer
 
-    from . import STILL_NOTE, figure_to_png, frame_scrubber
-
-    values = [float(v) for v in (SCRUB_STIFFNESSES if k_e_values is None else k_e_values)]
-    if len(values) < 2:
-        raise ValueError(f"k_e_values must hold at least 2 stiffnesses, got {len(values)}")
-    for v in values:
-        as_positive(v, "k_e")
-    initial = as_positive(initial, "initial")
+    m, f_d = as_positive(m, "m"), as_positive(f_d, "f_d")
+    k_e = as_positive(k_e, "k_e")
+    feedforward = fo._feedforward(feedforward)
+    ke_values = renard_series(*(as_positive(v, "k_e_range") for v in k_e_range), per_decade=20)
+    ke_slider = table_slider("ke", "k_e (N/m)", ke_values, k_e, "newtons per metre", 0)
+    k_e = ke_slider["values"][ke_slider["value"]]
     if kvf is None:
-        kvf = fo.critical_force_gains(m, initial, kpf, feedforward)[1]
-    ex = ForceExplorer(m, f_d, duration=duration, k_e_max=max(values), kpf_max=max(kpf, 1.0),
-                       kvf_max=max(kvf, 1.0))
-    beta = {"desired": "f_d", "measured": "f_e", "none": "0"}[feedforward]
-    frames = ["data:image/png;base64," + base64.b64encode(ex.render(v, kpf, kvf, feedforward)).decode("ascii")
-              for v in values]
-    labels = [f"{v:g}" for v in values]
-    start = int(np.argmin([abs(v - initial) for v in values]))
-    label = f"k_e (N/m), with kpf = {kpf:g}, kvf = {kvf:.4g}, β = {beta}"
-    kinds = [ex.draw(v, kpf, kvf, feedforward) for v in values]
-    alt = (
-        f"Left: the two roots of the force loop in the complex plane; right: the contact force after f_d = {f_d:g} N "
-        f"is commanded from light contact, with kpf = {kpf:g}, kvf = {kvf:.4g} and beta = {beta}, for the chosen "
-        f"environment stiffness k_e from {labels[0]} to {labels[-1]} N/m. The response is "
-        + ", ".join(f"{kind} at {lab}" for kind, lab in zip(kinds, labels))
-        + " N/m: the stiffer the surface, the further the roots move up the imaginary axis and the more the force rings."
+        kvf = fo.critical_force_gains(m, k_e, kpf, feedforward)[1]
+    kpf_max, kvf_max = as_positive(kpf_max, "kpf_max"), as_positive(kvf_max, "kvf_max")
+    if not 0 <= kpf <= kpf_max or not 0 <= kvf <= kvf_max:
+        raise ValueError(f"kpf and kvf must start on their sliders, 0 to {kpf_max:g} and 0 to {kvf_max:g}, "
+                         f"got {kpf:g} and {kvf:g}")
+    grid = [float(v) for v in np.arange(0.0, math.floor(kvf_max) + 1.0)]
+    kvf_values = sorted(set(grid) | {float(kvf)})
+    sliders = [
+        ke_slider,
+        slider("kpf", "kpf (1/s²)", 0.0, kpf_max, 10.0, kpf, "per second squared", 0),
+        table_slider("kvf", "kvf (1/s)", kvf_values, kvf, "per second", 2),
+    ]
+    kpf = sliders[1]["value"]
+    ex = ForceExplorer(m, f_d, duration=duration, k_e_max=ke_values[-1], kpf_max=kpf_max, kvf_max=kvf_max,
+                       figsize=(9.4, 3.7))
+    kind = ex.draw(k_e, kpf, kvf, feedforward)
+    names = {"desired": "β = f_d (desired)", "measured": "β = f_e (measured)", "none": "β = 0 (none)"}
+    data = {
+        "m": m, "fd": f_d, "duration": float(duration), "samples": 400, "feedforward": feedforward,
+        "options": [[k, names[k]] for k in fo.FEEDFORWARD], "probes": [float(t) for t in probes],
+        "keMax": ke_values[-1], "kpfMax": kpf_max, "kvfMax": kvf_max, "sliders": sliders,
+        "labelRoots": "The two roots of the force loop in the complex s-plane, as crosses coloured by the damping",
+        "labelResponse": f"The contact force f_e against time after f_d = {f_d:g} N is commanded from light contact",
+    }
+    title = title or "Force control of a mass on a spring, computed in the page"
+    caption = caption or (
+        f"A mass of {m:g} kg pressing on an environment of stiffness k_e, under Craig's force law with the gains kpf "
+        f"and kvf, after the desired force steps to f_d = {f_d:g} N from light contact at rest. Three sliders set "
+        "k_e (newtons per metre, on a logarithmic scale), kpf (per second squared) and kvf (per second); a menu sets "
+        "the feedforward term beta: f_d, the measured force f_e, or nothing. Left, the two roots of the force loop "
+        "s^2 + b' s + k' = 0 in the s-plane; right, the contact force against time, with f_d and the force at rest. "
+        "Below, b' and k', the roots, the damping ratio and natural frequency, the name of the damping, the "
+        "steady-state error, the force at three times and its peak, and the kvf that would be critically damped on "
+        "this surface, all computed in the page (Craig Section 11.5)."
     )
-    ex.draw(values[start], kpf, kvf, feedforward)  # the still, with the line the book's PDF shows under it
-    note = ex.fig.text(0.01, 0.005, STILL_NOTE.format(f"k_e = {labels[start]} N/m").replace("\n", " "),
-                       fontsize=8, style="italic", color="0.3")
-    still = figure_to_png(ex.fig, ex.dpi)
-    note.remove()
-    return frame_scrubber(frames, labels, label, start, alt, still)
+    beta = {"desired": "f_d", "measured": "f_e", "none": "0"}[feedforward]
+    setting = f"k_e = {k_e:g} N/m, kpf = {kpf:g}, kvf = {kvf:.4g}, β = {beta} ({kind})"
+    return web_explorer("force", data, title, caption, ex.fig, setting)

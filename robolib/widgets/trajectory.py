@@ -5,19 +5,22 @@ ways: cubics with Craig's heuristic via velocities, cubics with continuous
 acceleration (the clamped spline), and linear segments with parabolic blends
 (Craig Sec. 7.3).  :func:`via_explorer` puts a slider on every interior via
 point and a choice of scheme above the picture; it needs a running kernel.
-:func:`via_scrubber` is its kernel-free counterpart for the HTML book: one
-via point on a pre-rendered slider, the three schemes drawn together.
+:func:`via_web` is its kernel-free counterpart for the HTML book: the page
+computes the three schemes itself (``book/assets/explorers.js`` ports
+:func:`robolib.trajectory.cubic_via` and :func:`robolib.trajectory.lspb_via`),
+with every via point, one via time and the blend acceleration on sliders.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
 
 from .. import trajectory as tr
 
-__all__ = ["ViaExplorer", "via_explorer", "via_scrubber", "via_paths", "SCHEMES"]
+__all__ = ["ViaExplorer", "via_explorer", "via_web", "via_paths", "SCHEMES"]
 
 #: The schemes the explorer offers, by the name on its buttons.
 SCHEMES = ("heuristic", "continuous", "lspb")
@@ -323,6 +326,10 @@ SCHEME_NAMES = {"heuristic": "cubics, heuristic velocities", "continuous": "cubi
                 "lspb": "linear segments, parabolic blends"}
 
 
+#: The short names of the schemes, for the rows of a table.
+SCHEME_SHORT = {"heuristic": "cubics, heuristic", "continuous": "cubics, continuous", "lspb": "LSPB"}
+
+
 def via_paths(points: Sequence[float], times: Sequence[float], acc: float = 400.0) -> dict:
     """The path through ``points`` (degrees) at ``times`` (s) in each scheme of :data:`SCHEMES`, by legend name.
 
@@ -362,117 +369,148 @@ def via_paths(points: Sequence[float], times: Sequence[float], acc: float = 400.
     return out
 
 
-def via_scrubber(
-    points: Sequence[float],
-    times: Sequence[float],
-    via: int,
-    values: Sequence[float],
-    alt: str,
-    acc: float = 400.0,
-    figsize: tuple[float, float] = (7.5, 8.0),
-    dpi: float = 90,
+def via_web(
+    points: Sequence[float] = (10.0, 40.0, 60.0, 20.0, 30.0),
+    times: Sequence[float] = (0.0, 1.0, 2.5, 3.5, 5.0),
+    acc: float = 150.0,
+    span: float = 60.0,
+    timed: int | None = None,
+    acc_range: tuple[float, float] = (50.0, 1000.0),
+    t: float | None = None,
+    samples: int = 301,
+    title: str | None = None,
+    caption: str | None = None,
 ):
-    """Kernel-free: move the via point ``via`` over ``values`` (degrees) and see the three schemes redrawn.
+    """Kernel-free via points that compute in the page: the three schemes of :data:`SCHEMES`, redrawn live.
 
-    Every frame draws position, velocity and acceleration of the path in the
-    three schemes of :data:`SCHEMES` (an LSPB too slow for the points is left
-    out, and the title says so), with the via points; the axes keep one range
-    over all the frames, so that only the curves move.
+    The HTML book's counterpart of :func:`via_explorer`.  The page gets the via
+    points and times as JSON and runs its own port of
+    :func:`robolib.trajectory.cubic_via` (Craig's heuristic velocities and the
+    velocities of continuous acceleration, eq. 7.11 per segment) and of
+    :func:`robolib.trajectory.lspb_via` (eq. 7.24-7.26) on every move, as
+    :func:`via_paths` makes them: a slider on every interior via point
+    (degrees), one on the time of the via point ``timed``, one on the LSPB's
+    blend acceleration and one on a time t at which the readout gives each
+    scheme's position, velocity and acceleration.  Beside them: the three
+    schemes' position, velocity and acceleration against time, the velocities
+    at the via points, the peak speed and acceleration of each scheme, the
+    blend times, and why the LSPB cannot be made when its acceleration is too
+    small.
 
     Parameters
     ----------
-    points : sequence of float
-        The via points, degrees, k >= 3.
-    times : sequence of float
+    points : sequence of float, optional
+        The via points, degrees, k >= 3: start, interior points, goal.
+    times : sequence of float, optional
         Their times, s, increasing.
-    via : int
-        The index of the interior via point that the slider moves, 1 ... k - 2.
-    values : sequence of float
-        Its values, degrees, at least 2: one frame each.
-    alt : str
-        Alt text for the picture (required).
     acc : float, optional
-        The blend acceleration of the LSPB, deg/s^2.
-    figsize : tuple of float, optional
-        (width, height) in inches.
-    dpi : float, optional
-        Pixels per inch of each frame (90 fills the book's column).
+        The starting blend acceleration of the LSPB, deg/s^2, on the slider's
+        grid of 10 deg/s^2 within ``acc_range``.
+    span : float, optional
+        How far each via point's slider reaches either side of its point, degrees.
+    timed : int, optional
+        The interior via point whose time has a slider; default the middle one,
+        ``len(points) // 2``.
+    acc_range : (float, float), optional
+        The blend acceleration slider's ends, deg/s^2.
+    t : float, optional
+        Where the time slider starts, s; default the time of ``timed``.
+    samples : int, optional
+        Sample times of the drawn curves (the breaks are added to them).
+    title, caption : str, optional
+        The explorer's title and text description.
 
     Returns
     -------
-    robolib.widgets.Scrubber
-        One frame per value.
+    robolib.widgets.web.WebExplorer
+        Kind ``"via"``, with a PNG still of the three schemes at the starting points.
 
     Raises
     ------
+    TypeError
+        If an argument is not numeric.
     ValueError
-        If ``via`` is not an interior via point, there are fewer than 2
-        values, ``alt`` is empty, or ``acc`` is too small for an LSPB through
-        the points as given.
+        For fewer than 3 points, times that do not increase, a ``timed`` that is
+        not an interior via point, an ``acc`` outside ``acc_range``, or an
+        ``acc`` too small for an LSPB through the points as given.
 
     Examples
     --------
-    Rendering the frames takes a second or two, too long for a doctest (the
-    Chapter 7 notebook and ``tests/test_figures_trajectory.py`` run it).  The
-    check on ``via``:
-
-    >>> via_scrubber([10, 40, 60], [0, 1, 2], via=0, values=[0, 10], alt="paths")
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> e = via_web()
+    >>> [(s["name"], s["min"], s["max"], s["value"]) for s in e.data["sliders"]][:4]
+    [('via1', -20.0, 100.0, 40.0), ('via2', 0.0, 120.0, 60.0), ('via3', -40.0, 80.0, 20.0), ('time2', 1.25, 3.25, 2.5)]
+    >>> e.kind, e.data["timed"], [s["name"] for s in e.data["sliders"]][4:]
+    ('via', 2, ['acc', 't'])
+    >>> via_web([10, 40, 60], [0, 1, 2], timed=0)
     Traceback (most recent call last):
         ...
-    ValueError: via must be an interior via point, 1 to 1, got 0
+    ValueError: timed must be an interior via point, 1 to 1, got 0
     """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
+    from .._validate import as_positive
     from ..figures.trajectory import profiles
-    from . import scrubber
+    from .web import setting_text, slider, web_explorer
 
     P, T, _ = tr._via_points(points, times)
+    if P.shape[1] != 1:
+        raise ValueError(f"points must be one joint's via points, shape (k,), got shape {np.shape(points)}")
     k = len(T)
-    if isinstance(via, bool) or not isinstance(via, (int, np.integer)) or not 1 <= via <= k - 2:
-        raise ValueError(f"via must be an interior via point, 1 to {k - 2}, got {via!r}")
-    base = P[:, 0].copy()
-    values = [float(v) for v in values]
-    t = np.linspace(T[0], T[-1], 400)
-
-    def frame(v):
-        p = base.copy()
-        p[via] = v
-        return p, via_paths(p, T, acc)
-
-    # one range per panel over every frame, so that the axes stand still while the slider moves
-    lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
-    for v in values:
-        p, paths = frame(v)
-        for traj in paths.values():
-            for i, y in enumerate(traj(t)):
-                lo[i], hi[i] = min(lo[i], y.min()), max(hi[i], y.max())
-        lo[0], hi[0] = min(lo[0], p.min()), max(hi[0], p.max())
-    pad = 0.08 * (hi - lo)
-
-    fig = Figure(figsize=figsize)
+    if k < 3:
+        raise ValueError(f"points must hold at least 3 points (one via point to move), got {k}")
+    if timed is None:
+        timed = k // 2
+    if isinstance(timed, bool) or not isinstance(timed, (int, np.integer)) or not 1 <= timed <= k - 2:
+        raise ValueError(f"timed must be an interior via point, 1 to {k - 2}, got {timed!r}")
+    timed = int(timed)
+    acc, span = as_positive(acc, "acc"), as_positive(span, "span")
+    lo_acc, hi_acc = (as_positive(a, "acc_range") for a in acc_range)
+    if not lo_acc <= acc <= hi_acc:
+        raise ValueError(f"acc must lie in acc_range, {lo_acc:g} to {hi_acc:g} deg/s^2, got {acc:g}")
+    p = P[:, 0]
+    paths = via_paths(p, T, acc)
+    if len(paths) < len(SCHEMES):
+        raise ValueError(f"acc = {acc:g} deg/s^2 is too small for an LSPB through the points as given, {p.tolist()}")
+    gap = T[timed + 1] - T[timed - 1]
+    t_lo = math.ceil((T[timed - 1] + 0.1 * gap) / 0.05 - 1e-9) * 0.05
+    t_hi = math.floor((T[timed + 1] - 0.1 * gap) / 0.05 + 1e-9) * 0.05
+    sliders = [slider(f"via{i}", f"via {i} (deg)", p[i] - span, p[i] + span, 1.0, p[i], "degrees", 0)
+               for i in range(1, k - 1)]
+    sliders += [
+        slider(f"time{timed}", f"time of via {timed} (s)", t_lo, t_hi, 0.05, T[timed], "seconds", 2),
+        slider("acc", "blend q̈ (deg/s²)", lo_acc, hi_acc, 10.0, acc, "degrees per second squared", 0),
+        slider("t", "time t (s)", T[0], T[-1], 0.01, T[timed] if t is None else t, "seconds", 2),
+    ]
+    data = {
+        "points": p, "times": T, "acc": acc, "timed": timed, "samples": int(samples), "sliders": sliders,
+        "schemes": [[s, SCHEME_NAMES[s], SCHEME_SHORT[s]] for s in SCHEMES],
+        "labelQ": "Position against time of the three schemes, with the via points as circles",
+        "labelV": "Velocity against time of the three schemes",
+        "labelA": "Acceleration against time of the three schemes",
+    }
+    fig = Figure(figsize=(7.5, 7.4))
     FigureCanvasAgg(fig)
     axes = fig.subplots(3, 1, sharex=True)
-    start, paths = frame(base[via])
-    if len(paths) < len(SCHEMES):
-        raise ValueError(f"acc = {acc:g} deg/s^2 is too small for an LSPB through the points as given, {base.tolist()}")
-    drawn = profiles(axes, paths, t, points=(T, start))  # the curves are drawn once; each frame moves their data
-    for i, ax in enumerate(axes):
-        ax.set_ylim(lo[i] - pad[i], hi[i] + pad[i])
-        ax.grid(True, alpha=0.3)
+    tt = np.linspace(T[0], T[-1], 400)
+    profiles(axes, paths, tt, points=(T, p))
     axes[0].get_legend().remove()  # one legend above the panels, where no curve can run under it
     fig.legend(*axes[0].get_legend_handles_labels(), loc="upper center", ncol=2, fontsize=10, frameon=False)
-    title = axes[0].set_title(" ", fontsize=11)
-    fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.92))
-
-    def update(v):
-        p, paths = frame(v)
-        for j, name in enumerate(SCHEME_NAMES.values()):
-            curves = paths[name](t) if name in paths else ([], [], [])
-            for key, y in zip(("q", "qd", "qdd"), curves):
-                drawn[key][j].set_data(t[: len(y)], y)
-        drawn["points"].set_data(T, p)
-        missing = "" if len(paths) == len(SCHEMES) else f"; {acc:g} deg/s² is too small for an LSPB here"
-        title.set_text(f"via point {via} at {v:g}°{missing}")
-
-    return scrubber(fig, update, values, f"via {via} (deg)", fmt="{:g}", alt=alt, dpi=dpi)
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.91))
+    title = title or "Via points, computed in the page: three schemes through the same points"
+    inner = ", ".join(f"{v:g}" for v in p[1:-1])
+    caption = caption or (
+        f"One joint's path through {k} points, {p[0]:g} degrees at {T[0]:g} s to {p[-1]:g} degrees at {T[-1]:g} s, "
+        f"with the via points {inner} degrees in between, drawn three ways: cubics with Craig's heuristic via "
+        "velocities (solid), cubics with the velocities that make the acceleration continuous (dashed), and "
+        "linear segments with parabolic blends (dash-dotted). Sliders move each via point (degrees), the time of "
+        f"via {timed} (seconds), the blends' acceleration (degrees per second squared) and a time t. Three plots "
+        "show position, velocity and acceleration against time. Below, a table gives each scheme's position, "
+        "velocity and acceleration at t and its peak speed and acceleration; then the velocities at the via points, "
+        "the blend times, and a message when the acceleration is too small for the blends. All of it is computed "
+        "in the page with the formulas of robolib.trajectory (Craig eq. 7.11 and 7.24-7.26)."
+    )
+    return web_explorer("via", data, title, caption, fig, setting_text(sliders[:-1]))

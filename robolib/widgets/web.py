@@ -41,7 +41,8 @@ import numpy as np
 
 from . import STILL_NOTE, figure_to_png
 
-__all__ = ["WebExplorer", "web_explorer", "still_png", "slider", "arm_data", "joint_sliders", "setting_text", "TEXT", "MARKER", "KINDS"]
+__all__ = ["WebExplorer", "web_explorer", "still_png", "slider", "table_slider", "arm_data", "arm_dynamics_data",
+           "joint_sliders", "renard_series", "setting_text", "TEXT", "MARKER", "KINDS"]
 
 #: The plain-text representation of every explorer (what nbval and a terminal see).
 TEXT = "Explorer (computes in the page of the HTML book, without a kernel; shown as HTML)"
@@ -50,7 +51,7 @@ TEXT = "Explorer (computes in the page of the HTML book, without a kernel; shown
 MARKER = "robolib-explorer"
 
 #: The kinds ``explorers.js`` knows, one per explorer.
-KINDS = ("fk", "ik_planar", "ik_puma", "rotation", "ellipse", "pd", "threshold", "filter")
+KINDS = ("fk", "ik_planar", "ik_puma", "rotation", "ellipse", "torque", "via", "pd", "force", "threshold", "filter")
 
 #: What the page says where the JavaScript module is not loaded (JupyterLab, a notebook viewer).
 FALLBACK = (
@@ -303,6 +304,101 @@ def slider(name: str, label: str, lo: float, hi: float, step: float, value: floa
             "value": round(value, digits), "unit": unit, "digits": int(digits)}
 
 
+def table_slider(name: str, label: str, values, value: float, unit: str = "", digits: int = 0) -> dict:
+    """A slider over a table of values (a logarithmic series, say): the range input holds the index.
+
+    The page shows ``values[index]`` beside the slider and tells screen
+    readers that number with its unit; the explorer computes with it.  Use it
+    where round numbers on a logarithmic scale matter (k_e = 5000 N/m exactly),
+    which a slider over log10 values cannot give.
+
+    Parameters
+    ----------
+    name : str
+        The key the page's readout and the tests use.
+    label : str
+        The visible label, with its unit, e.g. ``"k_e (N/m)"``.
+    values : sequence of float
+        The values in slider order, at least 2, increasing.
+    value : float
+        The starting value: the nearest of ``values``.
+    unit : str, optional
+        The unit a screen reader says after the value.
+    digits : int, optional
+        Decimals shown beside the slider.
+
+    Returns
+    -------
+    dict
+        As :func:`slider` (``min`` 0, ``max`` len(values) - 1, ``step`` 1, ``value``
+        the starting index), with ``scale = "table"`` and the ``values``.
+
+    Raises
+    ------
+    ValueError
+        If there are fewer than 2 values, or they do not increase.
+
+    Examples
+    --------
+    >>> s = table_slider("ke", "k_e (N/m)", [1000, 2000, 5000, 10000], 5000, "newtons per metre")
+    >>> s["min"], s["max"], s["value"], s["values"][s["value"]], s["scale"]
+    (0.0, 3.0, 2, 5000.0, 'table')
+    >>> table_slider("x", "x (m)", [1.0, 1.0], 1.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: slider 'x': need at least 2 increasing values, got [1.0, 1.0]
+    """
+    vals = [float(v) for v in values]
+    if len(vals) < 2 or any(b <= a for a, b in zip(vals, vals[1:])) or not all(map(math.isfinite, vals)):
+        raise ValueError(f"slider {name!r}: need at least 2 increasing values, got {vals}")
+    index = int(np.argmin([abs(v - float(value)) for v in vals]))
+    return {"name": name, "label": label, "min": 0.0, "max": float(len(vals) - 1), "step": 1.0, "value": index,
+            "unit": unit, "digits": int(digits), "scale": "table", "values": vals}
+
+
+def renard_series(lo: float, hi: float, per_decade: int = 10) -> list:
+    """The preferred numbers (Renard series R5, R10, R20: 1, 1.25, 1.6, 2, 2.5, ...) from ``lo`` to ``hi``.
+
+    Round numbers evenly spaced on a logarithmic scale, for :func:`table_slider`.
+
+    Parameters
+    ----------
+    lo, hi : float
+        The ends, > 0; each is included when it is one of the series' numbers.
+    per_decade : {5, 10, 20}, optional
+        How many numbers per factor of ten.
+
+    Returns
+    -------
+    list of float
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``per_decade`` or ends that are not 0 < lo < hi.
+
+    Examples
+    --------
+    >>> renard_series(100, 1000)
+    [100.0, 125.0, 160.0, 200.0, 250.0, 315.0, 400.0, 500.0, 630.0, 800.0, 1000.0]
+    >>> renard_series(1, 10, 5)
+    [1.0, 1.6, 2.5, 4.0, 6.3, 10.0]
+    """
+    base = {5: (1, 1.6, 2.5, 4, 6.3), 10: (1, 1.25, 1.6, 2, 2.5, 3.15, 4, 5, 6.3, 8),
+            20: (1, 1.12, 1.25, 1.4, 1.6, 1.8, 2, 2.24, 2.5, 2.8, 3.15, 3.55, 4, 4.5, 5, 5.6, 6.3, 7.1, 8, 9)}
+    if per_decade not in base:
+        raise ValueError(f"per_decade must be 5, 10 or 20, got {per_decade!r}")
+    if not 0 < lo < hi:
+        raise ValueError(f"need 0 < lo < hi, got lo = {lo}, hi = {hi}")
+    out = []
+    for e in range(math.floor(math.log10(lo)) - 1, math.ceil(math.log10(hi)) + 1):
+        for b in base[per_decade]:
+            v = float(f"{b * 10.0 ** e:.6g}")
+            if lo * (1 - 1e-12) <= v <= hi * (1 + 1e-12):
+                out.append(v)
+    return out
+
+
 def arm_data(arm) -> dict:
     """The arm as ``explorers.js`` reads it: the modified DH table, joint types, tool and joint limits.
 
@@ -335,6 +431,35 @@ def arm_data(arm) -> dict:
         "tool": None if arm.tool is None else arm.tool.tolist(),
         "qlim": qlim,
     }
+
+
+def arm_dynamics_data(arm) -> dict:
+    """:func:`arm_data` with each link's mass properties, for the page's Newton-Euler.
+
+    Parameters
+    ----------
+    arm : robolib.kinematics.SerialArm
+
+    Returns
+    -------
+    dict
+        :func:`arm_data`'s keys, and ``mass`` (kg per link), ``com`` (the
+        centre of mass in the link's frame, m, per link) and ``inertia`` (the
+        3 x 3 inertia tensor about the centre of mass in the link's frame,
+        kg m^2, per link, row by row as 9 numbers).
+
+    Examples
+    --------
+    >>> from robolib.models import planar_2link
+    >>> d = arm_dynamics_data(planar_2link(1.0, 0.5, 2.0, 1.0))
+    >>> d["mass"], d["com"], d["inertia"][0][:3]
+    ([2.0, 1.0], [[1.0, 0.0, 0.0], [0.5, 0.0, 0.0]], [0.0, 0.0, 0.0])
+    """
+    out = arm_data(arm)
+    out["mass"] = [float(link.mass) for link in arm.links]
+    out["com"] = [[float(c) for c in link.com] for link in arm.links]
+    out["inertia"] = [[float(c) for c in np.asarray(link.inertia).ravel()] for link in arm.links]
+    return out
 
 
 def joint_sliders(arm, q0) -> list:
@@ -375,11 +500,14 @@ def setting_text(sliders) -> str:
 
     >>> setting_text([slider("q1", "θ1 (deg)", -180, 180, 1, 30), slider("x", "x (m)", -1, 1, 0.001, 0.25)])
     'θ1 = 30°, x = 0.250 m'
+    >>> setting_text([table_slider("ke", "k_e (N/m)", [1000, 5000], 5000)])
+    'k_e = 5000 N/m'
     """
     parts = []
     for s in sliders:
         name, _, unit = s["label"].partition(" (")
         unit = unit.rstrip(")")
-        value = f"{s['value']:.{s['digits']}f}"
+        v = s["values"][int(s["value"])] if s.get("scale") == "table" else s["value"]
+        value = f"{v:.{s['digits']}f}"
         parts.append(f"{name} = {value}°" if unit == "deg" else f"{name} = {value} {unit}".rstrip())
     return ", ".join(parts)

@@ -1,14 +1,17 @@
 """The book's explorers, as a reader uses them: sliders moved in the built pages, numbers checked against robolib.
 
-Serves _build/html on 127.0.0.1 and opens each chapter with an explorer in
-headless Chromium.  For every explorer it moves the page's own sliders (the
+Serves the built book (``_build/html``, or the folder that the environment
+variable ``BOOK_HTML`` names) on 127.0.0.1 and opens each chapter with an
+explorer in headless Chromium.  For every explorer it moves the page's own sliders (the
 native ``<input type="range">``, set as a drag sets it) to seeded random values,
 reads the printed readout back from the page, and compares each number with
 robolib's to the printed digits: forward kinematics with ``robolib.kinematics.fk``,
 the planar and PUMA 560 inverse kinematics with ``robolib.inverse``, the
 readings of a rotation with ``robolib.transforms``, the ellipses with
-``robolib.velocity``, the PD roots and response with ``robolib.control``, the
-threshold's pixel count and histogram with ``robolib.vision`` and OpenCV.  It
+``robolib.velocity``, the torque-driven arm with ``robolib.dynamics.simulate``,
+the via-point paths with ``robolib.trajectory``, the PD roots and response with
+``robolib.control``, the force loop with ``robolib.force``, the threshold's
+pixel count and histogram with ``robolib.vision`` and OpenCV.  It
 also checks that an explorer works at 390 px with touch (a tap on a slider, a
 drag of a 3-D view) and with the keyboard (focus and the arrow keys), and that
 its page asked for nothing outside the book.
@@ -16,6 +19,7 @@ its page asked for nothing outside the book.
 Run `make book` first; `make test` does.
 """
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -23,14 +27,17 @@ import pytest
 from conftest import serve
 
 ROOT = Path(__file__).resolve().parents[2]
-HTML = ROOT / "_build" / "html"
+HTML = Path(os.environ.get("BOOK_HTML", ROOT / "_build" / "html"))
 pytestmark = pytest.mark.skipif(not HTML.joinpath("index.html").exists(), reason="the book is not built: run `make book`")
 
 CH02 = "notebooks/ch02_spatial_descriptions.html"
 CH03 = "notebooks/ch03_forward_kinematics.html"
 CH04 = "notebooks/ch04_inverse_kinematics.html"
 CH05 = "notebooks/ch05_jacobians_statics.html"
+CH06 = "notebooks/ch06_dynamics.html"
+CH07 = "notebooks/ch07_trajectory_generation.html"
 CH09 = "notebooks/ch09_linear_control.html"
+CH11 = "notebooks/ch11_force_control.html"
 VISION = "notebooks/robot_vision.html"
 TRIALS = 4
 
@@ -128,6 +135,19 @@ def slider_values(values, sliders, names=None):
     return [float(str(values[s["name"]])) for s in sliders if names is None or s["name"] in names]
 
 
+def value_of(values, sliders, name):
+    """What the explorer computes with for slider ``name``: its number, or its table's entry (a table slider holds the index)."""
+    (s,) = [s for s in sliders if s["name"] == name]
+    v = float(str(values[name]))
+    return s["values"][int(round(v))] if s.get("scale") == "table" else v
+
+
+def table_index(sliders, name, value):
+    """The index of ``value`` on table slider ``name``."""
+    (s,) = [s for s in sliders if s["name"] == name]
+    return s["values"].index(value)
+
+
 # ----------------------------------------------------------------------------- Chapter 3
 
 
@@ -215,7 +235,7 @@ def test_an_explorer_works_with_the_keyboard(chapter):
     assert c.read(planar) == before
 
 
-@pytest.mark.parametrize("path", [CH02, CH03, CH04, CH05, CH09, VISION])
+@pytest.mark.parametrize("path", [CH02, CH03, CH04, CH05, CH06, CH07, CH09, CH11, VISION])
 def test_every_explorer_is_labelled_and_described_for_screen_readers(chapter, path):
     c = chapter(path)
     for ex in c.explorers:
@@ -465,3 +485,184 @@ def test_filter_results_are_robolibs(chapter):
         assert agree(out["clp"], lp[h // 2, w // 2], 3) and agree(out["chp"], hp[h // 2, w // 2], 3), (shape, exponent, out)
         page_lp = np.array(c.page.evaluate(f"() => Array.from(robolibExplorers.get('{ex['id']}').state.lowpass)"))
         assert np.allclose(page_lp.reshape(h, w), lp, rtol=0, atol=1e-9), (shape, exponent)
+
+
+# ----------------------------------------------------------------------------- Chapter 6
+
+
+def test_torque_driven_arm_is_robolibs_simulation(chapter):
+    from robolib.dynamics import gravity_terms, simulate
+    from robolib.kinematics import fk
+    from robolib.models import planar_2link
+    from robolib.widgets.web import arm_dynamics_data
+
+    c = chapter(CH06)
+    (ex,) = c.of_kind("torque")
+    d = ex["data"]
+    arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    assert d["arm"] == arm_dynamics_data(arm), "the page has the arm of Fig. 6.6, masses included"
+    q0, g, dt, steps = np.array(d["q0"]), d["gravity"], d["dt"], d["steps"]
+    G = gravity_terms(arm, q0, g)
+    assert np.allclose(d["G"], G, rtol=0, atol=1e-12)
+    sl = d["sliders"]
+    rng = np.random.default_rng(6)
+    hold = {"tau1": table_index(sl, "tau1", d["G"][0]), "tau2": table_index(sl, "tau2", d["G"][1]), "t": 2.0}
+    trials = [{}, hold, {**hold, "tau1": 0, "t": 0.37}, {"tau1": len(sl[0]["values"]) - 1, "tau2": 0, "t": 1.5}]
+    trials += [random_values(rng, sl) for _ in range(TRIALS)]
+    for values in trials:
+        out = c.set(ex, values) if values else c.read(ex)
+        values = values or {s["name"]: s["value"] for s in sl}
+        tau = [value_of(values, sl, f"tau{i}") for i in (1, 2)]
+        sim = simulate(arm, tau, q0, np.zeros(2), dt, steps * dt, "rk4", g, progress=False)
+        k = int(round(value_of(values, sl, "t") / dt))
+        deg, rate = np.degrees(sim.q[k]), np.degrees(sim.qd[k])
+        for i in range(2):
+            assert agree(out[f"q{i + 1}"], deg[i], 2) and agree(out[f"qd{i + 1}"], rate[i], 2), (values, out, deg, rate)
+        T = fk(arm, sim.q[k])
+        assert agree(out["x"], T[0, 3], 3) and agree(out["y"], T[1, 3], 3) and agree(out["t"], sim.t[k], 2)
+        for printed, want in zip(out["qend"].split(","), np.degrees(sim.q[-1])):
+            assert agree(printed, want, 2), (values, out["qend"], np.degrees(sim.q[-1]))
+        if values is hold:  # the holding torques hold the arm where it started
+            assert all(agree(out[f"q{i}"], 0.0, 2) for i in (1, 2)), out
+    # the whole run, as drawn, is robolib's
+    q = c.page.evaluate(f"() => robolibExplorers.get('{ex['id']}').state.q")
+    assert np.allclose(q, sim.q, rtol=0, atol=1e-9)
+
+
+# ----------------------------------------------------------------------------- Chapter 7
+
+
+def _peaks(traj):
+    """The largest |qd| and |qdd| of a trajectory, from a dense sampling with both sides of every break."""
+    t = np.r_[np.linspace(traj.t0, traj.tf, 200001), traj.breaks[:, 0], traj.breaks[:, 0] - 1e-9]
+    _, qd, qdd = traj(t[(t >= traj.t0) & (t <= traj.tf)])
+    return np.abs(qd).max(), np.abs(qdd).max()
+
+
+def test_via_point_paths_are_robolibs(chapter):
+    from robolib.widgets.trajectory import SCHEME_NAMES, via_paths
+
+    c = chapter(CH07)
+    (ex,) = c.of_kind("via")
+    d = ex["data"]
+    sl = d["sliders"]
+    rng = np.random.default_rng(7)
+    trials = [{}, {"via2": 30, "t": 1.0}, {"via1": 100, "acc": 50, "t": 2.5}, {"time2": 1.25, "via2": 120, "t": 1.25},
+              {"acc": 1000, "t": 5.0}, {"t": 0.0}]
+    trials += [random_values(rng, sl) for _ in range(TRIALS + 2)]
+    absent = 0
+    for values in trials:
+        out = c.set(ex, values) if values else c.read(ex)
+        # the sliders not moved keep what the last trial left; read every slider back from the page
+        held = {s["name"]: c.page.locator(f"#{ex['id']}-{s['name']}").input_value() for s in sl}
+        P, T = np.array(d["points"]), np.array(d["times"])
+        for i in range(1, len(P) - 1):
+            P[i] = float(held[f"via{i}"])
+        T[d["timed"]] = float(held[f"time{d['timed']}"])
+        acc, t = float(held["acc"]), float(held["t"])
+        paths = via_paths(P, T, acc)
+        assert agree(out["t"], t, 2)
+        for key, name in SCHEME_NAMES.items():
+            if name not in paths:
+                assert key == "lspb" and out[f"q.{key}"] == "—" and "too small" in out["lspb"], (values, out["lspb"])
+                absent += 1
+                continue
+            q, qd, qdd = paths[name](t)
+            vmax, amax = _peaks(paths[name])
+            for slot, want in (("q", q), ("qd", qd), ("qdd", qdd)):
+                assert agree(out[f"{slot}.{key}"], float(want), 2), (values, key, slot, out[f"{slot}.{key}"], want)
+            assert abs(number(out[f"vmax.{key}"]) - vmax) <= 0.005 + 1e-6, (values, key, out[f"vmax.{key}"], vmax)
+            assert abs(number(out[f"amax.{key}"]) - amax) <= 0.005 + 1e-6, (values, key, out[f"amax.{key}"], amax)
+        if SCHEME_NAMES["lspb"] in paths:
+            assert out["lspb"] == ""
+            for i, tb in enumerate(paths[SCHEME_NAMES["lspb"]].info["blend_times"][:, 0]):
+                assert agree(out[f"tb{i}"], tb, 3), (values, i, out[f"tb{i}"], tb)
+        for i in range(1, len(P) - 1):
+            assert agree(out[f"vh{i}"], paths[SCHEME_NAMES["heuristic"]].info["velocities"][i, 0], 2)
+            assert agree(out[f"vc{i}"], paths[SCHEME_NAMES["continuous"]].info["velocities"][i, 0], 2)
+        if values.get("via2") == 30 and len(values) == 2:  # below via 1 (40): the heuristic turns at via 1
+            assert number(out["vh1"]) == 0 and number(out["vh2"]) != 0
+    assert absent >= 1, "no trial made the blends too slow"
+
+
+# ----------------------------------------------------------------------------- Chapter 11
+
+
+def _complex(text):
+    text = text.replace("−", "-").replace(" ", "")
+    if "i" not in text:
+        return number(text), 0.0
+    cut = max(text.rfind("+"), text.rfind("-"))
+    return number(text[:cut]), number(text[cut:-1])
+
+
+def test_force_loop_roots_and_response_are_robolibs(chapter):
+    from robolib import control as ctl
+    from robolib import force as fo
+
+    c = chapter(CH11)
+    (ex,) = c.of_kind("force")
+    d = ex["data"]
+    sl = d["sliders"]
+    assert c.read(ex)["kind"] == "critically damped", "the gains tuned on 5000 N/m start critically damped"
+    rng = np.random.default_rng(11)
+    ke80 = table_index(sl, "ke", 80000.0)
+    trials = [{"ke": ke80, "feedforward": "desired"}, {"feedforward": "measured", "kpf": 0},
+              {"feedforward": "none", "kpf": 400, "kvf": 0}, {"feedforward": "measured", "kpf": 900, "kvf": 60}]
+    trials += [{**random_values(rng, sl), "feedforward": str(rng.choice(fo.FEEDFORWARD))} for _ in range(TRIALS + 2)]
+    seen = set()
+    for values in trials:
+        out = c.set(ex, values)
+        held = {s["name"]: c.page.locator(f"#{ex['id']}-{s['name']}").input_value() for s in sl}
+        ke, kpf, kvf = (value_of(held, sl, n) for n in ("ke", "kpf", "kvf"))
+        ff = c.page.locator(f"#{ex['id']}-feedforward").input_value()
+        b, k = fo.force_closed_loop(d["m"], ke, kpf, kvf, ff)
+        assert agree(out["bp"], b, 2) and agree(out["kp"], k, 2), (values, out)
+        if k == 0:
+            assert out["kind"] == "k′ = 0: no rest state" and out["rest"] == "—", out
+            seen.add("no rest state")
+            continue
+        kind = ctl.classify(1.0, b, k)
+        seen.add(kind)
+        assert out["kind"] == kind, (values, out["kind"], kind)
+        for name, s in zip(("s1", "s2"), ctl.characteristic_roots(1.0, b, k)):
+            re_, im_ = _complex(out[name])
+            assert agree(str(re_), s.real, 3) and agree(str(im_), s.imag, 3), (values, name, out[name], s)
+        assert agree(out["zeta"], ctl.damping_ratio(1.0, b, k), 4) and agree(out["wn"], ctl.natural_frequency(1.0, k), 3)
+        ess = fo.force_steady_state_error(d["m"], ke, kpf, d["fd"], 0.0, ff)
+        assert agree(out["ess"], ess, 3) and agree(out["rest"], d["fd"] - ess, 3), (values, out["ess"], ess)
+        fe = fo.force_step_response(d["m"], ke, kpf, kvf, d["fd"], d["probes"], feedforward=ff)
+        for j, f in enumerate(fe):
+            assert agree(out[f"f{j}"], f, 3), (values, j, out[f"f{j}"], f)
+        ts = c.page.evaluate(f"() => robolibExplorers.get('{ex['id']}').state.t")
+        curve = fo.force_step_response(d["m"], ke, kpf, kvf, d["fd"], ts, feedforward=ff)
+        assert agree(out["peak"], curve.max(), 3)
+        page_fe = c.page.evaluate(f"() => robolibExplorers.get('{ex['id']}').state.fe")
+        assert np.allclose(page_fe, curve, rtol=0, atol=1e-9)
+        assert agree(out["critical"], fo.critical_force_gains(d["m"], ke, kpf, ff)[1], 2)
+    assert {"underdamped", "undamped", "no rest state"} <= seen, seen
+
+
+# ----------------------------------------------------------------------------- the new explorers on a phone and by keyboard
+
+
+@pytest.mark.parametrize("path, kind, name", [(CH06, "torque", "tau1"), (CH07, "via", "via2"), (CH11, "force", "ke")])
+def test_a_computed_explorer_fits_a_phone_and_moves_by_keyboard(chapter, path, kind, name):
+    c = chapter(path, viewport={"width": 390, "height": 844}, has_touch=True, is_mobile=True, device_scale_factor=2)
+    (ex,) = c.of_kind(kind)
+    root = c.page.locator(f"#{ex['id']}")
+    overflow = root.evaluate("el => el.scrollWidth - el.clientWidth")
+    assert overflow <= 1, f"the {kind} explorer is {overflow} px wider than the phone's column"
+    slider = c.page.locator(f"#{ex['id']}-{name}")
+    box = slider.bounding_box()
+    assert box["width"] > 120 and box["height"] >= 24, box
+    for svg in root.locator("svg.rx-svg").all():
+        assert svg.bounding_box()["width"] <= root.bounding_box()["width"] + 1
+    slider.focus()
+    before, value = c.read(ex), float(slider.input_value())
+    c.page.keyboard.press("ArrowRight")
+    assert float(slider.input_value()) > value
+    after = c.read(ex)
+    assert after != before, "the arrow key moved the slider but not the readout"
+    c.page.keyboard.press("ArrowLeft")
+    assert c.read(ex) == before

@@ -1,4 +1,4 @@
-"""What the unit tests share: matplotlib without a display, and a fresh 2-D axes per test."""
+"""What the unit tests share: matplotlib without a display, a fresh 2-D axes per test, and explorers with stills."""
 
 import matplotlib
 
@@ -14,3 +14,11 @@ def ax():
     fig, ax = plt.subplots()
     yield ax
     plt.close(fig)
+
+
+@pytest.fixture(autouse=True)
+def explorer_stills(monkeypatch):
+    """Every explorer draws its PNG still, as when the notebooks' outputs are stored (tools/execute_notebooks.py)."""
+    from robolib.widgets.web import STILLS
+
+    monkeypatch.setenv(STILLS, "1")

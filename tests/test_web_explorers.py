@@ -67,11 +67,28 @@ EXPLORERS = _explorers()
 
 @pytest.fixture(scope="module")
 def built():
-    return {name: make() for name, make in EXPLORERS.items()}
+    with pytest.MonkeyPatch.context() as mp:  # made once for the module, before the autouse fixture sets STILLS
+        mp.setenv(web.STILLS, "1")
+        return {name: make() for name, make in EXPLORERS.items()}
 
 
 def _data(html):
     return json.loads(re.search(r'class="robolib-explorer-data">(.*?)</script>', html, re.S).group(1))
+
+
+def test_a_live_kernel_draws_no_still_and_closes_the_figure(monkeypatch):
+    """Without STILLS set (JupyterLab, nbval) the explorer is the same HTML, without the PDF's picture."""
+    import matplotlib.pyplot as plt
+
+    from robolib.widgets.control import pd_web
+
+    with_still = pd_web(m=1.0, b=1.0, k=1.0, kp=15.0, kv=7.0)
+    monkeypatch.delenv(web.STILLS)
+    before = plt.get_fignums()
+    live = pd_web(m=1.0, b=1.0, k=1.0, kp=15.0, kv=7.0)
+    assert live.still is None and live._repr_png_() is None and with_still.still[:4] == b"\x89PNG"
+    assert live._repr_html_() == with_still._repr_html_()
+    assert plt.get_fignums() == before  # the figure made for the still is not left for the notebook to show
 
 
 @pytest.mark.parametrize("name", sorted(EXPLORERS))

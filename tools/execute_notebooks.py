@@ -2,8 +2,11 @@
 
     python tools/execute_notebooks.py notebooks/ch02_spatial_descriptions.ipynb ...
 
-The stored outputs are what nbval compares and what the HTML book shows, so
-execution is made reproducible: the working directory is notebooks/, no
+The stored outputs are what nbval compares and what the HTML book shows, and
+the PDF is built from them, so the kernel runs with ``ROBOLIB_STILLS=1``: only
+then does an explorer that computes in the page also draw its PNG still, the
+PDF's picture of it (a live kernel in JupyterLab shows the page and skips
+that work).  Execution is made reproducible: the working directory is notebooks/, no
 timing metadata or widget state is stored, and execution counts run 1, 2, ...
 Every PNG is stored with a palette of at most 256 colours (:func:`compact_png`),
 a quarter of the bytes for the same picture, so that the notebooks stay small.
@@ -11,6 +14,7 @@ a quarter of the bytes for the same picture, so that the notebooks stay small.
 
 import base64
 import io
+import os
 import sys
 import time
 from pathlib import Path
@@ -67,7 +71,7 @@ def execute(path):
         store_widget_state=False,
     )
     start = time.perf_counter()
-    client.execute()
+    client.execute(env={**os.environ, "ROBOLIB_STILLS": "1"})
     elapsed = time.perf_counter() - start
     nb.metadata.pop("widgets", None)
     # The kernelspec JupyterLab writes when it starts the venv's kernel: a different one marks the notebook modified.

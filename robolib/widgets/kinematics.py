@@ -563,7 +563,7 @@ def fk_web(
     >>> e = fk_web(planar_3link(0.1, 0.1, 0.05), np.radians([30, 40, 30]))
     >>> e.kind, [s["label"] for s in e.data["sliders"]], e.data["view"]["planar"]
     ('fk', ['θ1 (deg)', 'θ2 (deg)', 'θ3 (deg)'], True)
-    >>> e.still[:4] == b"\\x89PNG", repr(e)
+    >>> e.still is None, repr(e)  # no PNG still unless robolib.widgets.web.STILLS is set
     (True, 'Explorer (computes in the page of the HTML book, without a kernel; shown as HTML)')
     """
     from .web import arm_data, joint_sliders, setting_text, web_explorer

@@ -21,6 +21,10 @@ The output is three representations, like :class:`robolib.widgets.Scrubber`'s:
   the JSON is written with sorted keys), so nbval compares it.
 - ``image/png``: a still of the starting picture with the line of
   :data:`robolib.widgets.STILL_NOTE`, for formats without JavaScript (the PDF).
+  Drawing it is most of an explorer's cost in the kernel, and a live kernel
+  has no use for it (JupyterLab shows the HTML), so it is drawn only when the
+  environment variable :data:`STILLS` is set, as ``tools/execute_notebooks.py``
+  sets it when it stores the outputs the PDF is built from.
 - ``text/plain``: one fixed sentence (:data:`TEXT`).
 
 Chapter modules build their explorers with :func:`web_explorer` (``fk_web``
@@ -35,6 +39,7 @@ import html
 import io
 import json
 import math
+import os
 import textwrap
 
 import numpy as np
@@ -51,6 +56,9 @@ TEXT = "Explorer (computes in the page of the HTML book, without a kernel; shown
 MARKER = "robolib-explorer"
 
 #: The kinds ``explorers.js`` knows, one per explorer.
+#: The environment variable that asks for each explorer's PNG still (any value but "" or "0").
+STILLS = "ROBOLIB_STILLS"
+
 KINDS = ("fk", "ik_planar", "ik_puma", "rotation", "ellipse", "torque", "via", "pd", "force", "threshold", "filter")
 
 #: What the page says where the JavaScript module is not loaded (JupyterLab, a notebook viewer).
@@ -237,7 +245,8 @@ def web_explorer(kind: str, data: dict, title: str, caption: str, still_figure=N
     title, caption : str
         As :class:`WebExplorer`.
     still_figure : matplotlib.figure.Figure, optional
-        The starting picture, for the PNG still; None for no still.
+        The starting picture, for the PNG still; None for no still.  It is
+        drawn only when :data:`STILLS` is set in the environment.
     setting : str, optional
         Where the sliders start, for the still's note.
     dpi : float, optional
@@ -252,11 +261,24 @@ def web_explorer(kind: str, data: dict, title: str, caption: str, still_figure=N
     >>> e = web_explorer("pd", {"m": 1.0}, "PD gains", "Two sliders and a plot.")
     >>> e.still is None, e.kind
     (True, 'pd')
+
+    With a figure, the still is drawn when :data:`STILLS` asks for it:
+
+    >>> import os, matplotlib; matplotlib.use("Agg")
+    >>> from matplotlib.figure import Figure
+    >>> fig = Figure(figsize=(3, 2)); _ = fig.add_subplot().plot([0, 1], [0, 1])
+    >>> os.environ[STILLS] = "1"
+    >>> web_explorer("pd", {"m": 1.0}, "PD gains", "A plot.", fig).still[:4] == b"\\x89PNG"
+    True
+    >>> del os.environ[STILLS]
+    >>> web_explorer("pd", {"m": 1.0}, "PD gains", "A plot.", fig).still is None
+    True
     """
     still = None
     if still_figure is not None:
         try:
-            still = still_png(still_figure, setting, dpi)
+            if os.environ.get(STILLS, "") not in ("", "0"):
+                still = still_png(still_figure, setting, dpi)
         finally:
             import matplotlib.pyplot as plt
 

@@ -5,12 +5,12 @@ import matplotlib
 matplotlib.use("Agg")
 
 import numpy as np  # noqa: E402
-from harness import Row, best_time, once  # noqa: E402
+from harness import Row, best_time  # noqa: E402
 
 from robolib import control as ctl  # noqa: E402
 from robolib.models import planar_2link  # noqa: E402
 from robolib.plotting import use_book_style  # noqa: E402
-from robolib.widgets.control import PDExplorer, pd_scrubber  # noqa: E402
+from robolib.widgets.control import PDExplorer  # noqa: E402
 
 
 def run():
@@ -20,7 +20,6 @@ def run():
     gains = iter(np.tile(np.linspace(1.0, 99.0, 97), 10_000))
     yield Row("control", "PD slider update (roots + response, PNG)", best_time(lambda: ex.render(next(gains), 7.0), repeat=5), "move", goal=0.030)
     yield Row("control", "PD closed-form response, 400 samples", best_time(lambda: ctl.free_response(1.0, 8.0, 16.0, 1.0, 0.0, ex.t)), "call")
-    yield Row("control", "PD scrubber, 17 frames", once(lambda: pd_scrubber()), "scrubber")
     yield Row("control", "PD regulation, 3 s at dt = 1 ms (RK4)", best_time(lambda: ctl.pd_control(1, 1, 1, 15, 7, x0=1.0), repeat=3), "simulation")
     traj = ctl.quintic_trajectory(0.0, 1.0, 2.0)
     yield Row(

@@ -435,19 +435,17 @@ def test_pd_explorer_draws_the_roots_and_the_response():
     assert ex.draw(1.0, -5.0) == "unstable"  # rejected gains are reported, not drawn
 
 
-def test_pd_widgets_live_and_kernel_free():
+def test_the_live_pd_explorer_redraws_when_a_slider_moves():
     import matplotlib
 
     matplotlib.use("Agg")
-    from robolib.widgets.control import pd_explorer, pd_scrubber
+    from robolib.widgets.control import pd_explorer
 
     box = pd_explorer()
     kp_slider, image = box.children[0].children[0], box.children[1]
     before = image.value
     kp_slider.value = 50.0
     assert image.value != before
-    s = pd_scrubber(kp_values=[1, 15, 60])
-    assert s.html.count("data:image/png;base64,") == 3 + 1 and 'type="range"' in s.html  # the frames, and the one shown
 
 
 @pytest.mark.parametrize("m, b, k", [(1.0, 8.0, 16.0), (2.0, 3.0, 40.0), (1.0, 10.0, 9.0)])

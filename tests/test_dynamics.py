@@ -424,11 +424,11 @@ def test_puma560_gravity_torques_in_a_batch():
 # ----------------------------------------------------------------------------- the explorers
 
 
-def test_explorers_and_their_kernel_free_counterparts():
+def test_the_views_and_the_live_explorers():
     import matplotlib
 
     matplotlib.use("Agg")
-    from robolib.widgets.dynamics import EllipseView, TorqueView, ellipse_explorer, ellipse_scrubber, torque_explorer, torque_scrubber
+    from robolib.widgets.dynamics import EllipseView, TorqueView, ellipse_explorer, torque_explorer
 
     arm = planar_2link(0.6, 0.3, 1.0, 1.0)
     view = EllipseView(arm, [0.2, 1.0])
@@ -444,10 +444,6 @@ def test_explorers_and_their_kernel_free_counterparts():
         before = image.value
         sliders[1].value = sliders[1].value + 10.0
         assert image.value != before
-    html = ellipse_scrubber(arm, [0.2, 1.0], 1, [0, 90, 180], alt="ellipses").html
-    assert html.count("data:image/png;base64,") == 4  # the first picture and three frames
-    html = torque_scrubber(arm, [0.0, 0.0], 0, [0.0, 5.0], [0.0, 0.0], alt="arm", duration=0.2).html
-    assert 'type="range"' in html
     with pytest.raises(ValueError, match="planar"):
         EllipseView(SerialArm([Link(np.pi / 2, 0, 0), Link(0, 1, 0)]))
 

@@ -339,7 +339,7 @@ def test_draw_arm_and_drawing_smoke():
     assert len(drawing.trace_pts) == 5
 
 
-def test_explorers_and_scrubbers_smoke():
+def test_the_views_and_the_live_explorers_smoke():
     import matplotlib
 
     matplotlib.use("Agg")
@@ -348,12 +348,9 @@ def test_explorers_and_scrubbers_smoke():
         PlanarIKView,
         PumaIKView,
         fk_explorer,
-        fk_scrubber,
         ik_explorer,
-        ik_scrubber,
         is_planar,
         puma_ik_explorer,
-        puma_ik_scrubber,
     )
 
     planar, puma = planar_3link(0.1, 0.1, 0.05), puma560()
@@ -374,12 +371,6 @@ def test_explorers_and_scrubbers_smoke():
     assert len(ik.update(0.1, 0.1, 0.0)) == 2 and ik.update(0.3, 0.0, 0.0) == [] and "out of reach" in ik.status.get_text()
     pv = PumaIKView(puma)
     assert pv.update(tf.transform(np.eye(3), [2.0, 0, 0])) == [] and "out of reach" in pv.status.get_text()
-    for s in (
-        fk_scrubber(planar, np.zeros(3), 1, [0, 30, 60], alt="planar sweep"),
-        ik_scrubber(planar, 0.05, 0.5, [0.0, 0.1, 0.3], alt="ik sweep"),
-        puma_ik_scrubber(puma, [0.4, 1.0], alt="puma ik sweep"),
-    ):
-        assert 'type="range"' in s.html and s.html.count("data:image/png;base64,") >= 3
     with pytest.raises(ValueError, match="three-link planar"):
         PlanarIKView(puma)
     with pytest.raises(ValueError, match="PUMA"):

@@ -396,21 +396,32 @@ def test_live_explorers_update_their_pictures():
     assert image.value != before
 
 
-def test_scrubbers_hold_one_frame_per_value():
-    import json
-    import re
-
+def test_the_figures_of_the_stills_redraw_for_each_value():
+    """The matplotlib figures behind threshold_web's and filter_web's stills: a new picture for each value."""
     import matplotlib
 
     matplotlib.use("Agg")
-    from robolib.widgets.vision import filter_scrubber, threshold_scrubber
+    from robolib.widgets import figure_to_png
+    from robolib.widgets.vision import FilterExplorer, ThresholdExplorer, _filter_figure, _threshold_figure
 
     img = vis.make_scene((48, 64), seed=1)
-    for s, n in [(threshold_scrubber(img, values=[0, 100, 200]), 3), (filter_scrubber(img, cutoffs=[0.1, 0.5]), 2)]:
-        data = json.loads(re.search(r'robolib-scrubber-data">(.*?)</script>', s.html).group(1))
-        assert len(data["frames"]) == n and len(set(data["frames"])) == n
+    for (fig, update), values in [(_threshold_figure(ThresholdExplorer(img)), [0, 100, 200]),
+                                  (_filter_figure(FilterExplorer(img), "gaussian", 0.1), [0.1, 0.5])]:
+        pictures = []
+        for v in values:
+            update(v)
+            pictures.append(figure_to_png(fig, dpi=30))
+        assert len(set(pictures)) == len(values)
+
+
+def test_filter_web_names_a_cutoff_outside_its_slider():
+    from robolib.widgets.vision import filter_web
+
+    img = vis.make_scene((48, 64), seed=1)
     with pytest.raises(ValueError, match="cutoff"):
-        filter_scrubber(img, cutoffs=[0.1, 2.0])
+        filter_web(img, cutoff=2.0)
+    with pytest.raises(ValueError, match="at least 0.01"):
+        filter_web(img, cutoff=0.005)
 
 
 @pytest.mark.parametrize("sigma", [0.7, 1.0, 1.6, 2.5])

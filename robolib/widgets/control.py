@@ -1,7 +1,7 @@
-"""PD gain explorers for Chapter 9: a live ipywidgets version, and kernel-free ones for the HTML book.
+"""PD gain explorers for Chapter 9: a live ipywidgets version, and a kernel-free one for the HTML book.
 
-:func:`pd_web` computes in the reader's page (``book/assets/explorers.js``);
-:func:`pd_scrubber` pre-renders pictures and is kept for existing callers.
+:func:`pd_explorer` needs a kernel; :func:`pd_web` computes in the reader's
+page (``book/assets/explorers.js``).
 
 Both draw the same figure: the closed-loop roots of m s^2 + (b + kv) s + (k + kp) = 0
 in the s-plane (Craig eq. 9.37-9.38), and the response of the block released
@@ -12,14 +12,11 @@ then sends a PNG to an ``ipywidgets.Image``, so a slider move costs one redraw.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-
 import numpy as np
 
 from .. import control as ctl
-from . import scrubber
 
-__all__ = ["PDExplorer", "pd_explorer", "pd_scrubber", "pd_web"]
+__all__ = ["PDExplorer", "pd_explorer", "pd_web"]
 
 _CLASS_COLORS = {
     "underdamped": "tab:orange",
@@ -31,7 +28,7 @@ _CLASS_COLORS = {
 
 
 class PDExplorer:
-    """The figure behind :func:`pd_explorer` and :func:`pd_scrubber`.
+    """The figure behind :func:`pd_explorer` and the still of :func:`pd_web`.
 
     ``draw(kp, kv)`` updates it for one pair of gains; ``render(kp, kv)``
     returns it as PNG bytes.  ``kp_max`` and ``kv_max`` fix the axes so the
@@ -292,7 +289,7 @@ def pd_explorer(
 
     See Also
     --------
-    pd_scrubber : the kernel-free counterpart.
+    pd_web : the kernel-free counterpart.
 
     Examples
     --------
@@ -324,76 +321,6 @@ def pd_explorer(
     box = w.VBox([w.HBox([s_kp, s_kv]), image])
     box.explorer = ex
     return box
-
-
-def pd_scrubber(
-    m: float = 1.0,
-    b: float = 1.0,
-    k: float = 1.0,
-    kv: float = 7.0,
-    kp_values: Sequence[float] | None = None,
-    x0: float = 1.0,
-    duration: float = 3.0,
-    initial: float | None = None,
-):
-    """The kernel-free counterpart of :func:`pd_explorer`: scrubs kp at a fixed kv.
-
-    One picture of :class:`PDExplorer` per value of kp, embedded by
-    :func:`robolib.widgets.scrubber`.
-
-    Parameters
-    ----------
-    m, b, k : float, optional
-        The plant: mass (kg), damping (N s/m), stiffness (N/m).
-    kv : float, optional
-        The fixed velocity gain in N s/m.
-    kp_values : sequence of float, optional
-        The position gains in N/m, at least 2; default 17 values from 0 to 100.
-    x0 : float, optional
-        Initial position in m.
-    duration : float, optional
-        Length of the response in s.
-    initial : float, optional
-        The kp shown first; default the middle value.
-
-    Returns
-    -------
-    robolib.widgets.Scrubber
-        One frame per value of kp.
-
-    Raises
-    ------
-    ValueError
-        If fewer than 2 values of kp are given; and for a bad plant, as :class:`PDExplorer`.
-
-    Examples
-    --------
-    Rendering the frames of this 9.6 x 3.9 inch figure takes about a second,
-    too long for a doctest (``tests/test_control.py`` and the Chapter 9
-    notebook run it).  Here are the check on the values, and what two of the
-    frames show, drawn with :meth:`PDExplorer.draw`:
-
-    >>> import matplotlib; matplotlib.use("Agg")
-    >>> pd_scrubber(kp_values=[10.0])
-    Traceback (most recent call last):
-        ...
-    ValueError: values must hold at least 2 parameter values, got 1
-    >>> ex = PDExplorer(figsize=(3.0, 2.0))
-    >>> ex.draw(2.0, 7.0), ex.draw(60.0, 7.0)  # at kv = 7: slow creep for small kp, overshoot for large kp
-    ('overdamped', 'underdamped')
-    """
-    if kp_values is None:
-        kp_values = [0, 1, 2, 4, 6, 8, 10, 12, 15, 20, 25, 30, 40, 50, 60, 80, 100]
-    kp_values = [float(v) for v in kp_values]
-    ex = PDExplorer(m, b, k, x0=x0, duration=duration, kp_max=max(kp_values), kv_max=max(kv, 1.0))
-    alt = (
-        f"Left: the two closed-loop roots in the complex plane; right: the block's position released from x = {x0:g}, "
-        f"for kv = {kv:g} and the chosen kp. Small kp gives two real roots and a slow creep back; "
-        "large kp gives complex roots and an oscillation that overshoots."
-    )
-    return scrubber(
-        ex.fig, lambda kp: ex.draw(kp, kv), kp_values, f"kp (with kv = {kv:g})", fmt="{:g}", initial=initial, alt=alt
-    )
 
 
 def pd_web(

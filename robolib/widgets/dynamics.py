@@ -1,25 +1,22 @@
 """Explorers for Chapters 5 and 6: the manipulability and force ellipses, and a torque-driven arm.
 
-* :func:`ellipse_explorer` (live), :func:`ellipse_web` (computed in the HTML
-  book's page) and :func:`ellipse_scrubber` (pre-rendered, kept for callers):
-  a planar arm with its **velocity ellipse**, the tip velocities J qd that
-  unit joint rates |qd| = 1 can produce, and its **force ellipse**, the tip
-  forces F that unit joint torques |J^T F| = 1 can hold.  The two share
-  their axes, with reciprocal lengths.
-* :func:`torque_explorer` (live), :func:`torque_web` (computed in the HTML
-  book's page, which ports the Newton-Euler forward dynamics and the RK4 steps)
-  and :func:`torque_scrubber` (pre-rendered, kept for callers): constant joint
-  torques drive a simulation (RK4, :func:`robolib.dynamics.simulate`) of a
-  planar arm under gravity (2 s at 10 ms steps by default); the figure shows
-  the arm every 0.1 s and the joint angles against time.
+* :func:`ellipse_explorer` (live) and :func:`ellipse_web` (computed in the
+  HTML book's page): a planar arm with its **velocity ellipse**, the tip
+  velocities J qd that unit joint rates |qd| = 1 can produce, and its
+  **force ellipse**, the tip forces F that unit joint torques |J^T F| = 1
+  can hold.  The two share their axes, with reciprocal lengths.
+* :func:`torque_explorer` (live) and :func:`torque_web` (computed in the
+  HTML book's page, which ports the Newton-Euler forward dynamics and the
+  RK4 steps): constant joint torques drive a simulation (RK4,
+  :func:`robolib.dynamics.simulate`) of a planar arm under gravity (2 s at
+  10 ms steps by default); the figure shows the arm every 0.1 s and the
+  joint angles against time.
 
 Each view draws into a plain matplotlib ``Figure`` on the Agg canvas; the
 live explorers show it as a PNG in an ``ipywidgets.Image``.
 """
 
 from __future__ import annotations
-
-from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -30,16 +27,14 @@ from ..dynamics import simulate
 from ..kinematics import SerialArm, fk, link_frames
 from ..plotting import ArmDrawing
 from ..velocity import force_ellipse, jacobian, manipulability, velocity_ellipse
-from . import figure_to_png, scrubber
+from . import figure_to_png
 
 __all__ = [
     "EllipseView",
     "ellipse_explorer",
-    "ellipse_scrubber",
     "ellipse_web",
     "TorqueView",
     "torque_explorer",
-    "torque_scrubber",
     "torque_web",
 ]
 
@@ -271,7 +266,7 @@ def _angle_sliders(arm, q0, on_change):
 def ellipse_explorer(arm: SerialArm, q0: ArrayLike | None = None, **view_options):
     """Live: one slider per joint angle; the arm, its velocity and force ellipses and the manipulability.
 
-    Needs a running kernel; :func:`ellipse_scrubber` is the kernel-free counterpart.
+    Needs a running kernel; :func:`ellipse_web` is the kernel-free counterpart.
 
     Parameters
     ----------
@@ -317,65 +312,6 @@ def ellipse_explorer(arm: SerialArm, q0: ArrayLike | None = None, **view_options
 
     sliders.extend(_angle_sliders(arm, view.q, on_change))
     return w.HBox([image, w.VBox(sliders)])
-
-
-def ellipse_scrubber(arm: SerialArm, q0: ArrayLike, joint: int, values_deg: Sequence[float], alt: str, **view_options):
-    """Kernel-free: scrub joint ``joint`` (0-based) over ``values_deg`` with the other joints at ``q0``.
-
-    Parameters
-    ----------
-    arm : SerialArm
-        A planar arm with revolute joints.
-    q0 : array_like
-        The joint angles in rad, shape (n,); entry ``joint`` is replaced by each value.
-    joint : int
-        The swept joint, 0-based.
-    values_deg : sequence of float
-        Its angles in degrees, at least 2.
-    alt : str
-        Alt text for the picture (required).
-    **view_options
-        Passed to :class:`EllipseView`.
-
-    Returns
-    -------
-    robolib.widgets.Scrubber
-        One frame per angle.
-
-    Raises
-    ------
-    ValueError
-        If fewer than 2 values are given, ``alt`` is empty, or the arm is not planar.
-    IndexError
-        If ``joint`` is not a joint of the arm.
-
-    Examples
-    --------
-    Rendering even two frames takes about half a second, too long for a
-    doctest (``tests/test_dynamics.py`` and the Chapter 5 notebook run it).  Here are the
-    check on the values, and what two frames show, drawn by the
-    :class:`EllipseView` the scrubber uses:
-
-    >>> import matplotlib; matplotlib.use("Agg")
-    >>> from robolib.models import planar_2link
-    >>> arm = planar_2link(1.0, 1.0)
-    >>> ellipse_scrubber(arm, [0.0, 0.0], 1, [90], alt="the ellipses", figsize=(2, 2))
-    Traceback (most recent call last):
-        ...
-    ValueError: values must hold at least 2 parameter values, got 1
-    >>> view = EllipseView(arm, [0.0, 0.0], figsize=(2, 2))
-    >>> [round(view.update([0.0, np.radians(v)]), 3) for v in (30, 90)]  # the manipulability of each frame
-    [0.5, 1.0]
-    """
-    view = EllipseView(arm, q0, **view_options)
-    q0 = np.asarray(q0, dtype=float)
-
-    def update(v):
-        q = q0.copy()
-        q[joint] = np.radians(v)
-        view.update(q)
-
-    return scrubber(view.fig, update, list(values_deg), f"θ{joint + 1} (deg)", fmt="{:.0f}", alt=alt)
 
 
 class TorqueView:
@@ -601,69 +537,6 @@ def torque_explorer(arm: SerialArm, q0: ArrayLike, tau_max: float = 40.0, **view
     view.update(np.zeros(arm.n))
     image = w.Image(value=view.png(), format="png")
     return w.VBox([image, w.HBox(sliders)])
-
-
-def torque_scrubber(
-    arm: SerialArm, q0: ArrayLike, joint: int, values: Sequence[float], tau: ArrayLike, alt: str, **view_options
-):
-    """Kernel-free: scrub joint ``joint``'s torque (0-based) over ``values`` (N m), the others fixed at ``tau``.
-
-    Parameters
-    ----------
-    arm : SerialArm
-        A planar arm with revolute joints and masses.
-    q0 : array_like
-        The starting joint angles in rad, shape (n,).
-    joint : int
-        The joint whose torque is swept, 0-based.
-    values : sequence of float
-        Its torques in N m, at least 2.
-    tau : array_like
-        The torques in N m, shape (n,); entry ``joint`` is replaced by each value.
-    alt : str
-        Alt text for the picture (required).
-    **view_options
-        Passed to :class:`TorqueView`.
-
-    Returns
-    -------
-    robolib.widgets.Scrubber
-        One frame (one simulation) per torque.
-
-    Raises
-    ------
-    ValueError
-        If fewer than 2 values are given, ``alt`` is empty, or the arm is not planar.
-    IndexError
-        If ``joint`` is not a joint of the arm.
-
-    Examples
-    --------
-    Rendering even two frames takes about half a second, too long for a
-    doctest (``tests/test_dynamics.py`` and the Chapter 6 notebook run it).
-    Here are the check on the values, and what two frames show, simulated
-    by the :class:`TorqueView` the scrubber uses:
-
-    >>> import matplotlib; matplotlib.use("Agg")
-    >>> from robolib.models import planar_2link
-    >>> arm = planar_2link(1.0, 1.0)
-    >>> torque_scrubber(arm, [0.0, 0.0], 0, [30.0], [0.0, 0.0], alt="the arm", duration=0.1, figsize=(3, 2))
-    Traceback (most recent call last):
-        ...
-    ValueError: values must hold at least 2 parameter values, got 1
-    >>> view = TorqueView(arm, [0.0, 0.0], duration=0.1, figsize=(3, 2))
-    >>> [bool(view.update([t1, 0.0]).q[-1, 0] > 0) for t1 in (0.0, 40.0)]  # falls with 0 N m, lifts with 40 N m
-    [False, True]
-    """
-    view = TorqueView(arm, q0, **view_options)
-    tau = np.asarray(tau, dtype=float)
-
-    def update(v):
-        t = tau.copy()
-        t[joint] = v
-        view.update(t)
-
-    return scrubber(view.fig, update, list(values), f"τ{joint + 1} (N m)", fmt="{:.1f}", alt=alt)
 
 
 def torque_web(

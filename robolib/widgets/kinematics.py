@@ -10,9 +10,7 @@ The HTML book's counterparts (:func:`fk_web`, :func:`ik_web`,
 :func:`puma_ik_web`) compute in the reader's page: they hand the DH table,
 the tool and the joint limits to ``book/assets/explorers.js`` as JSON
 (:mod:`robolib.widgets.web`), with a PNG still of the first picture for the
-PDF.  The older pre-rendered ones (:func:`fk_scrubber`, :func:`ik_scrubber`,
-:func:`puma_ik_scrubber`) render one picture per slider value with
-:func:`robolib.widgets.scrubber`; they are kept for existing callers.
+PDF.
 
 The views (:class:`ArmView`, :class:`PlanarIKView`, :class:`PumaIKView`)
 hold the figure and do the drawing; both kinds of explorer share them, and
@@ -20,8 +18,6 @@ the benchmarks time their ``update`` and ``png`` methods.
 """
 
 from __future__ import annotations
-
-from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -32,20 +28,17 @@ from ..inverse import ik_planar3, ik_puma560, is_puma560_like
 from ..kinematics import SerialArm, fk
 from ..plotting import ArmDrawing, set_axes_equal
 from ..transforms import euler_zyz, transform
-from . import figure_to_png, scrubber
+from . import figure_to_png
 
 __all__ = [
     "ArmView",
     "PlanarIKView",
     "PumaIKView",
     "fk_explorer",
-    "fk_scrubber",
     "fk_web",
     "ik_explorer",
-    "ik_scrubber",
     "ik_web",
     "puma_ik_explorer",
-    "puma_ik_scrubber",
     "puma_ik_web",
     "is_planar",
 ]
@@ -115,7 +108,7 @@ def _default_q(arm, q0):
 class _View:
     """A figure whose moving artists can be blitted onto a cached background.
 
-    :meth:`png` renders the whole figure, as the kernel-free scrubber does.
+    :meth:`png` renders the whole figure.
     After :meth:`enable_blit` (the live explorers call it), :meth:`png` only
     redraws the artists that move, over a cached picture of the rest, which
     is several times faster.
@@ -392,7 +385,7 @@ def fk_explorer(arm: SerialArm, q0: ArrayLike | None = None, frames: str | None 
     """Live forward kinematics: one slider per joint, the arm redrawn at once, and ^0_T T printed.
 
     Planar arms are drawn in the x-y plane, others in 3D.  Needs a running
-    kernel; :func:`fk_scrubber` is the kernel-free counterpart.
+    kernel; :func:`fk_web` is the kernel-free counterpart.
 
     Parameters
     ----------
@@ -443,80 +436,6 @@ def fk_explorer(arm: SerialArm, q0: ArrayLike | None = None, frames: str | None 
 
     sliders.extend(_joint_sliders(arm, view.q, on_change))
     return w.HBox([image, w.VBox(sliders + [matrix])])
-
-
-def fk_scrubber(
-    arm: SerialArm,
-    q0: ArrayLike,
-    joint: int,
-    values_deg: Sequence[float],
-    alt: str,
-    trace: bool = True,
-    title: str = "",
-    figsize: tuple[float, float] | None = None,
-):
-    """Kernel-free forward kinematics: scrub joint ``joint`` (0-based) over ``values_deg`` with the others at ``q0``.
-
-    With ``trace`` the path of the tool over the whole sweep is drawn in
-    every frame.
-
-    Parameters
-    ----------
-    arm : SerialArm
-    q0 : array_like
-        The joint values, shape (n,), rad or m; entry ``joint`` is replaced by each value.
-    joint : int
-        The swept joint, 0-based (a revolute one: the values are degrees).
-    values_deg : sequence of float
-        Its angles in degrees, at least 2.
-    alt : str
-        Alt text for the picture (required).
-    trace : bool, optional
-        Draw the tool's path over the sweep.
-    title : str, optional
-        A line above the readout.
-    figsize : tuple of float, optional
-        Default (4.8, 4.2) for planar arms, (5.0, 4.6) otherwise.
-
-    Returns
-    -------
-    robolib.widgets.Scrubber
-        One frame per angle.
-
-    Raises
-    ------
-    ValueError
-        If fewer than 2 values are given or ``alt`` is empty.
-    IndexError
-        If ``joint`` is not a joint of the arm.
-
-    Examples
-    --------
-    >>> import matplotlib; matplotlib.use("Agg")
-    >>> from robolib.models import planar_2link
-    >>> s = fk_scrubber(planar_2link(1.0, 1.0), [0.0, 0.0], 0, [0, 90], alt="the arm", trace=False, figsize=(2, 2))
-    >>> import json, re
-    >>> data = json.loads(re.search(r'scrubber-data">(.*?)</script>', s.html).group(1))
-    >>> len(data["frames"]), data["labels"], "θ1 (deg)" in s.html
-    (2, ['0', '90'], True)
-    """
-    if figsize is None:
-        figsize = (4.8, 4.2) if is_planar(arm) else (5.0, 4.6)
-    view = ArmView(arm, q0, trace=len(values_deg) if trace else 0, title=title, figsize=figsize)
-    q0 = np.asarray(q0, dtype=float)
-    # Draw the trace of the whole sweep first, so that every frame shows the path.
-    if trace:
-        for v in values_deg:
-            q = q0.copy()
-            q[joint] = np.radians(v)
-            view.update(q)
-
-    def update(v):
-        q = q0.copy()
-        q[joint] = np.radians(v)
-        view.update(q)
-
-    return scrubber(view.fig, update, list(values_deg), f"θ{joint + 1} (deg)", fmt="{:.0f}", alt=alt)
 
 
 def fk_web(
@@ -755,7 +674,7 @@ def _goal_sliders(kind, goal, view=None, length_step=0.005):
 def ik_explorer(arm: SerialArm, goal: tuple[float, float, float] = (0.12, 0.14, np.radians(100))):
     """Live inverse kinematics of the planar arm: sliders for the goal (x, y, phi), every solution drawn.
 
-    Needs a running kernel; :func:`ik_scrubber` is the kernel-free counterpart.
+    Needs a running kernel; :func:`ik_web` is the kernel-free counterpart.
 
     Parameters
     ----------
@@ -797,54 +716,6 @@ def ik_explorer(arm: SerialArm, goal: tuple[float, float, float] = (0.12, 0.14, 
     for s in (sx, sy, sp):
         s.observe(on_change, names="value")
     return w.HBox([image, w.VBox([sx, sy, sp])])
-
-
-def ik_scrubber(arm: SerialArm, y: float, phi: float, xs: Sequence[float], alt: str):
-    """Kernel-free inverse kinematics of the planar arm: scrub the goal's x over ``xs`` at fixed y and phi.
-
-    Parameters
-    ----------
-    arm : SerialArm
-        A three-link planar arm.
-    y : float
-        The goal's y, in m.
-    phi : float
-        The goal's angle, in rad.
-    xs : sequence of float
-        The goal's x values in m, at least 2.
-    alt : str
-        Alt text for the picture (required).
-
-    Returns
-    -------
-    robolib.widgets.Scrubber
-        One frame per x, labelled in m with three decimals.
-
-    Raises
-    ------
-    ValueError
-        If ``arm`` is not a three-link planar arm, fewer than 2 values are given, or ``alt`` is empty.
-
-    Examples
-    --------
-    Rendering even two frames takes about half a second, too long for a
-    doctest (``tests/test_kinematics.py`` and the Chapter 4 notebook run
-    it).  Here are the check on the values, and what two frames show, drawn
-    by the :class:`PlanarIKView` the scrubber uses:
-
-    >>> import matplotlib; matplotlib.use("Agg")
-    >>> from robolib.models import planar_3link
-    >>> arm = planar_3link(0.1, 0.1, 0.05)
-    >>> ik_scrubber(arm, 0.0, 0.0, [0.15], alt="the solutions")
-    Traceback (most recent call last):
-        ...
-    ValueError: values must hold at least 2 parameter values, got 1
-    >>> view = PlanarIKView(arm, (0.15, 0.0, 0.0), figsize=(2.5, 2.5))
-    >>> [len(view.update(x, 0.0, 0.0)) for x in (0.15, 0.25)]  # two solutions, then out of reach
-    [2, 0]
-    """
-    view = PlanarIKView(arm, (xs[0], y, phi))
-    return scrubber(view.fig, lambda x: view.update(x, y, phi), list(xs), "goal x (m)", fmt="{:.3f}", alt=alt)
 
 
 class PumaIKView(_View):
@@ -961,7 +832,7 @@ def _puma_goal(x, y, z, alpha, beta, gamma):
 def puma_ik_explorer(arm: SerialArm, goal: tuple[float, ...] = (0.45, 0.15, -0.2, 0.0, 180.0, 0.0)):
     """Live inverse kinematics of the PUMA 560: sliders for the goal position and Z-Y-Z Euler angles of {6}.
 
-    Needs a running kernel; :func:`puma_ik_scrubber` is the kernel-free counterpart.
+    Needs a running kernel; :func:`puma_ik_web` is the kernel-free counterpart.
 
     Parameters
     ----------
@@ -1005,66 +876,6 @@ def puma_ik_explorer(arm: SerialArm, goal: tuple[float, ...] = (0.45, 0.15, -0.2
     for s in sliders:
         s.observe(on_change, names="value")
     return w.HBox([image, w.VBox(sliders)])
-
-
-def puma_ik_scrubber(
-    arm: SerialArm,
-    xs: Sequence[float],
-    alt: str,
-    y: float = 0.15,
-    z: float = -0.2,
-    euler_deg: tuple[float, float, float] = (0.0, 180.0, 0.0),
-):
-    """Kernel-free PUMA 560 inverse kinematics: scrub the goal's x over ``xs``, orientation fixed.
-
-    Parameters
-    ----------
-    arm : SerialArm
-        An arm with the PUMA 560 structure.
-    xs : sequence of float
-        The goal's x values in m, at least 2.
-    alt : str
-        Alt text for the picture (required).
-    y, z : float, optional
-        The goal's y and z, in m.
-    euler_deg : tuple of float, optional
-        The goal's Z-Y-Z Euler angles (alpha, beta, gamma) in degrees.
-
-    Returns
-    -------
-    robolib.widgets.Scrubber
-        One frame per x.
-
-    Raises
-    ------
-    ValueError
-        If ``arm`` does not have the PUMA 560 structure, fewer than 2 values are given, or ``alt`` is empty.
-
-    Examples
-    --------
-    Rendering even two 3D frames takes about half a second, too long for a
-    doctest (``tests/test_kinematics.py`` and the Chapter 4 notebook run
-    it).  Here are the check on the values, and the number of solutions two
-    frames show, from the :class:`PumaIKView` the scrubber uses:
-
-    >>> import matplotlib; matplotlib.use("Agg")
-    >>> from robolib.models import puma560
-    >>> from robolib.transforms import euler_zyz, transform
-    >>> arm = puma560()
-    >>> puma_ik_scrubber(arm, [0.45], alt="the solutions")
-    Traceback (most recent call last):
-        ...
-    ValueError: values must hold at least 2 parameter values, got 1
-    >>> view = PumaIKView(arm, figsize=(2.5, 2.5))
-    >>> R = euler_zyz(0.0, np.pi, 0.0)  # the default orientation: {6} pointing down
-    >>> [len(view.update(transform(R, [x, 0.15, -0.2]))) for x in (0.45, 2.0)]  # 2.0 m is out of reach
-    [2, 0]
-    """
-    view = PumaIKView(arm)
-    return scrubber(
-        view.fig, lambda x: view.update(_puma_goal(x, y, z, *euler_deg)), list(xs), "goal x (m)", fmt="{:.2f}", alt=alt
-    )
-
 
 
 def ik_web(

@@ -8,10 +8,6 @@ angles and an equivalent angle-axis pair.
 
 :func:`rotation_web` is its counterpart for the HTML book, computed in the
 reader's page (``book/assets/explorers.js``, fed by :mod:`robolib.widgets.web`).
-:func:`rotation_scrubber`, kept for existing callers, is the pre-rendered one:
-it sweeps one of the three angles, pre-renders one picture per value (with
-the readings printed beside the frame) and embeds them with
-:func:`robolib.widgets.scrubber`.
 
 Angles are in degrees here, at the edge where people read them; robolib
 itself works in radians.
@@ -19,14 +15,12 @@ itself works in radians.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-
 import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import transforms as tf
 from ..plotting import AXIS_COLORS, draw_frame
-from . import figure_to_png, scrubber
+from . import figure_to_png
 
 __all__ = [
     "CONVENTIONS",
@@ -36,7 +30,6 @@ __all__ = [
     "readings_html",
     "orientation_figure",
     "rotation_explorer",
-    "rotation_scrubber",
     "rotation_web",
 ]
 
@@ -255,7 +248,7 @@ def _draw(ax, R, lim=1.2):
     T[:3, :3] = R
     draw_frame(ax, T, length=1.0, linewidth=2.5)
     # Plain-text labels (capitals for the reference frame {A}, lower case for {B}):
-    # mathtext would be parsed again on every frame of a scrubber, which is slow.
+    # mathtext would be parsed again on every redraw of the live explorer, which is slow.
     for i, name in enumerate("xyz"):
         ax.text(*(1.1 * np.eye(3)[:, i]), name.upper() + "A", color=AXIS_COLORS[i], fontsize=9, alpha=0.6)
         ax.text(*(1.12 * R[:, i]), name + "B", color=AXIS_COLORS[i], fontsize=12)
@@ -271,7 +264,7 @@ def orientation_figure(convention: str = "zyx", with_text: bool = True, figsize:
     """``(fig, ax, update)``: a figure of frame {B}, and ``update(alpha, beta, gamma)`` (degrees) that redraws it.
 
     With ``with_text`` the readings in every convention are printed beside the frame.
-    The figure is a pyplot figure: close it (or hand it to :func:`robolib.widgets.scrubber`, which does).
+    The figure is a pyplot figure: close it (or hand it to :func:`robolib.widgets.web.web_explorer`, which does).
 
     Parameters
     ----------
@@ -401,85 +394,6 @@ def rotation_explorer(alpha: float = 30.0, beta: float = 20.0, gamma: float = 10
     conv.observe(change_convention, names="value")
     redraw()
     return w.VBox([conv, w.HBox([w.VBox([sa, sb, sg, image]), table])])
-
-
-def rotation_scrubber(
-    sweep: str = "beta",
-    values: Sequence[float] | None = None,
-    alpha: float = 30.0,
-    beta: float = 45.0,
-    gamma: float = 20.0,
-    convention: str = "zyx",
-    alt: str = "",
-    dpi: float = 80,
-):
-    """Kernel-free counterpart of :func:`rotation_explorer`: sweep one angle, the others held.
-
-    ``values`` are the swept angle's values in degrees (default -90 to 90 in
-    steps of 15).  Each picture shows the frame and its readings in every
-    convention.
-
-    Parameters
-    ----------
-    sweep : {"alpha", "beta", "gamma"}, optional
-        The angle that the slider moves.
-    values : sequence of float, optional
-        Its values in degrees, at least 2.
-    alpha, beta, gamma : float, optional
-        The held angles in degrees (the swept one's value is the frame shown first).
-    convention : {"zyx", "zyz"}, optional
-    alt : str, optional
-        Alt text; by default one is written from ``sweep`` and ``convention``.
-    dpi : float, optional
-        Pixels per inch of each frame.
-
-    Returns
-    -------
-    robolib.widgets.Scrubber
-        One frame per value.
-
-    Raises
-    ------
-    ValueError
-        If ``sweep`` or ``convention`` is unknown, or fewer than 2 values are given.
-
-    Examples
-    --------
-    Rendering even two frames of this 3D figure takes about half a second,
-    too long for a doctest (the Chapter 2 notebook runs it).  Here are the
-    check on ``sweep``, and what two frames show, drawn by the
-    :func:`orientation_figure` the scrubber uses:
-
-    >>> import matplotlib; matplotlib.use("Agg")
-    >>> import matplotlib.pyplot as plt
-    >>> rotation_scrubber("delta")
-    Traceback (most recent call last):
-        ...
-    ValueError: sweep must be 'alpha', 'beta' or 'gamma', got 'delta'
-    >>> fig, ax, update = orientation_figure(figsize=(3, 2))
-    >>> for beta in (0, 90):  # sweeping beta with alpha = 30 and gamma = 20 held
-    ...     R = update(30, beta, 20)
-    ...     print(fig.texts[0].get_text().splitlines()[5])  # the Z-Y-X reading: at 90 degrees, the gimbal lock
-      α=30.0  β=0.0  γ=20.0
-      α=0.0  β=90.0  γ=-10.0
-    >>> plt.close(fig)
-    """
-    if sweep not in ("alpha", "beta", "gamma"):
-        raise ValueError(f"sweep must be 'alpha', 'beta' or 'gamma', got {sweep!r}")
-    values = list(np.arange(-90.0, 91.0, 15.0) if values is None else values)
-    fig, _, update = orientation_figure(convention, with_text=True)
-    held = {"alpha": alpha, "beta": beta, "gamma": gamma}
-
-    def show(v):
-        angles = dict(held, **{sweep: float(v)})
-        update(angles["alpha"], angles["beta"], angles["gamma"])
-
-    symbol = {"alpha": "α", "beta": "β", "gamma": "γ"}[sweep]
-    alt = alt or (
-        f"Frame B drawn over frame A as {symbol} of the {CONVENTIONS[convention][0]} angles is swept, "
-        "with the orientation read back in every convention beside it."
-    )
-    return scrubber(fig, show, values, f"{symbol} (degrees)", fmt="{:g}°", initial=held[sweep], alt=alt, dpi=dpi)
 
 
 def rotation_web(

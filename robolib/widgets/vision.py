@@ -4,32 +4,26 @@ The live versions compose their pictures with numpy and encode them with
 OpenCV instead of redrawing a matplotlib figure, so one slider move on a
 640 x 480 image costs a few milliseconds: a lookup table turns the gray image
 into the binary one, and the histogram is two pre-drawn bitmaps (the bars
-below and above the cut) joined at the cut.  The kernel-free versions draw
-the same content with matplotlib, once per value, for :func:`scrubber`.
-:func:`threshold_web` and :func:`filter_web` are the HTML book's: they put the
+below and above the cut) joined at the cut.  :func:`threshold_web` and
+:func:`filter_web` are the HTML book's kernel-free versions: they put the
 image's pixels into the page as JSON, and ``book/assets/explorers.js``
 thresholds and filters them there (a 2-D FFT of any size), with no kernel.
+Their PNG still for the PDF draws the same content with matplotlib.
 """
 
 from __future__ import annotations
-
-from collections.abc import Sequence
 
 import cv2
 import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import vision as vis
-from .._validate import as_scalar
-from . import scrubber
 
 __all__ = [
     "ThresholdExplorer",
     "threshold_explorer",
-    "threshold_scrubber",
     "FilterExplorer",
     "filter_explorer",
-    "filter_scrubber",
     "threshold_web",
     "filter_web",
 ]
@@ -206,7 +200,7 @@ def threshold_explorer(image: ArrayLike, t: int | None = None):
 
     See Also
     --------
-    threshold_scrubber : the kernel-free counterpart.
+    threshold_web : the kernel-free counterpart.
 
     Examples
     --------
@@ -275,72 +269,6 @@ def _threshold_figure(ex):
         title.set_text(f"t = {t}: {100 * on:.1f} % of the pixels on")
 
     return fig, update
-
-
-def threshold_scrubber(image: ArrayLike, values: Sequence[int] | None = None, alt: str | None = None):
-    """The kernel-free counterpart of :func:`threshold_explorer`: scrubs the threshold in the HTML.
-
-    Each frame shows the binary image and the histogram split at the
-    threshold, drawn with matplotlib.
-
-    Parameters
-    ----------
-    image : array_like
-        A ``uint8`` gray image, shape (h, w).
-    values : sequence of int, optional
-        The thresholds, whole gray levels (100.0 counts as 100), at least 2; default 0, 16,
-        ..., 240, 255 and Otsu's threshold.
-    alt : str, optional
-        Alt text; by default a description of the two panels.
-
-    Returns
-    -------
-    robolib.widgets.Scrubber
-        One frame per threshold, Otsu's (or the nearest value) shown first.
-
-    Raises
-    ------
-    TypeError, ValueError
-        As :class:`ThresholdExplorer`; ``ValueError`` for fewer than 2 values or
-        a threshold that is not a whole gray level from 0 to 255 (100.0 is 100);
-        ``TypeError`` for a threshold that is not a number.
-
-    Examples
-    --------
-    Rendering even two frames takes about half a second, too long for a
-    doctest (``tests/test_vision.py`` and the vision notebook run it).  Here
-    are the check on the image, and what two frames show, from the
-    :class:`ThresholdExplorer` the scrubber uses (a float image is refused,
-    since Otsu's method counts 256 gray levels):
-
-    >>> threshold_scrubber(np.zeros((8, 16)))  # doctest: +ELLIPSIS
-    Traceback (most recent call last):
-        ...
-    TypeError: image must be uint8 (gray levels 0-255), got dtype float64: ...
-    >>> img = (np.add.outer(np.arange(8), np.arange(16)) % 5 * 6 + np.r_[[40] * 8, [170] * 8]).astype(np.uint8)
-    >>> ex = ThresholdExplorer(img)
-    >>> [float(ex.binary(t).mean()) for t in (64, 200)]  # the fraction of pixels on in each frame
-    [0.5, 0.0]
-    """
-    ex = ThresholdExplorer(image)
-    if values is None:
-        values = sorted(set(range(0, 256, 16)) | {255, ex.otsu})
-    levels = []
-    for v in values:
-        x = as_scalar(v, "values")
-        if x != int(x) or not 0 <= x <= 255:
-            raise ValueError(f"values must be whole gray levels from 0 to 255, got {v!r}")
-        levels.append(int(x))  # 100.0 is the gray level 100
-    values = levels
-    fig, update = _threshold_figure(ex)
-
-    if alt is None:
-        alt = (
-            "Left: the binary image for the chosen threshold, white where the gray level is above it; "
-            "right: the image's histogram with the cut drawn as a red line, "
-            "the levels below it in blue and above it in orange."
-        )
-    return scrubber(fig, update, list(values), "threshold t", fmt="{:d}", initial=ex.otsu, alt=alt)
 
 
 class FilterExplorer:
@@ -507,7 +435,7 @@ def filter_explorer(image: ArrayLike, cutoff: float = 0.2, shape: str = "gaussia
 
     See Also
     --------
-    filter_scrubber : the kernel-free counterpart.
+    filter_web : the kernel-free counterpart.
 
     Examples
     --------
@@ -588,68 +516,6 @@ def _filter_figure(ex, shape, cutoff):
     return fig, update
 
 
-def filter_scrubber(
-    image: ArrayLike, cutoffs: Sequence[float] | None = None, shape: str = "gaussian", alt: str | None = None
-):
-    """The kernel-free counterpart of :func:`filter_explorer`: scrubs the cutoff in the HTML.
-
-    Each frame shows the low-pass and high-pass images and the two filters'
-    gains against frequency, over the image's spectrum averaged over rings.
-
-    Parameters
-    ----------
-    image : array_like
-        A gray image, shape (h, w), ``uint8`` or float gray levels.
-    cutoffs : sequence of float, optional
-        The cutoffs, each in (0, 1], at least 2; default nine from 0.02 to 1.
-    shape : {"gaussian", "ideal", "butterworth"}, optional
-    alt : str, optional
-        Alt text; by default a description of the three panels.
-
-    Returns
-    -------
-    robolib.widgets.Scrubber
-        One frame per cutoff; the one nearest 0.2 is shown first.
-
-    Raises
-    ------
-    TypeError, ValueError
-        For a bad image or shape, a cutoff outside (0, 1], or fewer than 2 cutoffs.
-
-    Examples
-    --------
-    Rendering even two frames takes about half a second, too long for a
-    doctest (``tests/test_vision.py`` and the vision notebook run it).  Here
-    are the checks on the values, and what two frames show, from the
-    :class:`FilterExplorer` the scrubber uses:
-
-    >>> import matplotlib; matplotlib.use("Agg")
-    >>> img = np.random.default_rng(0).uniform(0, 255, (8, 16))
-    >>> filter_scrubber(img, cutoffs=[0.1, 2.0])
-    Traceback (most recent call last):
-        ...
-    ValueError: cutoff must be in (0, 1], a fraction of the Nyquist frequency (0.5 cycles per pixel), got 2
-    >>> ex = FilterExplorer(img)
-    >>> lo, hi = (float(ex.filtered(c)[0].std()) for c in (0.1, 0.5))
-    >>> bool(lo < hi < img.std())  # the lower cutoff blurs more
-    True
-    """
-    ex = FilterExplorer(image, shape)
-    if cutoffs is None:
-        cutoffs = [0.02, 0.04, 0.07, 0.1, 0.15, 0.2, 0.3, 0.5, 1.0]
-    cutoffs = [vis._check_cutoff(c) for c in cutoffs]
-    fig, update = _filter_figure(ex, shape, cutoffs[0])
-
-    if alt is None:
-        alt = (
-            "Three panels for the chosen cutoff: the image after a low-pass filter, which blurs it more as the cutoff "
-            "falls; the image after the matching high-pass filter, which keeps only edges and noise; and the two "
-            "filters' gains against frequency, drawn over the image's spectrum, which is large at low frequencies "
-            "and small at high ones."
-        )
-    return scrubber(fig, update, list(cutoffs), "cutoff", fmt="{:g}", initial=0.2, alt=alt)
-
-
 def _pixels(gray):
     """A uint8 gray image as the page reads it: width, height and the rows' bytes in base64."""
     import base64
@@ -686,7 +552,8 @@ def threshold_web(image: ArrayLike, t: int | None = None, title: str | None = No
     Raises
     ------
     TypeError, ValueError
-        As :class:`ThresholdExplorer`.
+        As :class:`ThresholdExplorer`; a ``ValueError`` also for a ``t`` that
+        is not a whole gray level from 0 to 255.
 
     Examples
     --------
@@ -694,10 +561,19 @@ def threshold_web(image: ArrayLike, t: int | None = None, title: str | None = No
     >>> e = threshold_web(img)
     >>> e.data["width"], e.data["height"], e.data["otsu"], e.data["sliders"][0]["value"]
     (16, 8, 64, 64.0)
+    >>> threshold_web(img, t=100.5)
+    Traceback (most recent call last):
+        ...
+    ValueError: t must be a whole gray level from 0 to 255, got 100.5
     """
+    from .._validate import as_scalar
     from .web import slider, web_explorer
 
     ex = ThresholdExplorer(image)
+    if t is not None:
+        level = as_scalar(t, "t")
+        if level != int(level) or not 0 <= level <= 255:
+            raise ValueError(f"t must be a whole gray level from 0 to 255, got {t}")
     t = ex.otsu if t is None else int(t)
     h, w = ex.gray.shape
     data = {

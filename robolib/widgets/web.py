@@ -11,7 +11,7 @@ is a port of the robolib functions each explorer shows (``fk``,
 The Sphinx extension ``book/_ext/explorers.py`` adds the module (and
 ``explorers.css``) to the pages that hold an explorer, and only to those.
 
-The output is three representations, like :class:`robolib.widgets.Scrubber`'s:
+The output has three representations:
 
 - ``text/html``: a ``<div class="robolib-explorer">`` with a title, a caption
   (the explorer's text description, which the page links to the sliders with

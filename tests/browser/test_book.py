@@ -3,8 +3,8 @@
 Serves _build/html on 127.0.0.1 and opens every page in headless Chromium
 (Debian's /usr/bin/chromium, driven by playwright).  A page fails on any
 request outside the book's own server, on a console error, on an image without
-alt text, and, for chapters, on math that MathJax did not typeset or on a
-kernel-free slider that does not change its picture when moved.
+alt text, and, for chapters, on math that MathJax did not typeset.  The
+kernel-free explorers' sliders are tested in test_explorers.py.
 
 Run `make book` first; `make test` does.
 """
@@ -97,22 +97,6 @@ def test_chapter_math_is_typeset(visit, path):
     assert v.wait_for_math() > 0, f"{path}: MathJax typeset no math"
     assert v.page.locator("mjx-merror").count() == 0, f"{path}: MathJax reported a TeX error"
     assert v.outside == [], f"{path} requested outside resources while typesetting: {v.outside}"
-
-
-@pytest.mark.parametrize("path", CHAPTERS)
-def test_kernel_free_sliders_change_the_picture(visit, path):
-    v = visit(path)
-    scrubbers = v.page.locator(".robolib-scrubber")
-    for i in range(scrubbers.count()):
-        s = scrubbers.nth(i)
-        img, slider = s.locator("img"), s.locator("input[type=range]")
-        before = img.get_attribute("src")
-        last = int(slider.get_attribute("max"))
-        target = 0 if int(slider.input_value()) != 0 else last
-        slider.fill(str(target))  # sets the value and fires the input event, as a drag does
-        after = img.get_attribute("src")
-        assert after != before, f"{path}: scrubber {i} did not change its picture when moved to {target}"
-        assert s.locator("output").inner_text().strip(), f"{path}: scrubber {i} shows no value"
 
 
 def test_search_works_offline(visit):

@@ -4,8 +4,9 @@
         ...  # open f"{base_url}/lab/tree/notebooks/ch01_introduction.ipynb?token={token}"
 
 Settings and workspaces live in ``tmp_dir``, so that neither the user's are
-read or changed; every cell is kept in the page (no windowing), so that every
-one can be checked.
+read or changed.  Every cell is kept in the page (no windowing), as in
+``make lab`` (tools/lab_settings/overrides.json), so that every one can be
+checked.
 """
 
 import contextlib
@@ -30,9 +31,6 @@ def _free_port():
 def lab_server(tmp_dir):
     tmp_dir = Path(tmp_dir)
     port, token = _free_port(), secrets.token_hex(16)
-    tracker = tmp_dir / "settings" / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings"
-    tracker.parent.mkdir(parents=True, exist_ok=True)
-    tracker.write_text('{"windowingMode": "none"}')
     cmd = [sys.executable, "-m", "jupyterlab", "--config=tools/lab_config.py", "--no-browser",
            f"--port={port}", f"--IdentityProvider.token={token}",
            f"--LabApp.user_settings_dir={tmp_dir / 'settings'}", f"--LabApp.workspaces_dir={tmp_dir / 'workspaces'}"]

@@ -12,7 +12,8 @@ image's pixels) as JSON, with a PNG still for the PDF.  One JavaScript module,
 the sliders, the picture and the live readout; ``tests/browser/test_explorers.py``
 checks its numbers against robolib's.  This is the one way to make a
 kernel-free explorer; this module itself holds only what the stills share
-(:func:`figure_to_png` and :data:`STILL_NOTE`).
+(:func:`figure_to_png` and :data:`STILL_NOTE`) and what the live explorers
+share (:class:`Blit`, the fast redraw of a figure's moving parts).
 
 Chapter-specific explorers (``fk_explorer``, ``pd_explorer``,
 ``threshold_explorer`` ...) live in the submodules, each a live ipywidgets
@@ -23,7 +24,77 @@ from __future__ import annotations
 
 import io
 
-__all__ = ["figure_to_png", "STILL_NOTE"]
+__all__ = ["figure_to_png", "STILL_NOTE", "Blit"]
+
+
+class Blit:
+    """A live explorer's figure redrawn fast: only its moving artists, over a bitmap of everything else.
+
+    The first :meth:`png` renders the figure once without the moving artists
+    (and with the title's text emptied, so that its place above the axes is
+    kept) and keeps that bitmap; every call restores it, draws the moving
+    artists and the title over it, and encodes the PNG with OpenCV.  Call
+    :meth:`reset` when something in the bitmap changes, such as an axis limit.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        A figure on an Agg canvas.
+    title : matplotlib.text.Text
+        The title, whose text changes from frame to frame.
+    moving : sequence of matplotlib.artist.Artist
+        The artists that change, each on an axes of ``fig``.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from matplotlib.backends.backend_agg import FigureCanvasAgg
+    >>> from matplotlib.figure import Figure
+    >>> fig = Figure(figsize=(2, 1), dpi=50); _ = FigureCanvasAgg(fig); ax = fig.add_subplot()
+    >>> line, = ax.plot([0, 1], [0, 1]); title = ax.set_title("a")
+    >>> blit = Blit(fig, title, [line])
+    >>> first = blit.png()
+    >>> _ = line.set_ydata([1, 0]); title.set_text("b")
+    >>> second = blit.png()
+    >>> first[1:4], second != first, int.from_bytes(second[16:20], "big")  # 2 in at 50 dpi
+    (b'PNG', True, 100)
+    """
+
+    def __init__(self, fig, title, moving):
+        self.fig, self.title, self.moving = fig, title, tuple(moving)
+        self._background = None
+
+    def reset(self) -> None:
+        """Forget the bitmap: the next :meth:`png` renders the still parts again."""
+        self._background = None
+
+    def png(self) -> bytes:
+        """The whole figure as PNG bytes, with the moving artists as they are now.
+
+        Returns
+        -------
+        bytes
+            A PNG of figsize times dpi pixels.
+        """
+        import cv2
+        import numpy as np
+
+        canvas = self.fig.canvas
+        if self._background is None:
+            text = self.title.get_text()
+            self.title.set_text("")  # an empty, visible title keeps its place above the axes
+            for a in self.moving:
+                a.set_visible(False)
+            canvas.draw()
+            self._background = canvas.copy_from_bbox(self.fig.bbox)
+            for a in self.moving:
+                a.set_visible(True)
+            self.title.set_text(text)
+        canvas.restore_region(self._background)
+        for a in (*self.moving, self.title):
+            a.axes.draw_artist(a)
+        rgba = np.asarray(canvas.buffer_rgba())
+        return cv2.imencode(".png", cv2.cvtColor(rgba, cv2.COLOR_RGBA2BGR))[1].tobytes()
 
 
 def figure_to_png(fig, dpi: float = 72, bbox_inches=None) -> bytes:

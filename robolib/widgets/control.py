@@ -15,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import control as ctl
+from . import Blit
 
 __all__ = ["PDExplorer", "pd_explorer", "pd_web"]
 
@@ -134,8 +135,7 @@ class PDExplorer:
         ax.legend(loc="upper right")
         self.title = ax.set_title("")
         self.fig.tight_layout()
-        self._dynamic = (self.roots, self.env_hi, self.env_lo, self.line, self.title)
-        self._background = None
+        self._blit = Blit(self.fig, self.title, (self.roots, self.env_hi, self.env_lo, self.line))
 
     def draw(self, kp: float, kv: float) -> str:
         """Redraw for the gains kp, kv; returns the classification.
@@ -226,25 +226,8 @@ class PDExplorer:
         >>> ex.render(40.0, 2.0) != png
         True
         """
-        import cv2
-
         self.draw(kp, kv)
-        canvas = self.fig.canvas
-        if self._background is None:
-            text = self.title.get_text()
-            self.title.set_text("")  # an empty, visible title keeps its place above the axes
-            for a in self._dynamic[:-1]:
-                a.set_visible(False)
-            canvas.draw()
-            self._background = canvas.copy_from_bbox(self.fig.bbox)
-            for a in self._dynamic[:-1]:
-                a.set_visible(True)
-            self.title.set_text(text)
-        canvas.restore_region(self._background)
-        for a in self._dynamic:
-            a.axes.draw_artist(a)
-        rgba = np.asarray(canvas.buffer_rgba())
-        return cv2.imencode(".png", cv2.cvtColor(rgba, cv2.COLOR_RGBA2BGR))[1].tobytes()
+        return self._blit.png()
 
 
 def pd_explorer(

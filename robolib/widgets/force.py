@@ -23,6 +23,7 @@ import numpy as np
 from .. import control as ctl
 from .. import force as fo
 from .._validate import as_positive
+from . import Blit
 
 __all__ = ["ForceExplorer", "force_explorer", "force_web"]
 
@@ -133,8 +134,7 @@ class ForceExplorer:
         ax.legend(loc="upper right")
         self.title = ax.set_title("", fontsize=11)
         self.fig.tight_layout()
-        self._dynamic = (self.roots, self.rest, self.line, self.title)
-        self._background = None
+        self._blit = Blit(self.fig, self.title, (self.roots, self.rest, self.line))
 
     def draw(self, k_e: float, kpf: float, kvf: float, feedforward: str = "desired") -> str:
         """Redraw for one environment and one pair of gains; returns the kind of response.
@@ -213,25 +213,8 @@ class ForceExplorer:
         >>> ex.render(20000.0, 400.0, 40.0) != png
         True
         """
-        import cv2
-
         self.draw(k_e, kpf, kvf, feedforward)
-        canvas = self.fig.canvas
-        if self._background is None:
-            text = self.title.get_text()
-            self.title.set_text("")
-            for a in self._dynamic[:-1]:
-                a.set_visible(False)
-            canvas.draw()
-            self._background = canvas.copy_from_bbox(self.fig.bbox)
-            for a in self._dynamic[:-1]:
-                a.set_visible(True)
-            self.title.set_text(text)
-        canvas.restore_region(self._background)
-        for a in self._dynamic:
-            a.axes.draw_artist(a)
-        rgba = np.asarray(canvas.buffer_rgba())
-        return cv2.imencode(".png", cv2.cvtColor(rgba, cv2.COLOR_RGBA2BGR))[1].tobytes()
+        return self._blit.png()
 
 
 def force_explorer(

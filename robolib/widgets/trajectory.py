@@ -19,6 +19,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from .. import trajectory as tr
+from . import Blit
 
 __all__ = ["ViaExplorer", "via_explorer", "via_web", "via_paths", "SCHEMES"]
 
@@ -111,8 +112,7 @@ class ViaExplorer:
         self.title = ax_q.set_title("a title of a line, to keep room for one")
         self.fig.tight_layout()
         self.title.set_text("")
-        self._dynamic = (self.line_q, self.dots, self.line_v, self.line_a, self.title)
-        self._background = None
+        self._blit = Blit(self.fig, self.title, (self.line_q, self.dots, self.line_v, self.line_a))
         self._fresh = np.ones(3, dtype=bool)  # which axes have not been fitted to a curve yet
 
     def path(self, values: Sequence[float] | None = None, scheme: str = "continuous"):
@@ -197,12 +197,12 @@ class ViaExplorer:
         pad = 0.3 * max(hi - lo, 1.0)
         if self._fresh[i]:
             ax.set_ylim(lo - pad, hi + pad)
-            self._background = None
+            self._blit.reset()
             return
         low, high = ax.get_ylim()
         if lo < low or hi > high:
             ax.set_ylim(min(low, lo - pad), max(high, hi + pad))
-            self._background = None
+            self._blit.reset()
 
     def render(self, values: Sequence[float] | None = None, scheme: str = "continuous") -> bytes:
         """The figure for ``values`` and ``scheme`` as PNG bytes (the curves over a kept background).
@@ -226,25 +226,8 @@ class ViaExplorer:
         >>> png[1:4], ex.render([50], "heuristic") != png
         (b'PNG', True)
         """
-        import cv2
-
         self.draw(values, scheme)
-        canvas = self.fig.canvas
-        if self._background is None:  # axes, ticks and labels drawn once and kept as a bitmap (blitting)
-            text = self.title.get_text()
-            self.title.set_text("")
-            for a in self._dynamic[:-1]:
-                a.set_visible(False)
-            canvas.draw()
-            self._background = canvas.copy_from_bbox(self.fig.bbox)
-            for a in self._dynamic[:-1]:
-                a.set_visible(True)
-            self.title.set_text(text)
-        canvas.restore_region(self._background)
-        for a in self._dynamic:
-            a.axes.draw_artist(a)
-        rgba = np.asarray(canvas.buffer_rgba())
-        return cv2.imencode(".png", cv2.cvtColor(rgba, cv2.COLOR_RGBA2BGR))[1].tobytes()
+        return self._blit.png()
 
 
 def via_explorer(

@@ -447,7 +447,7 @@ def selection_in_base(S: ArrayLike, R_0_C: ArrayLike) -> np.ndarray:
 
     >>> c, s = np.cos(np.radians(30)), np.sin(np.radians(30))
     >>> S0 = selection_in_base(np.diag([1.0, 0.0]), [[c, -s], [s, c]])
-    >>> S0.round(4).tolist(), bool(np.allclose(S0 @ S0, S0))
+    >>> S0.round(4).tolist(), bool(np.allclose(S0 @ S0, S0, rtol=0, atol=1e-12))
     ([[0.75, 0.433], [0.433, 0.25]], True)
     """
     S = _check_selection(S, name="S")

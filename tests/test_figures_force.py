@@ -84,7 +84,7 @@ def test_wall_task_figure_draws_each_run_and_the_wall():
     drawn = ff.wall_task_figure(fig, arm, table, [("one", run), ("two", run)], snapshots=(0.0, 0.1))
     assert sorted(drawn["lines"]) == ["one", "two"]
     force_line, error_line = drawn["lines"]["one"]
-    assert np.array_equal(force_line.get_ydata(), run.f_e) and np.allclose(error_line.get_ydata(), 1e3 * run.e_s)
+    assert np.array_equal(force_line.get_ydata(), run.f_e) and np.allclose(error_line.get_ydata(), 1e3 * run.e_s, rtol=0, atol=1e-12)
     assert any(isinstance(p, plt.Polygon) for p in drawn["arm"].patches)  # the wall
     assert {"0 s", "0.1 s"} <= set(_texts(drawn["arm"]))
     plt.close(fig)
@@ -97,7 +97,7 @@ def test_surface_error_figure_marks_the_simulations_on_their_lines(ax):
     drawn = ff.surface_error_figure(ax, {"a": ([0.0, 1e-3], [10.0, 12.0]), "b": ([0.0, 1e-3], [0.0, 5.0])},
                                     {"a": ([1e-3], [12.0])}, 10.0)
     line, points = drawn["a"]
-    assert np.allclose(line.get_xdata(), [0.0, 1.0]) and points.get_marker() == "o"
+    assert np.allclose(line.get_xdata(), [0.0, 1.0], rtol=0, atol=1e-12) and points.get_marker() == "o"
     assert drawn["b"][1] is None
 
 

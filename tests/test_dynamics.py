@@ -174,8 +174,10 @@ def test_float_dynamics_equals_the_checked_batch_functions(data):
     batch = lambda f, *xs: f(arm, *(np.stack([x, x]) for x in xs), gravity=g)[0]
     np.testing.assert_allclose(dyn.torques(q.tolist(), qd.tolist(), qdd.tolist(), tuple(g)),
                                batch(newton_euler, q, qd, qdd), atol=1e-9, rtol=0)
+    expected = batch(forward_dynamics, q, qd, tau)
+    # M^-1 amplifies rounding where a random arm's M is nearly singular: the bound follows the largest acceleration.
     np.testing.assert_allclose(dyn.accelerations(q.tolist(), qd.tolist(), tau.tolist(), tuple(g)),
-                               batch(forward_dynamics, q, qd, tau), atol=1e-7, rtol=0)
+                               expected, atol=1e-9 * max(1.0, np.abs(expected).max()), rtol=0)
 
 
 def test_float_dynamics_checks_its_arm_once():

@@ -520,6 +520,19 @@ def joint_sliders(arm, q0) -> list:
 def setting_text(sliders) -> str:
     """Where the sliders stand, for a still's note: ``"θ1 = 30°, θ2 = 40°"``.
 
+    Parameters
+    ----------
+    sliders : sequence of dict
+        As made by :func:`slider` or :func:`table_slider`; each label ends in
+        its unit in parentheses, ``"θ1 (deg)"``, and degrees are written ``°``.
+
+    Returns
+    -------
+    str
+        ``name = value unit`` for each slider, with the slider's own decimals.
+
+    Examples
+    --------
     >>> setting_text([slider("q1", "θ1 (deg)", -180, 180, 1, 30), slider("x", "x (m)", -1, 1, 0.001, 0.25)])
     'θ1 = 30°, x = 0.250 m'
     >>> setting_text([table_slider("ke", "k_e (N/m)", [1000, 5000], 5000)])

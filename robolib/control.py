@@ -1148,7 +1148,8 @@ def servo(
 # --------------------------------------------------------------------------
 
 
-def _gain_matrix(g, n, name):
+def _joint_gains(g, n, name):
+    """A gain per joint, as a list of floats: a number for every joint, or a vector of n, each >= 0."""
     g = as_float_array(g, name)
     if g.ndim == 0:
         g = np.full(n, float(g))
@@ -1159,7 +1160,7 @@ def _gain_matrix(g, n, name):
                 f"{name} must be >= 0 on every joint (a negative gain makes b' or k' negative, Craig eq. 9.38), "
                 f"got {g.tolist()}"
             )
-        return np.diag(g)
+        return g.tolist()
     raise ValueError(f"{name} must be a number or a vector of {n} joint gains, got shape {g.shape}")
 
 
@@ -1179,6 +1180,14 @@ def _feedforward(dyn, q, qd, q_d, qd_d, qdd_d, kp, kv, g):
     return [t + p * (a1 - a0) + v * (b1 - b0) for t, p, a1, a0, v, b1, b0 in zip(tau, kp, q_d, q, kv, qd_d, qd)]
 
 
+def _gravity(gravity):
+    """The gravity vector, shape (3,) and finite, as a tuple of floats."""
+    g = as_float_array(gravity, "gravity")
+    if g.shape != (3,):
+        raise ValueError(f"gravity must have shape (3,), got shape {g.shape}")
+    return tuple(check_finite(g, "gravity").tolist())
+
+
 def _law_inputs(model, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity):
 
     check_arm(model, "model")
@@ -1189,14 +1198,10 @@ def _law_inputs(model, q, qd, q_d, qd_d, qdd_d, kp, kv, gravity):
         if v.shape != (n,):
             raise ValueError(f"{name} must have shape ({n},) for the model's {n} joints, got shape {v.shape}")
         vecs.append(check_finite(v, name))
-    g = as_float_array(gravity, "gravity")
-    if g.shape != (3,):
-        raise ValueError(f"gravity must have shape (3,), got shape {g.shape}")
-    check_finite(g, "gravity")
     from .dynamics import FloatDynamics
 
-    gains = [np.diag(_gain_matrix(k, n, name)).tolist() for k, name in ((kp, "kp"), (kv, "kv"))]
-    return (FloatDynamics(model), *(v.tolist() for v in vecs), *gains, tuple(g.tolist()))
+    gains = _joint_gains(kp, n, "kp"), _joint_gains(kv, n, "kv")
+    return (FloatDynamics(model), *(v.tolist() for v in vecs), *gains, _gravity(gravity))
 
 
 def computed_torque_law(
@@ -1424,11 +1429,8 @@ def computed_torque(
     if not callable(reference):
         raise TypeError("reference must be a callable t -> (q_d, qd_d, qdd_d), such as a Trajectory")
     n = arm.n
-    Kp, Kv = _gain_matrix(kp, n, "kp"), _gain_matrix(kv, n, "kv")
-    g = as_float_array(gravity, "gravity")
-    if g.shape != (3,):
-        raise ValueError(f"gravity must have shape (3,), got shape {g.shape}")
-    check_finite(g, "gravity")
+    kp_list, kv_list = _joint_gains(kp, n, "kp"), _joint_gains(kv, n, "kv")
+    g_list = _gravity(gravity)
     if duration is None:
         duration = 1.5 * getattr(reference, "tf", 1.0)
     t = time_grid(duration, dt)
@@ -1441,7 +1443,6 @@ def computed_torque(
 
     law_fn = _computed_torque if law == "computed-torque" else _feedforward
     plant, controller = FloatDynamics(arm), FloatDynamics(model)
-    kp_list, kv_list, g_list = np.diag(Kp).tolist(), np.diag(Kv).tolist(), tuple(g.tolist())
     staged = [a.tolist() for a in staged]
 
     def torque(q_d, qd_d, qdd_d, q, qd):

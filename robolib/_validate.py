@@ -72,6 +72,8 @@ def as_scalar(x, name):
         ...
     TypeError: dt must be a real number, got list of shape (1,)
     """
+    if (type(x) is float or type(x) is np.float64) and math.isfinite(x):
+        return float(x)  # the usual argument, without the array round trip (a third of a float IK solve)
     if isinstance(x, (bool, str, bytes)) or x is None or not (isinstance(x, numbers.Real) or np.ndim(x) == 0):
         raise TypeError(f"{name} must be a real number, got {_describe(x)}")
     value = float(as_float_array(x, name))

@@ -284,6 +284,16 @@ class Comparison:
     def agreements(self, source: str = NOTES) -> int:
         """How many rows whose reference comes from ``source`` agree.
 
+        Parameters
+        ----------
+        source : str, optional
+            The reference's origin, as the rows were added with (default the notes).
+
+        Returns
+        -------
+        int
+            The number of such rows within their tolerance.
+
         Examples
         --------
         >>> table = compare("a", 1.0, 1.0, 1e-3).add("b", 2.0, 2.0, 1e-3, source="given")

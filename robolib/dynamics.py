@@ -1619,6 +1619,17 @@ class FloatDynamics:
         -------
         list of float
             The joint torques, N m (N for a prismatic joint).
+
+        Examples
+        --------
+        The notes' two-link arm (point masses at the link ends) held level: with
+        l = m = 1 the shoulder carries both weights, at 1 m and 2 m, so 3 g, and
+        the elbow the outer one at 1 m, g:
+
+        >>> from robolib.models import planar_2link
+        >>> dyn = FloatDynamics(planar_2link(1.0, 1.0, 1.0, 1.0))
+        >>> [round(t / 9.81, 12) for t in dyn.torques([0.0, 0.0], [0.0, 0.0], [0.0, 0.0], (0.0, -9.81, 0.0))]
+        [3.0, 1.0]
         """
         return _rnea_scalar(self._c, q, qd, qdd, gravity, _ZERO3, _ZERO3)
 
@@ -1642,6 +1653,16 @@ class FloatDynamics:
         ------
         ValueError
             If the mass matrix is singular (a moving link without mass or inertia).
+
+        Examples
+        --------
+        The torques that hold the arm level give it no acceleration:
+
+        >>> from robolib.models import planar_2link
+        >>> dyn, g = FloatDynamics(planar_2link(1.0, 1.0, 1.0, 1.0)), (0.0, -9.81, 0.0)
+        >>> hold = dyn.torques([0.0, 0.0], [0.0, 0.0], [0.0, 0.0], g)
+        >>> [abs(round(a, 12)) for a in dyn.accelerations([0.0, 0.0], [0.0, 0.0], hold, g)]
+        [0.0, 0.0]
         """
         return _fd_scalar(self._c, q, qd, tau, gravity)
 

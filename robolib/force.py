@@ -1185,10 +1185,19 @@ class Wall:
         return R
 
     def coordinates(self, p: ArrayLike) -> tuple[float, float]:
-        """(s, d): how far along X_C and how deep along Y_C the point ``p`` (in {0}) lies, m.
+        """(s, d): how far along X_C and how deep along Y_C the point ``p`` lies.
 
-        s = X_C . (p - point) and d = Y_C . (p - point), the inverse of :meth:`point_at`;
-        ``p`` has shape (2,), m.
+        s = X_C . (p - point) and d = Y_C . (p - point), the inverse of :meth:`point_at`.
+
+        Parameters
+        ----------
+        p : array_like, shape (2,)
+            A point in {0}, m.
+
+        Returns
+        -------
+        s, d : float
+            Along the wall and into it, m (d > 0 inside the wall).
 
         Examples
         --------
@@ -1203,7 +1212,19 @@ class Wall:
         return float(r @ self.tangent), float(r @ self.normal)
 
     def point_at(self, s: float, d: float = 0.0) -> np.ndarray:
-        """The point at s along the wall and depth d (m), in {0}: point + s X_C + d Y_C, shape (2,).
+        """The point at s along the wall and depth d (m), in {0}: point + s X_C + d Y_C.
+
+        Parameters
+        ----------
+        s : float
+            Distance along X_C from the wall's point, m.
+        d : float, optional
+            Depth along Y_C, m (> 0 inside the wall).
+
+        Returns
+        -------
+        numpy.ndarray, shape (2,)
+            The point in {0}, m.
 
         Examples
         --------
@@ -1216,6 +1237,16 @@ class Wall:
         """f_e = k_e max(d, 0): the force, N, the hand at ``p`` (shape (2,), m) exerts on the wall along Y_C.
 
         The wall only pushes: outside it (d <= 0) the force is 0.
+
+        Parameters
+        ----------
+        p : array_like, shape (2,)
+            The hand's position in {0}, m.
+
+        Returns
+        -------
+        float
+            The force along Y_C, N, >= 0.
 
         Examples
         --------

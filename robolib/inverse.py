@@ -30,7 +30,7 @@ from numpy.typing import ArrayLike
 
 from ._validate import ROTATION_TOL, as_float_array, as_scalar, as_transform, as_vector, check_arm, check_finite
 from .kinematics import SerialArm, fk, limit_values, wrap_to_limits, wrap_to_limits_values
-from .transforms import inverse_transform, to_angle_axis
+from .transforms import inverse_transform, to_angle_axis, wrap_angle
 from .velocity import jacobian
 
 __all__ = [
@@ -63,22 +63,6 @@ REACH_TOL = 1e-12
 #: above it the computed theta4 and theta6 still reproduce the pose, since
 #: theta6 is solved from the theta4 actually used.
 WRIST_SINGULAR_TOL = 1e-12
-
-
-_PI, _TAU = math.pi, 2 * math.pi
-
-
-def _wrap(angle):
-    """Angles into (-pi, pi]: a float, or an array elementwise (``%`` is ``np.mod`` there, bit for bit).
-
-    pi - (pi - angle) mod 2 pi lies in (-pi, pi] in exact arithmetic, but for an angle just above pi
-    (or an odd multiple of it) the remainder of a tiny negative number rounds up to 2 pi itself, which
-    would give -pi: that one value is turned into pi.
-    """
-    wrapped = _PI - (_PI - angle) % _TAU
-    if isinstance(wrapped, float):
-        return _PI if wrapped <= -_PI else wrapped
-    return np.where(wrapped <= -_PI, _PI, wrapped)
 
 
 # --- the three-link planar arm -------------------------------------------------------------
@@ -183,7 +167,7 @@ def ik_planar3(x: float, y: float, phi: float, L1: float, L2: float, method: str
                 psi = math.acos(min(1.0, max(-1.0, cos_psi)))
                 th1 = beta - sign * psi
         th3 = phi - th1 - th2  # eq. 4.28
-        solutions.append(_wrap(np.array([th1, th2, th3])))
+        solutions.append(wrap_angle(np.array([th1, th2, th3]), check=False))
     return solutions
 
 
@@ -343,9 +327,9 @@ def _puma_closed_form(R, p, a2, a3, d3, d4, theta4_singular=0.0):
         th1, th3, px[:, None], py[:, None], pz[:, None], *col, a2, a3, d4, theta4_singular, _PUMA_NUMPY
     )
     q = np.empty((m, 4, 2, 6))
-    q[:, :, 0] = _wrap(np.stack([th1, th2, th3, th4, th5, th6], axis=2))
+    q[:, :, 0] = wrap_angle(np.stack([th1, th2, th3, th4, th5, th6], axis=2), check=False)
     q[:, :, 1, :3] = q[:, :, 0, :3]
-    q[:, :, 1, 3:] = _wrap(np.stack(_puma_flip(th4, th5, th6), axis=2))
+    q[:, :, 1, 3:] = wrap_angle(np.stack(_puma_flip(th4, th5, th6), axis=2), check=False)
     return q.reshape(m, 8, 6), np.repeat(reach[:, None], 8, axis=1)
 
 
@@ -353,7 +337,7 @@ def _puma_candidates(t, a2, a3, d3, d4, theta4_singular):
     """:func:`_puma_closed_form` for one pose on Python floats: the eight candidates, or ``[]`` out of reach.
 
     ``t`` is ^0_6 T as 12 floats, row by row without the last row.  Returns
-    eight lists of six floats, wrapped by :func:`_wrap` as the batch's are,
+    eight lists of six floats, wrapped by :func:`~robolib.transforms.wrap_angle` as the batch's are,
     in the batch's order k = 4 * shoulder + 2 * elbow + flip.  The same
     equations, run with ``_PUMA_MATH`` (``tests/test_inverse.py`` checks the
     two paths agree, bit for bit with the same atan2), in about a tenth of the
@@ -364,17 +348,17 @@ def _puma_candidates(t, a2, a3, d3, d4, theta4_singular):
     if not reach:
         return []
     out = []
-    w3s = [_wrap(th3) for th3 in th3s]
+    w3s = [wrap_angle(th3, check=False) for th3 in th3s]
     for th1 in th1s:
-        w1 = _wrap(th1)
+        w1 = wrap_angle(th1, check=False)
         for th3, w3 in zip(th3s, w3s):
             th2, th4, th5, th6 = _puma_wrist(
                 th1, th3, px, py, pz, r11, r21, r31, r13, r23, r33, a2, a3, d4, theta4_singular, _PUMA_MATH
             )
             f4, f5, f6 = _puma_flip(th4, th5, th6)
-            arm = [w1, _wrap(th2), w3]
-            out.append(arm + [_wrap(th4), _wrap(th5), _wrap(th6)])
-            out.append(arm + [_wrap(f4), _wrap(f5), _wrap(f6)])
+            arm = [w1, wrap_angle(th2, check=False), w3]
+            out.append(arm + [wrap_angle(x, check=False) for x in (th4, th5, th6)])
+            out.append(arm + [wrap_angle(x, check=False) for x in (f4, f5, f6)])
     return out
 
 
@@ -400,7 +384,7 @@ def _check_target(T, tol, name="tol", batch=False):
 
 def _dedupe(q, tol=1e-9):
     """The rows of ``q`` (k, n) that differ (modulo 2 pi) from every earlier row by more than ``tol``."""
-    diff = np.max(np.abs(_wrap(q[:, None, :] - q[None, :, :])), axis=2)
+    diff = np.max(np.abs(wrap_angle(q[:, None, :] - q[None, :, :], check=False)), axis=2)
     same_as_earlier = np.any(np.tril(diff < tol, k=-1), axis=1)
     return q[~same_as_earlier]
 
@@ -417,13 +401,6 @@ def _dedupe(q, tol=1e-9):
 _ORTHO_MARGIN = 4e-15
 
 
-def _real(x, name):
-    """``as_scalar(x, name)``, skipping its array round trip for a finite float (the usual argument)."""
-    if (type(x) is float or type(x) is np.float64) and math.isfinite(x):
-        return float(x)
-    return as_scalar(x, name)
-
-
 def _target_values(T, tol):
     """``_check_target(T, tol)`` for one pose, as its 16 floats row by row.
 
@@ -433,10 +410,11 @@ def _target_values(T, tol):
     and :func:`_check_target`'s 1e-14 (so that nothing is to be made
     orthonormal) by :data:`_ORTHO_MARGIN`, with det > 0.  Anything else goes
     to :func:`_check_target`, so every error and its message is the helpers'.
-    It stands in for a float-valued helper that ``robolib/_validate.py`` does
-    not have (yet); ``tests/test_inverse.py`` checks the two agree.
+    It belongs here rather than in ``robolib/_validate.py`` because the
+    1e-14 bound is :func:`_check_target`'s, not a general one;
+    ``tests/test_inverse.py`` checks the two agree.
     """
-    tol_value = _real(tol, "tol")
+    tol_value = as_scalar(tol, "tol")
     arr = as_float_array(T, "T")
     if arr.shape == (4, 4):
         v = arr.ravel().tolist()
@@ -546,7 +524,9 @@ def _distinct_candidates(sols, tol=1e-9):
     differ by ``tol`` (as :func:`_dedupe` measures, later minus earlier), none
     repeats another.
     """
-    return abs(_wrap(sols[4][0] - sols[0][0])) >= tol and abs(_wrap(sols[2][2] - sols[0][2])) >= tol
+    shoulder = wrap_angle(sols[4][0] - sols[0][0], check=False)
+    elbow = wrap_angle(sols[2][2] - sols[0][2], check=False)
+    return abs(shoulder) >= tol and abs(elbow) >= tol
 
 
 def _float_candidates(arm, T, tol, theta4_at_singularity):
@@ -558,7 +538,7 @@ def _float_candidates(arm, T, tol, theta4_at_singularity):
     """
     c = _puma_floats(arm)
     t = _target_values(T, tol)
-    theta4_at_singularity = _real(theta4_at_singularity, "theta4_at_singularity")
+    theta4_at_singularity = as_scalar(theta4_at_singularity, "theta4_at_singularity")
     # ^0_6 T = ^0_T T (^6_T T)^-1 by the batch's matrix product (BLAS rounds differently from floats)
     t06 = t[:12] if c.tool_inverse is None else (np.reshape(t, (4, 4)) @ c.tool_inverse)[:3].ravel().tolist()
     return c, t, t06, _puma_candidates(t06, c.a2, c.a3, c.d3, c.d4, theta4_at_singularity)
@@ -902,7 +882,7 @@ def _task_error(task, T_target, T):
         return T_target[:3, 3] - T[:3, 3]
     # planar: x, y and the angle about z
     dphi = math.atan2(T_target[1, 0], T_target[0, 0]) - math.atan2(T[1, 0], T[0, 0])
-    return np.array([T_target[0, 3] - T[0, 3], T_target[1, 3] - T[1, 3], float(_wrap(dphi))])
+    return np.array([T_target[0, 3] - T[0, 3], T_target[1, 3] - T[1, 3], float(wrap_angle(dphi, check=False))])
 
 
 _TASK_ROWS = {"full": slice(0, 6), "position": slice(0, 3), "planar": [0, 1, 5]}
@@ -1064,7 +1044,7 @@ def ik_numeric(
             if lam >= 1e6:
                 break
     revolute = np.array([link.is_revolute for link in arm.links])
-    q = np.where(revolute, _wrap(q), q)
+    q = np.where(revolute, wrap_angle(q, check=False), q)
     return NumericIK(q=q, converged=bool(err <= tol), residual=err, iterations=it)
 
 
@@ -1147,9 +1127,9 @@ def nearest_solution(
         rev = np.asarray(revolute)
         if rev.shape != (Q.shape[1],) or rev.dtype != bool:
             raise ValueError(f"revolute must be {Q.shape[1]} booleans, one per joint, got {revolute!r}")
-        d = np.where(rev, _wrap(d), d)
+        d = np.where(rev, wrap_angle(d, check=False), d)
     else:
-        d = _wrap(d)
+        d = wrap_angle(d, check=False)
     cost = np.abs(d) @ w
     k = int(np.argmin(cost))
     return Q[k], k

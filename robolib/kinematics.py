@@ -361,6 +361,20 @@ class SerialArm:
         closed-form inverse kinematics, say) instead of reaching into the arm.
         The links and tool never change after construction, so nothing goes stale.
 
+        Parameters
+        ----------
+        key : hashable
+            The fact's name; one per fact and module.
+        compute : callable
+            ``compute()`` returns the fact; called once, on the first use of ``key``.
+
+        Returns
+        -------
+        object
+            What ``compute()`` returned the first time.
+
+        Examples
+        --------
         >>> from robolib.models import planar_2link
         >>> arm = planar_2link(1.0, 0.5)
         >>> arm.memo("reach", lambda: 1.0 + 0.5), arm.memo("reach", lambda: 0.0)
@@ -1062,7 +1076,7 @@ def common_normal(
         foot1, foot2 = p1 + s * z1, p2 + t * z2
     normal = foot2 - foot1
     a = float(np.linalg.norm(normal))
-    if a > tol:
+    if a >= tol:  # "below tol" is zero, so a == tol is a distance
         x = normal / a
     elif np.linalg.norm(cross) >= tol:
         x = cross / np.linalg.norm(cross)

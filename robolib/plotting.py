@@ -8,11 +8,24 @@ is what sliders need: moving lines is much faster than drawing new ones.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from ._validate import as_transform
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Circle, Rectangle
+    from matplotlib.text import Annotation
+    from matplotlib.typing import ColorType
+    from mpl_toolkits.mplot3d.axes3d import Axes3D
+
+    from .kinematics import SerialArm
 
 __all__ = [
     "use_book_style",
@@ -91,7 +104,9 @@ def _is_3d(ax):
     return getattr(ax, "name", "") == "3d"
 
 
-def draw_frame(ax, T: ArrayLike, label: str = "", length: float = 1.0, linewidth: float = 2.0, alpha: float = 1.0):
+def draw_frame(
+    ax: Axes, T: ArrayLike, label: str = "", length: float = 1.0, linewidth: float = 2.0, alpha: float = 1.0
+) -> Axes:
     """Draw frame ``T`` (4 x 4) as three coloured arrows, labelled ``{label}``.
 
     On a 2D axes only the x and y axes of the frame are drawn, projected
@@ -171,7 +186,7 @@ def draw_frame(ax, T: ArrayLike, label: str = "", length: float = 1.0, linewidth
     return ax
 
 
-def arm_skeleton(arm, q: ArrayLike, frames: np.ndarray | None = None) -> np.ndarray:
+def arm_skeleton(arm: SerialArm, q: ArrayLike, frames: np.ndarray | None = None) -> np.ndarray:
     """The polyline that draws ``arm`` at ``q``: an (k, 3) array of points in the base frame.
 
     For each link it runs from the origin of {i-1} along x_{i-1} by a_{i-1}
@@ -229,7 +244,7 @@ def arm_skeleton(arm, q: ArrayLike, frames: np.ndarray | None = None) -> np.ndar
     return np.array(pts)
 
 
-def set_axes_equal(ax, center: ArrayLike, radius: float) -> None:
+def set_axes_equal(ax: Axes, center: ArrayLike, radius: float) -> None:
     """Equal scale on every axis of a 3D (or 2D) axes: a cube (square) of half-width ``radius`` about ``center``.
 
     On a 3D axes the box aspect is set to a cube and each axis gets at most
@@ -270,12 +285,12 @@ def set_axes_equal(ax, center: ArrayLike, radius: float) -> None:
 
 
 def draw_arm(
-    ax,
-    arm,
+    ax: Axes,
+    arm: SerialArm,
     q: ArrayLike,
     frames: bool = False,
     frame_length: float | None = None,
-    color="0.25",
+    color: ColorType = "0.25",
     label: str | None = None,
 ) -> np.ndarray:
     """Draw ``arm`` at configuration ``q``: links as the polyline of :func:`arm_skeleton`.
@@ -396,7 +411,7 @@ class ArmDrawing:
 
     Raises
     ------
-    KeyError
+    ValueError
         If ``frames`` is not "tool", "all" or None.
     TypeError, ValueError
         For a bad ``arm`` or ``q``, as :func:`robolib.kinematics.link_frames`.
@@ -418,17 +433,17 @@ class ArmDrawing:
 
     def __init__(
         self,
-        ax,
-        arm,
+        ax: Axes,
+        arm: SerialArm,
         q: ArrayLike,
         frames: str | None = "tool",
         frame_length: float | None = None,
-        color="0.25",
+        color: ColorType = "0.25",
         linewidth: float = 4,
         label: str | None = None,
         trace: int = 0,
         alpha: float = 1.0,
-    ):
+    ) -> None:
         from .kinematics import link_frames
 
         if frames not in (None, "tool", "all"):
@@ -567,7 +582,7 @@ def _straight_arrow(ax, start, end, color="tab:blue", lw=2.0, both=True):
     )
 
 
-def draw_lower_pairs(fig) -> np.ndarray:
+def draw_lower_pairs(fig: Figure) -> np.ndarray:
     """The six lower pairs as 2D schematics on ``fig`` (2 x 3 panels): body A grey, body B blue.
 
     Red arrows are rotations, blue arrows translations; each title gives
@@ -651,7 +666,7 @@ def draw_lower_pairs(fig) -> np.ndarray:
 
 
 def draw_link_parameters(
-    ax,
+    ax: Axes3D,
     a: float = 0.8,
     alpha: float = np.radians(50),
     half: float = 0.7,
@@ -659,7 +674,7 @@ def draw_link_parameters(
     theta: float = np.radians(60),
     a_next: float = 0.8,
     alpha_next: float = np.radians(-40),
-):
+) -> Axes3D:
     r"""Two consecutive links on a 3D axes: axes i-1, i and i+1 with a_{i-1}, alpha_{i-1}, d_i and theta_i.
 
     Axis i-1 is the z axis of frame {i-1}.  Axis i passes through (a, 0, 0)
@@ -753,7 +768,7 @@ def draw_link_parameters(
 # --- arrows and block diagrams --------------------------------------------------------------
 
 
-def check_axes(ax, name: str = "ax"):
+def check_axes(ax: object, name: str = "ax") -> Axes:
     """``ax`` itself if it is matplotlib Axes (2D or 3D); else a ``TypeError`` naming ``name``.
 
     Every drawing function checks its axes with this, so that a wrong
@@ -796,7 +811,7 @@ def check_axes(ax, name: str = "ax"):
     return ax
 
 
-def arrow(ax, start: ArrayLike, vec: ArrayLike, color, label: str | None = None, **kw):
+def arrow(ax: Axes, start: ArrayLike, vec: ArrayLike, color: ColorType, label: str | None = None, **kw) -> Annotation:
     """Draw the vector ``vec`` as an arrow from ``start`` on 2D axes, with an optional legend entry.
 
     Only the first two components of ``start`` and ``vec`` are used, so 3-vectors
@@ -857,7 +872,7 @@ def arrow(ax, start: ArrayLike, vec: ArrayLike, color, label: str | None = None,
 JUNCTION_RADIUS = 0.22
 
 
-def summing_junction(ax, x: float, y: float, minus: tuple = ()):
+def summing_junction(ax: Axes, x: float, y: float, minus: tuple = ()) -> Circle:
     """A block diagram's summing junction at (x, y): a circle with "+", and a red minus by each subtracted input.
 
     Parameters
@@ -894,7 +909,7 @@ def summing_junction(ax, x: float, y: float, minus: tuple = ()):
     return circle
 
 
-def signal_line(ax, xs, ys):
+def signal_line(ax: Axes, xs: Sequence[float], ys: Sequence[float]) -> Line2D:
     """A block diagram's signal line through the points ``xs``, ``ys``, without an arrow head.
 
     Parameters
@@ -921,7 +936,7 @@ def signal_line(ax, xs, ys):
     return line
 
 
-def signal_dot(ax, x: float, y: float):
+def signal_dot(ax: Axes, x: float, y: float) -> Line2D:
     """The dot where a block diagram's signal branches, at (x, y).
 
     Parameters
@@ -948,7 +963,7 @@ def signal_dot(ax, x: float, y: float):
     return dot
 
 
-def signal_into_junction(ax, x: float, y: float, xs, ys):
+def signal_into_junction(ax: Axes, x: float, y: float, xs: Sequence[float], ys: Sequence[float]) -> Annotation:
     """A block diagram's signal that runs through the points ``xs``, ``ys`` and ends in an arrow into a junction.
 
     The signal line (:func:`signal_line`) joins the points; the last one lies
@@ -1001,7 +1016,16 @@ def signal_into_junction(ax, x: float, y: float, xs, ys):
     return block_arrow(ax, (xs[-1], ys[-1]), edge)
 
 
-def servo_loop(ax, x: float, y: float, x_in: float, x_out: float, feedback, reference: str = "", error: str = ""):
+def servo_loop(
+    ax: Axes,
+    x: float,
+    y: float,
+    x_in: float,
+    x_out: float,
+    feedback: tuple[Sequence[float], Sequence[float]],
+    reference: str = "",
+    error: str = "",
+) -> Circle:
     """Where a block diagram's servo loop closes: the error e = reference - measured, formed at a summing junction.
 
     The reference's arrow runs from (x_in, y) into the junction at (x, y),
@@ -1057,7 +1081,7 @@ def servo_loop(ax, x: float, y: float, x_in: float, x_out: float, feedback, refe
     return circle
 
 
-def spring_zigzag(x0: float, x1: float, y: float, n: int = 7, h: float = 0.12):
+def spring_zigzag(x0: float, x1: float, y: float, n: int = 7, h: float = 0.12) -> tuple[np.ndarray, np.ndarray]:
     """The points of a spring's zig-zag from x0 to x1 at height y: n teeth of height h, straight at both ends.
 
     Parameters
@@ -1088,7 +1112,9 @@ def spring_zigzag(x0: float, x1: float, y: float, n: int = 7, h: float = 0.12):
     return xs, ys
 
 
-def block(ax, x: float, y: float, text: str, w: float = 1.6, h: float = 0.8, color="tab:blue"):
+def block(
+    ax: Axes, x: float, y: float, text: str, w: float = 1.6, h: float = 0.8, color: ColorType = "tab:blue"
+) -> Rectangle:
     """A block of a block diagram: an outlined rectangle centred on (x, y), with its text.
 
     Parameters
@@ -1133,7 +1159,7 @@ def block(ax, x: float, y: float, text: str, w: float = 1.6, h: float = 0.8, col
     return rect
 
 
-def block_arrow(ax, p: ArrayLike, q: ArrayLike, text: str = "", dy: float = 0.18):
+def block_arrow(ax: Axes, p: ArrayLike, q: ArrayLike, text: str = "", dy: float = 0.18) -> Annotation:
     """A signal of a block diagram: an arrow from point ``p`` to point ``q``, labelled above its middle.
 
     Unlike :func:`arrow`, it joins two points (not a point and a vector), in

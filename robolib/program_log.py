@@ -102,7 +102,9 @@ LOG: dict[int, dict[str, str]] = {
 }
 
 
-def against_notes(printed_rows: Mapping[int, Mapping[str, str]], trace, title: str, by: str = "robolib") -> Comparison:
+def against_notes(
+    printed_rows: Mapping[int, Mapping[str, str]], trace: object, title: str, by: str = "robolib"
+) -> Comparison:
     """A table printed by the notes' program against a Newton-Euler trace.
 
     Each printed vector is compared with the same column of ``trace`` for the

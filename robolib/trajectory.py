@@ -43,6 +43,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ._validate import as_float_array, as_positive, as_transform, as_vector, check_arm, check_finite
+from .transforms import wrap_angle
 
 if TYPE_CHECKING:
     from .kinematics import SerialArm
@@ -1065,7 +1066,23 @@ class JointPath:
         return not self.problems
 
     def kinds(self) -> list[str]:
-        """The kinds of the problems, in order, each once."""
+        """The kinds of the problems, in order, each once.
+
+        Returns
+        -------
+        list of str
+            Among "unreachable", "joint rate" and "solution", Craig's three types (:class:`PathProblem`).
+
+        Examples
+        --------
+        >>> from robolib.kinematics import fk
+        >>> from robolib.models import puma560
+        >>> T0 = fk(puma560(), np.radians([0, -30, 30, 0, 45, 0]))
+        >>> T1 = T0.copy()
+        >>> T1[:2, 3] *= -1       # through the z0 axis, where the wrist centre cannot go
+        >>> joint_path(puma560(), cartesian_line(T0, T1, 11)).kinds()
+        ['unreachable']
+        """
         out: list[str] = []
         for p in self.problems:
             if p.kind not in out:
@@ -1077,10 +1094,6 @@ class JointPath:
         if not self.problems:
             return head + ", no problems)"
         return head + "):\n" + "\n".join(f"  {p}" for p in self.problems)
-
-
-def _wrap(angle):
-    return (angle + np.pi) % (2 * np.pi) - np.pi
 
 
 def _track(start, cand, ok, lo, hi, jump_tol):
@@ -1097,7 +1110,7 @@ def _track(start, cand, ok, lo, hi, jump_tol):
         c = cand[i][ok[i]]
         if len(c) == 0:
             return q, i, (i, "unreachable", None)
-        step = _wrap(c - prev)
+        step = wrap_angle(c - prev, check=False)
         new = prev + step
         inside = np.all((new >= lo) & (new <= hi), axis=1)
         size = np.max(np.abs(step), axis=1)

@@ -15,6 +15,8 @@ notes, are off by about 1e-4 and need an explicit ``tol=1e-3``.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -26,6 +28,7 @@ from ._validate import (
     as_scalar,
     as_transform,
     as_vector,
+    check_finite,
 )
 
 __all__ = [
@@ -53,19 +56,76 @@ __all__ = [
     "skew",
     "unskew",
     "is_rotation",
+    "wrap_angle",
 ]
 
 # Below this value of cos(beta) (X-Y-Z fixed angles) or sin(beta) (Z-Y-Z
 # Euler angles) the first and last rotation axes are treated as aligned, and
 # only their sum or difference is determined (gimbal lock).
-# Why 1e-12: the general formulas take atan2 of matrix entries of size
-# cos(beta) (or sin(beta)), whose rounding noise is about 1e-16; at 1e-12 they
-# still carry four correct digits, and the angles they give reproduce R to
-# rounding.  An exactly locked matrix computed in floating point has
-# cos(pi/2) = 6e-17, well below the bound, so it takes the gimbal branch.
-# That branch drops terms of size cos(beta) (or sin(beta)), so the angles it
-# returns reproduce R within about 1e-12, far inside ROTATION_TOL.
+# Why 1e-12: away from the lock the first angle is read from matrix entries of
+# size cos(beta) (or sin(beta)), whose rounding noise is about 1e-16; at 1e-12
+# they still carry four correct digits.  Its error enters R multiplied by
+# cos(beta) (or sin(beta)), and the last angle is taken from the well-scaled
+# 2 x 2 block, so the angles reproduce R to rounding.  An exactly locked
+# matrix computed in floating point has cos(pi/2) = 6e-17, well below the
+# bound, so it takes the gimbal branch.  That branch drops terms of size
+# cos(beta) (or sin(beta)), so the angles it returns reproduce R within about
+# 1e-12, far inside ROTATION_TOL.
 GIMBAL_TOL = 1e-12
+
+
+_PI, _TAU = math.pi, 2 * math.pi
+
+
+def wrap_angle(angle: ArrayLike, check: bool = True) -> float | np.ndarray:
+    """An angle, or each of an array of angles, shifted by a multiple of 2 pi into (-pi, pi].
+
+    Parameters
+    ----------
+    angle : float or array_like
+        Angles, rad.
+    check : bool, optional
+        If False, ``angle`` is taken as it is, a float or a float ndarray, for
+        callers that have checked it already; NaN then stays NaN.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The wrapped angle(s), rad, the shape of ``angle``; a float for a scalar.
+
+    Raises
+    ------
+    TypeError
+        If ``angle`` is not numeric (with ``check``).
+    ValueError
+        If an angle is NaN or infinite (with ``check``).
+
+    Notes
+    -----
+    pi - (pi - angle) mod 2 pi lies in (-pi, pi] in exact arithmetic, but for
+    an angle just above pi (or an odd multiple of it) the remainder of a tiny
+    negative number rounds up to 2 pi itself, which would give -pi: that one
+    value is turned into pi.
+
+    Examples
+    --------
+    >>> wrap_angle(3 * np.pi / 2), wrap_angle(-np.pi)
+    (-1.5707963267948966, 3.141592653589793)
+    >>> wrap_angle([0.5, 7.0])
+    array([0.5       , 0.71681469])
+    >>> wrap_angle(float("nan"))
+    Traceback (most recent call last):
+        ...
+    ValueError: angle must be finite, got a value that is NaN or infinite: array(nan)
+    """
+    if check:
+        angle = check_finite(as_float_array(angle, "angle"), "angle")
+        if angle.ndim == 0:
+            angle = float(angle)
+    wrapped = _PI - (_PI - angle) % _TAU
+    if isinstance(wrapped, float):
+        return _PI if wrapped <= -_PI else wrapped
+    return np.where(wrapped <= -_PI, _PI, wrapped)
 
 
 def rotx(theta: float) -> np.ndarray:
@@ -513,8 +573,14 @@ def translation(q: ArrayLike) -> np.ndarray:
     --------
     >>> (translation([1, 2, 3]) @ [1, 1, 1, 1]).tolist()
     [2.0, 3.0, 4.0, 1.0]
+    >>> translation([1, 2])
+    Traceback (most recent call last):
+        ...
+    ValueError: q must have shape (3,), got shape (2,)
     """
-    return transform(np.eye(3), q)
+    T = np.eye(4)
+    T[:3, 3] = as_vector(q, 3, "q")
+    return T
 
 
 def inverse_transform(T: ArrayLike, tol: float = ROTATION_TOL) -> np.ndarray:
@@ -789,13 +855,18 @@ def to_fixed_xyz(R: ArrayLike, tol: float = ROTATION_TOL) -> tuple[float, float,
     R = as_rotation(R, "R", tol)
     cb = np.hypot(R[0, 0], R[1, 0])
     beta = np.arctan2(-R[2, 0], cb)
-    if cb < GIMBAL_TOL:
-        alpha = 0.0
-        gamma = np.arctan2(R[0, 1], R[1, 1]) if beta > 0 else -np.arctan2(R[0, 1], R[1, 1])
+    # gamma is not read from r32, r33: near the lock those are of size
+    # cos(beta) and give gamma to only ~1e-16 / cos(beta).  The upper right
+    # block gives gamma - alpha (beta >= 0) or gamma + alpha (beta < 0) to
+    # full precision at every beta:
+    #   r12 - r23 = (1 + sin b) sin(g - a),  r13 + r22 = (1 + sin b) cos(g - a)
+    #   r12 + r23 = (sin b - 1) sin(g + a),  r22 - r13 = (1 - sin b) cos(g + a)
+    alpha = 0.0 if cb < GIMBAL_TOL else np.arctan2(R[1, 0], R[0, 0])
+    if beta >= 0:
+        gamma = alpha + np.arctan2(R[0, 1] - R[1, 2], R[0, 2] + R[1, 1])
     else:
-        alpha = np.arctan2(R[1, 0], R[0, 0])
-        gamma = np.arctan2(R[2, 1], R[2, 2])
-    return float(gamma), float(beta), float(alpha)
+        gamma = np.arctan2(-(R[0, 1] + R[1, 2]), R[1, 1] - R[0, 2]) - alpha
+    return wrap_angle(float(gamma), check=False), float(beta), float(alpha)
 
 
 def euler_zyx(alpha: float, beta: float, gamma: float) -> np.ndarray:
@@ -1019,13 +1090,18 @@ def to_euler_zyz(R: ArrayLike, tol: float = ROTATION_TOL) -> tuple[float, float,
     R = as_rotation(R, "R", tol)
     sb = np.hypot(R[2, 0], R[2, 1])
     beta = np.arctan2(sb, R[2, 2])
-    if sb < GIMBAL_TOL:
-        alpha = 0.0
-        gamma = np.arctan2(-R[0, 1], R[0, 0]) if R[2, 2] > 0 else np.arctan2(R[0, 1], -R[0, 0])
+    # gamma is not read from r31, r32: near the lock those are of size
+    # sin(beta) and give gamma to only ~1e-16 / sin(beta).  The upper 2 x 2
+    # block gives alpha + gamma (beta <= pi/2) or gamma - alpha (beta > pi/2)
+    # to full precision at every beta:
+    #   r21 - r12 = (1 + cos b) sin(a + g),  r11 + r22 = (1 + cos b) cos(a + g)
+    #   r12 + r21 = (cos b - 1) sin(a - g),  r22 - r11 = (1 - cos b) cos(a - g)
+    alpha = 0.0 if sb < GIMBAL_TOL else np.arctan2(R[1, 2], R[0, 2])
+    if R[2, 2] >= 0:
+        gamma = np.arctan2(R[1, 0] - R[0, 1], R[0, 0] + R[1, 1]) - alpha
     else:
-        alpha = np.arctan2(R[1, 2], R[0, 2])
-        gamma = np.arctan2(R[2, 1], -R[2, 0])
-    return float(alpha), float(beta), float(gamma)
+        gamma = alpha - np.arctan2(-(R[0, 1] + R[1, 0]), R[1, 1] - R[0, 0])
+    return float(alpha), float(beta), wrap_angle(float(gamma), check=False)
 
 
 def cayley(s: ArrayLike) -> np.ndarray:

@@ -112,6 +112,13 @@ class LinkVelocities:
         list of (str, numpy.ndarray, numpy.ndarray)
             ``"{1}"`` .. ``"{n}"``, then ``"{T}"`` with a tool, then
             ``"hand, in {0}"``; omega in rad/s and v in m/s, each in the frame named.
+
+        Examples
+        --------
+        >>> from robolib.models import planar_2link
+        >>> rows = propagate_velocities(planar_2link(1.0, 1.0), [0.0, np.pi / 2], [1.0, 0.0]).rows()
+        >>> [label for label, _, _ in rows], rows[-1][2].round(12).tolist()
+        (['{1}', '{2}', '{T}', 'hand, in {0}'], [-1.0, 1.0, 0.0])
         """
         out = [(f"{{{i + 1}}}", self.omega[i], self.v[i]) for i in range(len(self.omega))]
         if self.omega_tool is not None:

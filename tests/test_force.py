@@ -643,6 +643,26 @@ def test_the_live_explorer_redraws_and_updates_its_hint_when_a_slider_moves():
     assert hint.value == "no critical damping: k' = 0"
 
 
+def test_the_live_explorer_slides_over_exact_stops_so_tuned_gains_stay_critical():
+    # A log slider over log10(k_e) in steps of 0.05 would put 5000 N/m at 10^3.7 = 5012 once moved, and
+    # a kvf grid of 0.1 misses the tuned 107.70...: the loop read "underdamped, zeta = 1.00".
+    from robolib import force as fo
+    from robolib.widgets import web
+    from robolib.widgets.force import force_explorer
+
+    kvf = fo.critical_force_gains(2.0, 5000.0, 400.0, "desired")[1]
+    box = force_explorer(m=2.0, k_e=5000.0, kpf=400.0, kvf=kvf)
+    s_ke, s_kpf, s_kvf = box.children[0].children
+    assert [v for _, v in s_ke.options] == web.renard_series(100.0, 1e5, per_decade=20)
+    assert (s_ke.value, s_kpf.value, s_kvf.value) == (5000.0, 400.0, kvf)
+    assert box.explorer.draw(s_ke.value, s_kpf.value, s_kvf.value, "desired") == "critically damped"
+    s_ke.index += 1                                   # one arrow-key step: the next round stiffness
+    s_ke.index -= 1
+    assert s_ke.value == 5000.0 and s_ke.label == "5000"
+    s_kvf.index += 1
+    assert s_kvf.value == 108.0
+
+
 def test_the_kernel_free_explorer_starts_critically_damped_on_its_sliders():
     """force_web: the page gets the plant and sliders on which the tuned gains and round stiffnesses lie exactly."""
     import matplotlib

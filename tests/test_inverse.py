@@ -563,7 +563,7 @@ def test_float_residuals_are_the_pose_errors_of_fk(arm, q, kind, delta, error, s
     # Candidates made wrong by up to ``error`` rad, each pair still two wrists of one arm solution (eq. 4.83)
     wrong = np.array(floats[::2]) + error * np.random.default_rng(seed).uniform(-1, 1, (4, 6))
     pairs = [[list(w), [*w[:3], *inv._puma_flip(*w[3:])]] for w in wrong]
-    candidates = [[float(inv._wrap(x)) for x in s] for pair in pairs for s in pair]
+    candidates = [[tf.wrap_angle(x) for x in s] for pair in pairs for s in pair]
     expected = inv._pose_errors(fk(arm, np.array(candidates)), np.reshape(t, (4, 4)))
     got = np.array(inv._residuals(candidates, t06, inv._puma_floats(arm)))
     np.testing.assert_allclose(got, expected, atol=1e-14, rtol=1e-9)
@@ -587,25 +587,6 @@ def test_float_wrap_to_limits_is_wrap_to_limits(links, data):
     Q = data.draw(arrays(float, (8, n), elements=st.floats(-8.0, 8.0) | st.sampled_from([np.pi, -np.pi, 0.0])))
     wrapped, ok = wrap_to_limits(arm, Q)
     assert wrap_to_limits_values(Q.tolist(), limit_values(arm)) == wrapped[ok].tolist()
-
-
-@pytest.mark.parametrize("angle", [math.pi, -math.pi, math.nextafter(math.pi, 4.0), 3 * math.pi, -3 * math.pi,
-                                   math.nextafter(3 * math.pi, 10.0), math.nextafter(-math.pi, -4.0), 0.0, -0.0])
-def test_wrap_gives_angles_in_minus_pi_exclusive_to_pi_inclusive(angle):
-    # just above an odd multiple of pi, pi - (pi - angle) mod 2 pi rounded to -pi, outside the range
-    for wrapped in (inv._wrap(angle), inv._wrap(np.array([angle, angle]))[1]):
-        assert -math.pi < wrapped <= math.pi, (angle, wrapped)
-        assert abs(math.remainder(float(wrapped) - angle, 2 * math.pi)) <= 4 * math.ulp(angle or 1.0)
-
-
-@settings(max_examples=300, deadline=None)
-@given(k=st.integers(-6, 6), ulps=st.integers(-8, 8))
-def test_wrap_near_odd_multiples_of_pi_stays_in_range_on_floats_and_arrays_alike(k, ulps):
-    angle = (2 * k + 1) * math.pi
-    angle += ulps * math.ulp(angle)  # a few units in the last place either side
-    wrapped = inv._wrap(angle)
-    assert -math.pi < wrapped <= math.pi
-    assert inv._wrap(np.array([angle]))[0] == wrapped  # the array path is the float path, bit for bit
 
 
 def test_poses_on_the_workspace_boundary_give_each_solution_once():

@@ -11,12 +11,14 @@ from robolib.kinematics import (
     Link,
     SerialArm,
     fk,
+    limit_values,
     link_frames,
     link_transform,
     random_configurations,
     tool_in_station,
     within_limits,
     wrap_to_limits,
+    wrap_to_limits_values,
     wrist_for_goal,
 )
 from robolib.models import planar_3link, puma560
@@ -70,6 +72,15 @@ def test_link_transform_entries_eq_3_6():
 )
 def test_link_transform_rejects_bad_input(args, exc):
     with pytest.raises(exc):
+        link_transform(*args)
+
+
+
+@pytest.mark.parametrize("k, name", [(0, "alpha"), (1, "a"), (2, "d"), (3, "theta")])
+def test_link_transform_names_the_argument_that_is_not_a_number(k, name):
+    args = [0.1, 0.2, 0.3, 0.4]
+    args[k] = "0.5"
+    with pytest.raises(TypeError, match=rf"^{name} must be a real number"):
         link_transform(*args)
 
 
@@ -198,6 +209,72 @@ def test_fk_rejects_bad_input():
         fk("arm", [0.0, 0.0, 0.0])
 
 
+
+def test_twists_and_offsets_that_are_round_numbers_are_not_skipped():
+    # A half-turn twist (sin = 0 exactly once snapped, cos = -1), a twist so small that its cosine rounds
+    # to 1 while its sine is 1e-9, and an offset theta or d of exactly 1: each must still act.
+    arm = SerialArm([Link(np.pi, 0.3, 1.0, theta=1.0), Link(1e-9, 1.0, 1.0), Link(-np.pi, 0.2, 0.5, theta=1.0)])
+    q = np.array([0.4, -0.7, 1.2])
+    for Q in (q, np.stack([q, -q])):  # the single-configuration path and the batch path
+        for k, T in enumerate(np.reshape(fk(arm, Q), (-1, 4, 4))):
+            np.testing.assert_allclose(T, naive_fk(arm, np.reshape(Q, (-1, 3))[k]), atol=1e-14, rtol=0)
+    # After the half-turn twist Z_1 points along -Z_0, and frame {1} sits 1 m (d_1) down from X_0's line.
+    T1 = link_frames(arm, q)[0]
+    np.testing.assert_allclose(T1[:3, 2], [0, 0, -1], atol=1e-15, rtol=0)
+    np.testing.assert_allclose(T1[:3, 3], [0.3, 0.0, -1.0], atol=1e-15, rtol=0)
+    # The 1e-9 twist moves Z_2 off Z_1 by 1e-9 rad: Z_2 . Y_1 = -sin(1e-9) (eq. 3.6's third column).
+    T2 = link_frames(arm, q)[1]
+    assert abs(T1[:3, 1] @ T2[:3, 2] + 1e-9) < 1e-17
+
+
+@pytest.mark.parametrize("quarters", [-4, -3, -2, -1, 1, 2, 3, 4, 5])
+def test_twists_at_multiples_of_90_degrees_give_exact_zeros(quarters):
+    # np.cos(pi / 2) is 6e-17; the frames of a twist of k 90-degree turns must hold exact 0s and +-1s.
+    alpha = quarters * np.pi / 2
+    exact = {0: (1.0, 0.0), 1: (0.0, 1.0), 2: (-1.0, 0.0), 3: (0.0, -1.0)}[quarters % 4]
+    ca, sa = exact
+    expected = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, ca, -sa, 0.0], [0.0, sa, ca, 0.0], [0.0, 0.0, 0.0, 1.0]])
+    arm = SerialArm([Link(alpha, 0.0, 0.0)])
+    assert np.array_equal(link_frames(arm, [0.0])[0], expected)
+    assert np.array_equal(fk(arm, [[0.0], [0.0]])[1], expected)
+
+
+def test_a_twist_just_off_90_degrees_is_not_rounded_to_it():
+    alpha = np.pi / 2 + 1e-9
+    T = fk(SerialArm([Link(alpha, 0.0, 0.0)]), [0.0])
+    np.testing.assert_allclose(T[:3, :3], tf.rotx(alpha), atol=1e-16, rtol=0)
+    assert abs(T[1, 1] - np.cos(alpha)) < 1e-20 and T[1, 1] < -9e-10
+
+
+def test_joint_values_add_each_joint_to_its_own_offset():
+    arm = SerialArm([Link(0.1, 0.2, 0.3, theta=0.5), Link(0.0, 0.1, 0.25, theta=-0.2, joint="prismatic"),
+                     Link(np.pi / 2, 0.0, -0.4, theta=1.5)])
+    theta, d = arm.joint_values([1.0, 0.125, -0.75])
+    np.testing.assert_allclose(theta, [0.5 + 1.0, -0.2, 1.5 - 0.75], atol=1e-15, rtol=0)
+    np.testing.assert_allclose(d, [0.3, 0.25 + 0.125, -0.4], atol=1e-15, rtol=0)
+    # They are the rows of eq. 3.6: the product of the link transforms is fk.
+    T = np.eye(4)
+    for link, th, di in zip(arm.links, theta, d):
+        T = T @ screw_product(link.alpha, link.a, di, th)
+    np.testing.assert_allclose(T, fk(arm, [1.0, 0.125, -0.75]), atol=1e-14, rtol=0)
+    with pytest.raises(ValueError, match=r"^q must have shape \(3,\)"):
+        arm.joint_values([1.0, 0.0])
+    with pytest.raises(ValueError, match=r"^q must be finite"):
+        arm.joint_values([1.0, np.nan, 0.0])
+
+
+def test_link_frames_validates_unless_told_not_to():
+    arm = ARMS["planar"]
+    with pytest.raises(TypeError, match="SerialArm"):
+        link_frames("arm", [0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="^q must be finite"):
+        link_frames(arm, [0.0, np.inf, 0.0])
+    with pytest.raises(TypeError, match="^q must be numeric"):
+        link_frames(arm, "abc")
+    q = np.array([0.3, -0.2, 0.9])
+    np.testing.assert_allclose(link_frames(arm, q, check=False), link_frames(arm, q), atol=0, rtol=0)
+
+
 def test_link_and_arm_validation():
     with pytest.raises(ValueError, match="joint"):
         Link(0, 0, 0, joint="spherical")
@@ -213,6 +290,97 @@ def test_link_and_arm_validation():
         SerialArm([(0, 0, 0, 0)])
     with pytest.raises(ValueError, match="orthonormal"):
         SerialArm([Link(0, 0, 0)], tool=np.diag([2.0, 1.0, 1.0, 1.0]))
+
+
+@pytest.mark.parametrize("field", ["alpha", "a", "d", "theta", "mass"])
+def test_each_link_error_names_its_field(field):
+    with pytest.raises(TypeError, match=rf"^{field} must be a real number"):
+        Link(**{"alpha": 0.0, "a": 0.0, "d": 0.0, field: "1"})
+    with pytest.raises(ValueError, match=rf"^{field} must be finite"):
+        Link(**{"alpha": 0.0, "a": 0.0, "d": 0.0, field: np.inf})
+
+
+def test_link_errors_say_what_was_expected():
+    with pytest.raises(ValueError, match=r"^joint must be one of \('revolute', 'prismatic'\), got 'screw'"):
+        Link(0, 0, 0, joint="screw")
+    with pytest.raises(ValueError, match=r"^mass must be >= 0, got -1.0"):
+        Link(0, 0, 0, mass=-1)
+    with pytest.raises(ValueError, match=r"^com must have shape \(3,\)"):
+        Link(0, 0, 0, com=[0.0, 0.0])
+    with pytest.raises(ValueError, match=r"^inertia must have shape \(3, 3\)"):
+        Link(0, 0, 0, inertia=np.eye(2))
+    with pytest.raises(ValueError, match=r"^inertia must be symmetric, got \[\[1.0, 2.0"):
+        Link(0, 0, 0, inertia=[[1, 2, 0], [0, 1, 0], [0, 0, 1]])
+    with pytest.raises(ValueError, match=r"^inertia must be positive semi-definite, got eigenvalues \[-1.0"):
+        Link(0, 0, 0, inertia=np.diag([-1.0, 1.0, 1.0]))
+    with pytest.raises(ValueError, match=r"^qlim must be \(lower, upper\), got \(0, 1, 2\)"):
+        Link(0, 0, 0, qlim=(0, 1, 2))
+    with pytest.raises(ValueError, match=r"^qlim must be \(lower, upper\), got 0.5"):
+        Link(0, 0, 0, qlim=0.5)
+    with pytest.raises(TypeError, match=r"^qlim must be a real number"):
+        Link(0, 0, 0, qlim=("low", 1.0))
+    with pytest.raises(ValueError, match=r"^qlim must be \(lower, upper\) with lower < upper, got \(1.0, 1.0\)"):
+        Link(0, 0, 0, qlim=(1.0, 1.0))
+
+
+def test_link_inertia_tolerances_are_relative_to_its_size():
+    # symmetric within 1e-9 of max(1, max |I|); eigenvalues down to -1e-12 of it count as zero
+    big = np.diag([1e3, 2e3, 3e3])
+    for inertia in (np.eye(3) + np.triu(np.ones((3, 3)), 1) * 5e-10, big + np.triu(np.ones((3, 3)), 1) * 2e-6,
+                    np.diag([-5e-13, 1.0, 1.0]), np.diag([-1e-9, 1e3, 1e3])):
+        np.testing.assert_array_equal(Link(0, 0, 0, inertia=inertia).inertia, inertia)
+    for inertia in (np.eye(3) + np.triu(np.ones((3, 3)), 1) * 2e-9, big + np.triu(np.ones((3, 3)), 1) * 6e-6):
+        with pytest.raises(ValueError, match="symmetric"):
+            Link(0, 0, 0, inertia=inertia)
+    for inertia in (np.diag([-2e-12, 1.0, 1.0]), np.diag([-1e-8, 1e3, 1e3])):
+        with pytest.raises(ValueError, match="positive semi-definite"):
+            Link(0, 0, 0, inertia=inertia)
+
+
+def test_link_stores_python_floats_and_read_only_arrays():
+    link = Link(1, np.float32(0.5), 2, theta=np.int64(3), mass=4, com=[1, 2, 3], inertia=np.eye(3).tolist(),
+                qlim=(np.float32(-1), 2))
+    for name, value in [("alpha", 1.0), ("a", 0.5), ("d", 2.0), ("theta", 3.0), ("mass", 4.0)]:
+        assert type(getattr(link, name)) is float and getattr(link, name) == value
+    assert link.qlim == (-1.0, 2.0) and all(type(v) is float for v in link.qlim)
+    assert Link(0, 0, 0).qlim is None and Link(0, 0, 0).mass == 0.0
+    np.testing.assert_array_equal(link.com, [1.0, 2.0, 3.0])
+    for array in (link.com, link.inertia):
+        with pytest.raises(ValueError, match="read-only"):
+            array[0] = 9.0
+
+
+def test_serial_arm_errors_name_what_is_wrong():
+    with pytest.raises(ValueError, match=r"^links must hold at least one Link, got none"):
+        SerialArm(iter([]))
+    with pytest.raises(TypeError, match=r"^links\[1\] must be a Link, got tuple"):
+        SerialArm([Link(0, 0, 0), (0, 0, 0, 0)])
+    with pytest.raises(ValueError, match=r"^tool must be homogeneous"):
+        SerialArm([Link(0, 0, 0)], tool=np.vstack([np.eye(4)[:3], [0.0, 0.0, 1.0, 1.0]]))
+    with pytest.raises(ValueError, match=r"^the rotation block of tool must be orthonormal"):
+        SerialArm([Link(0, 0, 0)], tool=np.diag([2.0, 1.0, 1.0, 1.0]))
+
+
+def test_serial_arm_keeps_its_links_tool_and_name():
+    links = [Link(0, 0, 0.3), Link(np.pi / 2, 0.1, 0.0, joint="prismatic", qlim=(0.0, 0.5)), Link(0, 0.2, 0)]
+    tool = tf.transform(tf.rotz(0.3), [0.0, 0.0, 0.1])
+    arm = SerialArm(iter(links), tool=tool.tolist(), name=7)
+    assert arm.links == tuple(links) and arm.n == 3 and arm.name == "7" and arm.joint_types == "RPR"
+    np.testing.assert_array_equal(arm.tool, tool)
+    assert SerialArm(links).tool is None
+    np.testing.assert_array_equal(arm.qlim, [[-np.inf, np.inf], [0.0, 0.5], [-np.inf, np.inf]])
+    np.testing.assert_array_equal(arm.dh_table(), [[0, 0, 0.3, 0], [np.pi / 2, 0.1, 0, 0], [0, 0.2, 0, 0]])
+    assert repr(arm) == "SerialArm(name='7', joints='RPR')"
+
+
+def test_memo_computes_once_per_key():
+    arm = SerialArm([Link(0, 1, 0)])
+    calls = []
+    assert arm.memo("a", lambda: calls.append(1) or 1.5) == 1.5
+    assert arm.memo("a", lambda: calls.append(2) or 0.0) == 1.5
+    assert arm.memo("b", lambda: calls.append(3) or 2.5) == 2.5
+    assert calls == [1, 3]
+    assert SerialArm([Link(0, 1, 0)]).memo("a", lambda: 0.0) == 0.0  # per arm, not shared
 
 
 # --- standard frames: where is the tool? ---------------------------------------------------
@@ -248,6 +416,15 @@ def test_tool_in_station_rejects_non_transforms():
         tool_in_station(np.eye(4), np.eye(3), np.eye(4))
     with pytest.raises(ValueError, match="orthonormal"):
         tool_in_station(np.eye(4), np.diag([1.0, 2.0, 1.0, 1.0]), np.eye(4))
+
+
+def test_tool_in_station_and_wrist_for_goal_name_the_bad_argument():
+    bad_row = np.vstack([np.eye(4)[:3], [0.0, 0.0, 1.0, 1.0]])
+    I = np.eye(4)
+    for call, name in [(lambda: tool_in_station(I, bad_row, I), "T_B_W"), (lambda: tool_in_station(I, I, bad_row), "T_W_T"),
+                       (lambda: wrist_for_goal(bad_row, I, I), "T_B_S"), (lambda: wrist_for_goal(I, bad_row, I), "T_S_G")]:
+        with pytest.raises(ValueError, match=rf"^{name} must be homogeneous"):
+            call()
 
 
 # --- joint limits ------------------------------------------------------------------------
@@ -294,6 +471,28 @@ def test_the_float_limits_are_those_wrap_to_limits_reads():
     assert wrap_to_limits_values(Q, limit_values(arm)) == wrapped[ok].tolist()
 
 
+def test_limits_are_closed_intervals():
+    # a joint exactly at a limit is within it, and is not moved
+    arm = SerialArm([Link(0, 1, 0, qlim=(-4.0, 4.0)), Link(0, 0, 0, joint="prismatic", qlim=(0.1, 0.3))])
+    for q in ([-4.0, 0.1], [4.0, 0.3], [-4.0, 0.3]):
+        ok = within_limits(arm, q)
+        assert type(ok) is bool and ok
+        wrapped, ok = wrap_to_limits(arm, q)
+        assert ok is True and wrapped.tolist() == q
+        assert within_limits(arm, [q, q]).tolist() == [True, True]
+    assert wrap_to_limits_values([[-4.0, 0.1], [4.0, 0.3]], limit_values(arm)) == [[-4.0, 0.1], [4.0, 0.3]]
+    assert within_limits(arm, [4.0, 0.30000000000000004]) is False
+
+
+@pytest.mark.parametrize("qlim, q", [((0.0, 1.0), 2 * np.pi), ((-1.0, 0.0), -2 * np.pi)])
+def test_an_angle_that_the_shift_brings_onto_a_limit_is_within_it(qlim, q):
+    # 2 pi is the angle 0, the limit itself (and 2 pi - 2 pi is exactly 0.0 in floating point)
+    arm = SerialArm([Link(0, 1, 0, qlim=qlim)])
+    wrapped, ok = wrap_to_limits(arm, [q])
+    assert ok and wrapped[0] == 0.0
+    assert wrap_to_limits_values([[q]], limit_values(arm)) == [[0.0]]
+
+
 def test_common_normal():
     from robolib.kinematics import common_normal
 
@@ -315,6 +514,84 @@ def test_common_normal():
         common_normal([0, 0, 0], [0, 0, 1], [0, 0, 1], [0, 0, 1])
     with pytest.raises(ValueError, match="non-zero"):
         common_normal([0, 0, 0], [0, 0, 0], [0, 0, 1], [0, 0, 1])
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (([0, 0], [0, 0, 1], [1, 0, 0], [0, 1, 0]), r"^p1 must have shape \(3,\)"),
+        (([0, 0, 0], [0, 0], [1, 0, 0], [0, 1, 0]), r"^z1 must have shape \(3,\)"),
+        (([0, 0, 0], [0, 0, 1], [1, 0], [0, 1, 0]), r"^p2 must have shape \(3,\)"),
+        (([0, 0, 0], [0, 0, 1], [1, 0, 0], [0, 1]), r"^z2 must have shape \(3,\)"),
+        (([0, 0, 0], [0, 0, 0], [1, 0, 0], [0, 1, 0]), r"^z1 must be a non-zero direction"),
+        (([0, 0, 0], [0, 0, 1], [1, 0, 0], [0, 0, 0]), r"^z2 must be a non-zero direction"),
+        (([0, 0, 0], [0, 0, 1], [0, 0, 2], [0, 0, -3]), r"^the axes coincide: their common normal is not defined$"),
+    ],
+)
+def test_common_normal_errors_name_the_argument(args, message):
+    from robolib.kinematics import common_normal
+
+    with pytest.raises(ValueError, match=message):
+        common_normal(*args)
+
+
+def test_common_normal_does_not_depend_on_the_lengths_of_the_directions_or_where_the_axes_are():
+    from robolib.kinematics import common_normal
+
+    rng = np.random.default_rng(11)
+    for _ in range(20):
+        a_true, alpha_true = rng.uniform(0.1, 1.0), rng.uniform(-3.0, 3.0)
+        # Craig's link frame: axis 1 is Z, axis 2 passes through (a, 0, 0) along Rx(alpha) Z; then move it all.
+        R = tf.rot_axis(rng.normal(size=3), rng.uniform(0, np.pi))
+        shift = rng.normal(size=3)
+        z2 = tf.rotx(alpha_true) @ [0, 0, 1]
+        s1, s2 = rng.uniform(-1, 1, 2)
+        for scale1, scale2 in [(1e-7, 1.0), (1.0, 1e-7), (1e6, 3.0)]:
+            a, alpha, f1, f2, x = common_normal(shift + R @ [0, 0, s1], scale1 * R[:, 2], shift + R @ ([a_true, 0, 0] + s2 * z2),
+                                                scale2 * (R @ z2))
+            assert abs(a - a_true) < 1e-9 and abs(alpha - alpha_true) < 1e-9
+            np.testing.assert_allclose(f1, shift, atol=1e-9, rtol=0)
+            np.testing.assert_allclose(f2, shift + R @ [a_true, 0, 0], atol=1e-9, rtol=0)
+            np.testing.assert_allclose(x, R[:, 0], atol=1e-9, rtol=0)
+    # parallel axes away from the origin: the normal runs from p1 to the second axis
+    a, alpha, f1, f2, x = common_normal([1, 2, 3], [0, 0, 1], [1.3, 2.4, -5.0], [0, 0, -1])
+    assert abs(a - 0.5) < 1e-15 and abs(abs(alpha) - np.pi) < 1e-15
+    np.testing.assert_allclose(f1, [1, 2, 3], atol=1e-15, rtol=0)
+    np.testing.assert_allclose(f2, [1.3, 2.4, 3.0], atol=1e-15, rtol=0)
+    np.testing.assert_allclose(x, [0.6, 0.8, 0.0], atol=1e-15, rtol=0)
+
+
+def test_common_normal_of_intersecting_axes_at_any_angle_is_a_unit_normal():
+    from robolib.kinematics import common_normal
+
+    for angle in (0.3, np.pi / 3, 2.5):
+        z2 = [np.cos(angle), np.sin(angle), 0.0]
+        a, alpha, f1, f2, x = common_normal([1, 1, 1], [1, 0, 0], [2, 2, 1], [3 * v for v in z2])
+        assert a < 1e-15 and abs(alpha - angle) < 1e-12
+        np.testing.assert_allclose(x, [0, 0, 1], atol=1e-15, rtol=0)
+        np.testing.assert_allclose(f1, [2 - 1 / np.tan(angle), 1, 1], atol=1e-12, rtol=0)  # where axis 2 crosses y = 1
+
+
+def test_common_normal_counts_as_zero_only_what_is_below_tol():
+    from robolib.kinematics import common_normal
+
+    # a direction of length exactly tol is a direction
+    a, alpha, *_ = common_normal([0, 0, 0], [0, 0, 0.5], [0, 2, 0], [1, 0, 0], tol=0.5)
+    assert a == 2.0 and abs(alpha - np.pi / 2) < 1e-15
+    # |z1 x z2| = 1 = tol is not below tol: right-angled axes are skew, not parallel ...
+    a, alpha, f1, f2, x = common_normal([0, 0, 5], [0, 0, 1], [2, 0, 0], [0, 1, 0], tol=1.0)
+    assert a == 2.0 and abs(alpha + np.pi / 2) < 1e-15 and f1.tolist() == [0, 0, 0] and x.tolist() == [1, 0, 0]
+    # ... and, meeting, their normal is z1 x z2 rather than undefined
+    a, alpha, f1, f2, x = common_normal([0, 0, 5], [0, 0, 1], [0, 0, 0], [0, 1, 0], tol=1.0)
+    assert a == 0.0 and x.tolist() == [-1, 0, 0]
+    # a distance of exactly tol is a distance: x is the normal itself, not z1 x z2 = (-1, 0, 0)
+    a, alpha, f1, f2, x = common_normal([0, 0, 5], [0, 0, 1], [1, 0, 0], [0, 1, 0], tol=1.0)
+    assert a == 1.0 and x.tolist() == [1, 0, 0]
+
+
+def test_an_arm_without_a_name_says_so_in_its_repr():
+    links = [Link(alpha=0.0, a=0.0, d=0.0), Link(alpha=0.0, a=1.0, d=0.0, joint="prismatic"), Link(alpha=0.0, a=1.0, d=0.0)]
+    assert repr(SerialArm(links)) == "SerialArm(name='', joints='RPR')"
 
 
 def test_draw_arm_and_drawing_smoke():
@@ -383,6 +660,31 @@ def test_random_configurations_refuses_a_fractional_count():
 
     with pytest.raises(ValueError, match="whole number"):
         random_configurations(planar_2link(1, 1), 2.5)
+
+
+def test_random_configurations_fill_each_range_and_default_to_minus_pi_to_pi():
+    arm = SerialArm([Link(0, 1, 0, qlim=(0.5, 1.0)), Link(0, 1, 0), Link(0, 0, 0, joint="prismatic", qlim=(-0.2, 0.1))])
+    Q = random_configurations(arm, 2000, seed=3)
+    assert Q.shape == (2000, 3)
+    for j, (lo, hi) in enumerate([(0.5, 1.0), (-np.pi, np.pi), (-0.2, 0.1)]):
+        assert lo <= Q[:, j].min() < lo + 0.01 * (hi - lo) and hi - 0.01 * (hi - lo) < Q[:, j].max() < hi
+        assert abs(Q[:, j].mean() - (lo + hi) / 2) < 0.05 * (hi - lo)  # uniform: the mean is the middle
+
+
+def test_random_configurations_seed_and_count():
+    arm = puma560()
+    assert np.array_equal(random_configurations(arm, 4, seed=5), random_configurations(arm, 4, seed=5))
+    assert not np.array_equal(random_configurations(arm, 4, seed=5), random_configurations(arm, 4, seed=6))
+    assert np.array_equal(random_configurations(arm, 4), random_configurations(arm, 4, seed=0))  # the default seed
+    assert random_configurations(arm, 1).shape == (1, 6) and random_configurations(arm, 2.0).shape == (2, 6)
+    with pytest.raises(ValueError, match=r"^m must be >= 1, got 0"):
+        random_configurations(arm, 0)
+    with pytest.raises(ValueError, match=r"^m must be a whole number of configurations, got 2.5"):
+        random_configurations(arm, 2.5)
+    with pytest.raises(TypeError, match=r"^m must be a real number"):
+        random_configurations(arm, "3")
+    with pytest.raises(ValueError, match=r"^a prismatic joint without limits cannot be sampled uniformly; give it qlim$"):
+        random_configurations(SerialArm([Link(0, 1, 0), Link(0, 0, 0, joint="prismatic")]), 3)
 
 
 @settings(max_examples=50, deadline=None)

@@ -1,5 +1,8 @@
 """Tests of robolib.transforms (Craig Chapter 2), against scipy's Rotation where it computes the same thing."""
 
+import math
+import warnings
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -38,6 +41,13 @@ def test_elementary_rotations_match_scipy(fn, axis, theta):
     np.testing.assert_allclose(fn(theta), Rotation.from_euler(axis, theta).as_matrix(), atol=1e-12, rtol=0)
 
 
+@pytest.mark.parametrize("fn", [tf.rotx, tf.roty, tf.rotz])
+@pytest.mark.parametrize("theta", ["30", None, [1.0, 2.0]])
+def test_each_elementary_rotation_names_theta_when_it_is_not_a_number(fn, theta):
+    with pytest.raises(TypeError, match=r"^theta must be a real number"):
+        fn(theta)
+
+
 def test_rotation_operator_example():
     # Rotating (0, 2, 0) about Z by 30 degrees gives (-1, 1.732, 0).
     np.testing.assert_allclose(tf.rotz(np.radians(30)) @ [0, 2, 0], [-1.0, np.sqrt(3), 0.0], atol=1e-12, rtol=0)
@@ -71,6 +81,13 @@ def test_rot_axis_normalises_and_rejects_a_zero_axis():
         tf.rot_axis([0, 0, 0], 1.0)
 
 
+def test_rot_axis_names_k_and_theta_in_its_errors():
+    with pytest.raises(ValueError, match=r"^k must have shape \(3,\)"):
+        tf.rot_axis([1.0, 0.0], 0.3)
+    with pytest.raises(TypeError, match=r"^theta must be a real number"):
+        tf.rot_axis([0.0, 0.0, 1.0], "0.3")
+
+
 @settings(max_examples=300)
 @given(k=unit_axes, theta=st.floats(1e-6, np.pi - 1e-6))
 def test_angle_axis_round_trip(k, theta):
@@ -98,6 +115,14 @@ def test_angle_axis_exact_at_the_ends(theta, k):
         sign = 1.0 if theta < np.pi else np.sign(np.dot(k2, k))
         np.testing.assert_allclose(sign * k2, k, atol=1e-9, rtol=0)
     np.testing.assert_allclose(tf.rot_axis(k2, theta2), R, atol=1e-12, rtol=0)
+
+
+@pytest.mark.parametrize("R", [np.eye(3), tf.rotz(1e-13), tf.rotx(1e-13) @ tf.roty(-1e-13)])
+def test_angle_axis_of_no_turn_is_angle_zero_about_a_unit_axis(R):
+    # the axis is arbitrary at theta = 0, but it is still a unit vector, as the docstring promises
+    k, theta = tf.to_angle_axis(R)
+    assert abs(theta) < 1e-12
+    assert abs(np.linalg.norm(k) - 1.0) < 1e-15
 
 
 def test_textbook_formula_fails_where_the_robust_one_does_not():
@@ -154,7 +179,9 @@ def test_euler_zyz_matches_scipy_intrinsic_ZYZ(a, b, g):
 @given(g=angles, b=st.floats(-np.pi / 2 + 1e-3, np.pi / 2 - 1e-3), a=angles)
 def test_fixed_xyz_round_trip_off_the_singularity(g, b, a):
     g2, b2, a2 = tf.to_fixed_xyz(tf.fixed_xyz(g, b, a))
-    np.testing.assert_allclose([g2, b2, a2], [g, b, a], atol=1e-9, rtol=0)
+    # angles compared on the circle: gamma = -pi (or one ulp above it) comes back as +pi, the same angle
+    differences = [math.remainder(x2 - x, 2 * math.pi) for x2, x in ((g2, g), (b2, b), (a2, a))]
+    np.testing.assert_allclose(differences, 0.0, atol=1e-9, rtol=0)
 
 
 @given(R=rotations())
@@ -164,6 +191,22 @@ def test_every_extraction_reproduces_the_matrix(R):
     np.testing.assert_allclose(tf.euler_zyz(*tf.to_euler_zyz(R)), R, atol=1e-9, rtol=0)
     a, b, g = tf.to_euler_zyz(R)
     assert 0.0 <= b <= np.pi
+
+
+@pytest.mark.parametrize("angle", [4.5e-9, 1e-7, 1e-4])
+def test_extraction_just_off_the_lock_reproduces_the_matrix_to_rounding(angle):
+    # A small turn about a random axis is just off the lock: the entries that
+    # give one angle are of size ``angle`` and carry rounding noise of 1e-16.
+    # The other angle must come from the well-scaled block, or R comes back
+    # wrong by about ``angle`` itself (a Hypothesis draw found 4.5e-9).
+    rng = np.random.default_rng(7)
+    for axis in rng.normal(size=(50, 3)):
+        near = tf.rot_axis(axis / np.linalg.norm(axis), angle)
+        for R in (near, tf.rotx(np.pi) @ near):  # beta near 0 and near pi
+            np.testing.assert_allclose(tf.euler_zyz(*tf.to_euler_zyz(R)), R, atol=1e-14, rtol=0)
+        for R in (near @ tf.roty(np.pi / 2), near @ tf.roty(-np.pi / 2)):  # beta near +-90 degrees
+            np.testing.assert_allclose(tf.fixed_xyz(*tf.to_fixed_xyz(R)), R, atol=1e-14, rtol=0)
+            np.testing.assert_allclose(tf.euler_zyx(*tf.to_euler_zyx(R)), R, atol=1e-14, rtol=0)
 
 
 @pytest.mark.parametrize("beta", [np.pi / 2, -np.pi / 2])
@@ -187,6 +230,33 @@ def test_euler_zyz_gimbal_lock_uses_craigs_convention(beta):
 
 def test_euler_zyx_is_fixed_xyz_reversed():
     np.testing.assert_allclose(tf.euler_zyx(0.1, 0.2, 0.3), tf.fixed_xyz(0.3, 0.2, 0.1), atol=1e-15, rtol=0)
+
+
+@pytest.mark.parametrize("angle", [math.pi, -math.pi, math.nextafter(math.pi, 4.0), 3 * math.pi, -3 * math.pi,
+                                   math.nextafter(3 * math.pi, 10.0), math.nextafter(-math.pi, -4.0), 0.0, -0.0])
+def test_wrap_angle_gives_angles_in_minus_pi_exclusive_to_pi_inclusive(angle):
+    # just above an odd multiple of pi, pi - (pi - angle) mod 2 pi rounded to -pi, outside the range
+    for wrapped in (tf.wrap_angle(angle), tf.wrap_angle(np.array([angle, angle]))[1]):
+        assert -math.pi < wrapped <= math.pi, (angle, wrapped)
+        assert abs(math.remainder(float(wrapped) - angle, 2 * math.pi)) <= 4 * math.ulp(angle or 1.0)
+
+
+@settings(max_examples=300, deadline=None)
+@given(k=st.integers(-6, 6), ulps=st.integers(-8, 8))
+def test_wrap_angle_near_odd_multiples_of_pi_stays_in_range_on_floats_and_arrays_alike(k, ulps):
+    angle = (2 * k + 1) * math.pi
+    angle += ulps * math.ulp(angle)  # a few units in the last place either side
+    wrapped = tf.wrap_angle(angle)
+    assert -math.pi < wrapped <= math.pi
+    assert tf.wrap_angle(np.array([angle]))[0] == wrapped  # the array path is the float path, bit for bit
+
+
+def test_wrap_angle_refuses_what_is_not_an_angle():
+    with pytest.raises(TypeError, match="angle must be numeric, got str"):
+        tf.wrap_angle("pi")
+    with pytest.raises(ValueError, match="angle must be finite"):
+        tf.wrap_angle([0.0, np.inf])
+    assert np.isnan(tf.wrap_angle(np.array([np.nan]), check=False)[0])  # unchecked: NaN passes through
 
 
 # --- Cayley and skew ----------------------------------------------------------------------------
@@ -300,6 +370,14 @@ _BAD_ROW = np.vstack([np.eye(4)[:3], [0.0, 0.0, 1.0, 1.0]])
         (lambda: tf.to_angle_axis(_NOT_ROTATION), "R"),
         (lambda: tf.to_angle_axis_textbook(_NOT_ROTATION), "R"),
         (lambda: tf.to_cayley(_NOT_ROTATION), "R"),
+        (lambda: tf.translation([1.0, 2.0]), "q"),
+        (lambda: tf.translation([1.0, np.nan, 0.0]), "q"),
+        (lambda: tf.transform(_NOT_ROTATION, [0, 0, 0]), "R"),
+        (lambda: tf.to_fixed_xyz(_NOT_ROTATION), "R"),
+        (lambda: tf.to_euler_zyx(_NOT_ROTATION), "R"),
+        (lambda: tf.to_euler_zyz(_NOT_ROTATION), "R"),
+        (lambda: tf.to_fixed_xyz(np.diag([1.0, 1.0, -1.0])), "R"),
+        (lambda: tf.to_euler_zyz(np.diag([1.0, 1.0, -1.0])), "R"),
     ],
 )
 def test_each_error_names_the_argument_it_is_about(call, name):
@@ -328,3 +406,66 @@ def test_the_textbook_extraction_recovers_axis_and_angle_away_from_0_and_pi():
     # trace slightly outside [-1, 3] from rounding is clipped: a half turn gives pi, not NaN
     _, theta = tf.to_angle_axis_textbook(np.diag([1.0, -1.0, -1.0]))
     assert theta == np.pi
+
+
+def test_the_textbook_angle_is_clipped_where_rounding_puts_the_trace_outside_minus_1_to_3():
+    # Rounding does this (a half turn about (1, 1, 0) from rot_axis has trace -1 - 4e-16), and so does any
+    # matrix accepted within ROTATION_TOL; acos of (trace - 1) / 2 would then be NaN.
+    half_turn = np.diag([1.0, -1.0, -1.0]) * (1.0 + 1e-9)
+    no_turn = np.eye(3) * (1.0 + 1e-9)
+    assert np.trace(half_turn) < -1.0 and np.trace(no_turn) > 3.0 and tf.is_rotation(half_turn)
+    assert tf.to_angle_axis_textbook(half_turn)[1] == np.pi
+    assert tf.to_angle_axis_textbook(no_turn)[1] == 0.0
+
+
+@pytest.mark.parametrize("R", [np.eye(3), tf.rotz(1e-9)])
+def test_the_textbook_extraction_divides_by_zero_without_a_warning(R):
+    # eye: 0 / 0; rotz(1e-9): cos(1e-9) rounds to 1, so theta = 0 while R - R^T is not zero
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        k, theta = tf.to_angle_axis_textbook(R)
+    assert theta == 0.0 and not np.all(np.isfinite(k))
+
+
+# A matrix typed in with four decimals, as printed in the notes, is off by about 1e-4: each function
+# that takes ``tol`` must accept it with tol=1e-3 and give (to about 1e-3) the answer of the exact matrix.
+_R_EXACT = Rotation.from_euler("xyz", [0.3, 0.2, 0.1]).as_matrix()
+_R4 = _R_EXACT.round(4)
+_P = np.array([1.0, -2.0, 0.5])
+_T4 = np.block([[_R4, _P[:, None]], [np.zeros((1, 3)), np.ones((1, 1))]])
+_ROTVEC = Rotation.from_matrix(_R_EXACT).as_rotvec()
+
+
+def _axis_times_angle(result):
+    k, theta = result
+    return k * theta
+
+
+@pytest.mark.parametrize(
+    "fn, args, check, expected",
+    [
+        (tf.to_angle_axis, (_R4,), _axis_times_angle, _ROTVEC),
+        (tf.to_angle_axis_textbook, (_R4,), _axis_times_angle, _ROTVEC),
+        (tf.to_cayley, (_R4,), np.asarray,
+         np.tan(np.linalg.norm(_ROTVEC) / 2) * _ROTVEC / np.linalg.norm(_ROTVEC)),
+        (tf.to_fixed_xyz, (_R4,), np.asarray, [0.3, 0.2, 0.1]),
+        (tf.to_euler_zyx, (_R4,), np.asarray, [0.1, 0.2, 0.3]),
+        (tf.to_euler_zyz, (_R4,), np.asarray, Rotation.from_matrix(_R_EXACT).as_euler("ZYZ")),
+        (tf.rotate_vector, (_R4, [0.0, 1.0, 2.0]), np.asarray, _R_EXACT @ [0.0, 1.0, 2.0]),
+        (tf.rotate_vector, (_T4, [0.0, 1.0, 2.0]), np.asarray, _R_EXACT @ [0.0, 1.0, 2.0]),
+        (tf.transform_point, (_T4, [0.0, 1.0, 2.0]), np.asarray, _R_EXACT @ [0.0, 1.0, 2.0] + _P),
+        (tf.inverse_transform, (_T4,), np.asarray,
+         np.linalg.inv(np.block([[_R_EXACT, _P[:, None]], [np.zeros((1, 3)), np.ones((1, 1))]]))),
+    ],
+)
+def test_every_tol_argument_reaches_the_check_it_loosens(fn, args, check, expected):
+    with pytest.raises(ValueError, match="orthonormal"):
+        fn(*args)  # the default tolerance, 1e-6, rejects four decimals
+    np.testing.assert_allclose(check(fn(*args, tol=1e-3)), expected, atol=1e-3, rtol=0)
+
+
+def test_cayley_of_single_precision_parameters_is_computed_in_double():
+    s32 = np.array([0.1, -0.2, 0.3], dtype=np.float32)
+    s = s32.astype(float)  # the same numbers
+    rotvec = 2 * np.arctan(np.linalg.norm(s)) * s / np.linalg.norm(s)
+    np.testing.assert_allclose(tf.cayley(s32), Rotation.from_rotvec(rotvec).as_matrix(), atol=1e-15, rtol=0)

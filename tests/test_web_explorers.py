@@ -235,6 +235,8 @@ def test_the_page_rotation_readings_are_robolibs_at_and_away_from_gimbal_lock():
     assert np.allclose(Rs[0::2], [tf.euler_zyx(*a) for a in angles], rtol=0, atol=1e-15)
     assert np.allclose(Rs[1::2], [tf.euler_zyz(*a) for a in angles], rtol=0, atol=1e-15)
     Rs = [tf.euler_zyx(*a) for a in angles] + [tf.euler_zyz(*a) for a in angles]
+    near = [tf.rot_axis(k / np.linalg.norm(k), 4.5e-9) for k in rng.normal(size=(10, 3))]  # just off the lock
+    Rs += near + [R @ tf.roty(np.pi / 2) for R in near] + [tf.rotx(np.pi) @ R for R in near]
     out = node([[fn, [R.tolist()]] for R in Rs for fn in ("toFixedXYZ", "toEulerZYZ", "toAngleAxis")])
     for R, (fx, zyz, aa) in zip(Rs, zip(out[0::3], out[1::3], out[2::3])):
         assert np.allclose([fx["gamma"], fx["beta"], fx["alpha"]], tf.to_fixed_xyz(R), rtol=0, atol=1e-9)

@@ -21,6 +21,7 @@ from pathlib import Path
 
 import nbformat
 from nbclient import NotebookClient
+from nbconvert.preprocessors import CoalesceStreamsPreprocessor
 
 
 def compact_png(png: bytes) -> bytes:
@@ -79,6 +80,8 @@ def execute(path):
     for cell in nb.cells:
         cell.metadata.pop("execution", None)
     compact_images(nb)
+    # How a cell's printing is cut into outputs depends on the kernel's timing; merged, it is the same every run.
+    CoalesceStreamsPreprocessor().preprocess(nb, {})
     nbformat.write(nb, path)
     return elapsed
 

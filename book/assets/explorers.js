@@ -46,9 +46,10 @@
     if (r !== 0 && (r < 0) !== (y < 0)) r += y;
     return r;
   }
-  /** robolib.inverse._wrap: an angle into (-pi, pi]. */
+  /** robolib.transforms.wrap_angle: an angle into (-pi, pi] (a rounded -pi is turned into pi). */
   function wrap(a) {
-    return Math.PI - pymod(Math.PI - a, TAU);
+    var w = Math.PI - pymod(Math.PI - a, TAU);
+    return w <= -Math.PI ? Math.PI : w;
   }
   function mul3(A, B) {
     var C = [[0, 0, 0], [0, 0, 0], [0, 0, 0]];
@@ -110,25 +111,25 @@
   /** euler_zyz(alpha, beta, gamma) = Rz(alpha) Ry(beta) Rz(gamma) (eq. 2.72). */
   function eulerZYZ(a, b, g) { return mul3(mul3(rotz(a), roty(b)), rotz(g)); }
   var GIMBAL_TOL = 1e-12;
-  /** to_fixed_xyz (eq. 2.66-2.67): {gamma, beta, alpha, lock}; at gimbal lock alpha = 0. */
+  /** to_fixed_xyz (eq. 2.66-2.67): {gamma, beta, alpha, lock}; at gimbal lock alpha = 0.  gamma comes from the
+   *  upper right block, which gives gamma -+ alpha to full precision at every beta (see robolib). */
   function toFixedXYZ(R) {
     var cb = Math.hypot(R[0][0], R[1][0]);
-    var beta = Math.atan2(-R[2][0], cb);
-    if (cb < GIMBAL_TOL) {
-      var g = Math.atan2(R[0][1], R[1][1]);
-      return { gamma: beta > 0 ? g : -g, beta: beta, alpha: 0, lock: true };
-    }
-    return { gamma: Math.atan2(R[2][1], R[2][2]), beta: beta, alpha: Math.atan2(R[1][0], R[0][0]), lock: false };
+    var beta = Math.atan2(-R[2][0], cb), lock = cb < GIMBAL_TOL;
+    var alpha = lock ? 0 : Math.atan2(R[1][0], R[0][0]);
+    var gamma = beta >= 0 ? alpha + Math.atan2(R[0][1] - R[1][2], R[0][2] + R[1][1])
+                          : Math.atan2(-(R[0][1] + R[1][2]), R[1][1] - R[0][2]) - alpha;
+    return { gamma: wrap(gamma), beta: beta, alpha: alpha, lock: lock };
   }
-  /** to_euler_zyz (eq. 2.74-2.75): {alpha, beta, gamma, lock}; at gimbal lock alpha = 0. */
+  /** to_euler_zyz (eq. 2.74-2.75): {alpha, beta, gamma, lock}; at gimbal lock alpha = 0.  gamma comes from the
+   *  upper 2 x 2 block, which gives alpha +- gamma to full precision at every beta (see robolib). */
   function toEulerZYZ(R) {
     var sb = Math.hypot(R[2][0], R[2][1]);
-    var beta = Math.atan2(sb, R[2][2]);
-    if (sb < GIMBAL_TOL) {
-      var gamma = R[2][2] > 0 ? Math.atan2(-R[0][1], R[0][0]) : Math.atan2(R[0][1], -R[0][0]);
-      return { alpha: 0, beta: beta, gamma: gamma, lock: true };
-    }
-    return { alpha: Math.atan2(R[1][2], R[0][2]), beta: beta, gamma: Math.atan2(R[2][1], -R[2][0]), lock: false };
+    var beta = Math.atan2(sb, R[2][2]), lock = sb < GIMBAL_TOL;
+    var alpha = lock ? 0 : Math.atan2(R[1][2], R[0][2]);
+    var gamma = R[2][2] >= 0 ? Math.atan2(R[1][0] - R[0][1], R[0][0] + R[1][1]) - alpha
+                             : alpha - Math.atan2(-(R[0][1] + R[1][0]), R[1][1] - R[0][0]);
+    return { alpha: alpha, beta: beta, gamma: wrap(gamma), lock: lock };
   }
   /** to_angle_axis (eq. 2.81-2.82, correct near 0 and pi): {k, theta}. */
   function toAngleAxis(R) {
@@ -1713,7 +1714,8 @@
     tab.appendChild(el("caption", {}, ["At t = ", ex.slot("t"), " s, and the peaks over the whole path"]));
     var cols = ["q (deg)", "q̇ (deg/s)", "q̈ (deg/s²)", "peak |q̇| (deg/s)", "peak |q̈| (deg/s²)"];
     tab.appendChild(el("thead", {}, [el("tr", {}, [el("th", { scope: "col", text: "scheme" })].concat(cols.map(function (c) {
-      return el("th", { scope: "col", text: c });
+      var cut = c.indexOf(" ("); // the unit on a line of its own, so that the table fits the book's column
+      return el("th", { scope: "col" }, [c.slice(0, cut), el("br"), c.slice(cut + 1)]);
     })))]));
     var tb = el("tbody");
     d.schemes.forEach(function (s, j) {

@@ -23,8 +23,12 @@ test can check the diagram without looking at pixels:
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
 import matplotlib.pyplot as plt
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..plotting import (
     JUNCTION_RADIUS,
@@ -38,6 +42,14 @@ from ..plotting import (
     spring_zigzag,
     summing_junction,
 )
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+    from matplotlib.typing import ColorType
+
+    from ..control import Response
+    from ..kinematics import SerialArm
 
 __all__ = [
     "spring_mass_damper",
@@ -56,7 +68,7 @@ def _region(ax, x0, y0, x1, y1, text, color, inset=0.08):
     return rect
 
 
-def spring_mass_damper(ax) -> dict:
+def spring_mass_damper(ax: Axes) -> dict:
     """Draw the block of Craig eq. 9.34: mass m on a spring k and a damper b from a wall, pushed by a force f.
 
     Parameters
@@ -108,7 +120,7 @@ def spring_mass_damper(ax) -> dict:
     return {"spring": spring, "damper": damper, "mass": mass, "force": force}
 
 
-def partitioning_diagram(ax) -> dict:
+def partitioning_diagram(ax: Axes) -> dict:
     """Draw control-law partitioning, f = alpha f' + beta with alpha = m, beta = b x' + k x (Craig Sec. 9.5).
 
     The servo law computes f' from the measured x and x'; alpha scales it, a
@@ -245,7 +257,7 @@ def _servo_diagram(ax, arm=False, disturbance=False, integral=False):
     return {"blocks": blocks, "junctions": junctions, "regions": regions}
 
 
-def trajectory_following_diagram(ax) -> dict:
+def trajectory_following_diagram(ax: Axes) -> dict:
     """Draw the trajectory-following servo f' = x_d'' + kv e' + kp e (Craig eq. 9.50) on the partitioned block.
 
     A trajectory generator gives x_d, x_d' and x_d''; two summing junctions
@@ -282,7 +294,7 @@ def trajectory_following_diagram(ax) -> dict:
     return _servo_diagram(ax)
 
 
-def disturbance_rejection_diagram(ax, integral: bool = False) -> dict:
+def disturbance_rejection_diagram(ax: Axes, integral: bool = False) -> dict:
     """Draw the partitioned servo with a disturbance f_dist entering at the plant (Craig eq. 9.53).
 
     The diagram of :func:`trajectory_following_diagram`, with a junction
@@ -321,7 +333,7 @@ def disturbance_rejection_diagram(ax, integral: bool = False) -> dict:
     return _servo_diagram(ax, disturbance=True, integral=integral)
 
 
-def computed_torque_diagram(ax) -> dict:
+def computed_torque_diagram(ax: Axes) -> dict:
     """Draw computed-torque control of an arm: tau = M(theta) tau' + V(theta, theta') + G(theta).
 
     The same structure as :func:`trajectory_following_diagram`, with vectors:
@@ -355,7 +367,15 @@ def computed_torque_diagram(ax) -> dict:
     return _servo_diagram(ax, arm=True)
 
 
-def arm_tracking_figure(fig, arm, runs, predicted=None, error_runs: int = 2, every: int = 25, until: int = 200) -> dict:
+def arm_tracking_figure(
+    fig: Figure,
+    arm: SerialArm,
+    runs: Sequence[tuple[str, Response, ColorType]],
+    predicted: ArrayLike | None = None,
+    error_runs: int = 2,
+    every: int = 25,
+    until: int = 200,
+) -> dict:
     """Draw the joint errors of arm simulations over time (top row) and snapshots of the arm (bottom row).
 
     The top row has one panel per joint with the error of the first

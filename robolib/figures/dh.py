@@ -9,11 +9,18 @@ offset, one step of Craig's procedure at a time.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 from numpy.typing import ArrayLike
 
 from .._validate import as_nonnegative, as_positive, as_vector, check_arm
 from ..plotting import draw_frame, set_axes_equal
+
+if TYPE_CHECKING:
+    from mpl_toolkits.mplot3d.axes3d import Axes3D
+
+    from ..kinematics import SerialArm
 
 __all__ = ["draw_dh_chain", "offset_arm_geometry", "draw_assignment_step", "STEPS"]
 
@@ -26,7 +33,7 @@ STEPS = (
 )
 
 
-def draw_dh_chain(ax, arm, q: ArrayLike, names: dict[str, str] | None = None, axes: bool = True,
+def draw_dh_chain(ax: Axes3D, arm: SerialArm, q: ArrayLike, names: dict[str, str] | None = None, axes: bool = True,
                   frames: bool = False, frame_length: float = 0.08, label_offset: float = 0.04) -> list:
     """Draw ``arm`` at ``q`` as its chain of link lengths and offsets, each labelled.
 
@@ -172,7 +179,7 @@ def _line(ax, p, d, half, **kw):
     ax.plot(*np.array([p - half * d, p + half * d]).T, **kw)
 
 
-def draw_assignment_step(ax, step: int, q: ArrayLike, a2: float, L3: float, e: float) -> list[str]:
+def draw_assignment_step(ax: Axes3D, step: int, q: ArrayLike, a2: float, L3: float, e: float) -> list[str]:
     """Draw the worked frame assignment up to ``step`` (0 to 3, see :data:`STEPS`) on a 3D axes.
 
     Step 0 is the sketch: the links (grey), the joint axes as dash-dot lines

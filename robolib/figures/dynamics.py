@@ -15,11 +15,19 @@ so that tests can check what was drawn without looking at pixels.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import as_positive, as_vector, check_arm
-from ..kinematics import link_frames
+from ..kinematics import SerialArm, link_frames
 from ..plotting import draw_arm
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+    from ..dynamics import NewtonEulerTrace
 
 __all__ = ["draw_two_problems", "draw_cylinder_links", "draw_link_forces"]
 
@@ -34,7 +42,7 @@ def _arrow(ax, tail, head, color="k", lw=1.8, style="-|>", ls="-"):
     )
 
 
-def draw_two_problems(ax) -> dict:
+def draw_two_problems(ax: Axes) -> dict:
     """Draw the two problems of dynamics: inverse (top row) and forward (bottom row).
 
     Top: theta, theta-dot, theta-ddot into Newton-Euler (6.45-6.53), torques
@@ -81,7 +89,7 @@ def draw_two_problems(ax) -> dict:
     return {"inverse": inverse, "forward": forward, "integrate": integrate, "arrows": arrows}
 
 
-def draw_cylinder_links(ax, arm, q, radius: float, frames: bool = True) -> dict:
+def draw_cylinder_links(ax: Axes, arm: SerialArm, q: ArrayLike, radius: float, frames: bool = True) -> dict:
     """Draw a planar arm with each link as a cylinder of ``radius`` around it, to scale, and its centre of mass.
 
     Link i is drawn from the origin of {i} along its x axis for the link's
@@ -142,7 +150,14 @@ def draw_cylinder_links(ax, arm, q, radius: float, frames: bool = True) -> dict:
     return {"bodies": bodies, "com": coms}
 
 
-def draw_link_forces(ax, arm, q, trace, f_tip=None, scale: float = 0.005) -> dict:
+def draw_link_forces(
+    ax: Axes,
+    arm: SerialArm,
+    q: ArrayLike,
+    trace: NewtonEulerTrace,
+    f_tip: ArrayLike | None = None,
+    scale: float = 0.005,
+) -> dict:
     """Draw a planar arm with F_i at each centre of mass, f_i at each joint, and the hand's load, in the base frame.
 
     ``trace`` is the :class:`robolib.dynamics.NewtonEulerTrace` of

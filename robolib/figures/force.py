@@ -26,6 +26,7 @@ a dot (towards the reader) or a cross (away).
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -46,6 +47,13 @@ from ..plotting import (
     summing_junction,
 )
 
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+    from ..force import Wall
+    from ..kinematics import SerialArm
+
 __all__ = [
     "contact_force_vs_error",
     "constraint_sketches",
@@ -61,7 +69,7 @@ _LINES = ["-", "--", "-.", ":"]
 _COLORS = list(PALETTE[:5])
 
 
-def contact_force_vs_error(ax, k_servo: float, stiffnesses: Sequence[float], max_error: float = 1e-3) -> dict:
+def contact_force_vs_error(ax: Axes, k_servo: float, stiffnesses: Sequence[float], max_error: float = 1e-3) -> dict:
     """The force a position servo of stiffness ``k_servo`` presses with, against the set point's error.
 
     One line per environment stiffness (:func:`robolib.force.position_servo_contact_force`),
@@ -205,7 +213,7 @@ def _peg_insertion(ax):
     return texts
 
 
-def constraint_sketches(fig) -> dict:
+def constraint_sketches(fig: Figure) -> dict:
     """Craig's three example tasks, each with its compliance frame {C}, in three panels of ``fig``.
 
     Turning a crank, seen along its axle; sliding a peg across a surface
@@ -252,7 +260,7 @@ def constraint_sketches(fig) -> dict:
     return drawn
 
 
-def mass_spring_sketch(ax) -> dict:
+def mass_spring_sketch(ax: Axes) -> dict:
     """The mass m pressing on an environment spring k_e, pushed by the actuator's force f.
 
     x is measured from first contact, so the force the mass exerts on the
@@ -306,7 +314,7 @@ def mass_spring_sketch(ax) -> dict:
     return {"mass": mass, "spring": spring, "force": force, "disturbance": dist}
 
 
-def force_responses(ax, curves: Sequence[tuple[str, ArrayLike, ArrayLike]], f_d: float,
+def force_responses(ax: Axes, curves: Sequence[tuple[str, ArrayLike, ArrayLike]], f_d: float,
                     predicted: Sequence[tuple[ArrayLike, ArrayLike]] = (), title: str = "") -> list:
     """Measured-force histories f_e(t), one line style each, with f_d dotted and optional closed forms.
 
@@ -353,7 +361,7 @@ def force_responses(ax, curves: Sequence[tuple[str, ArrayLike, ArrayLike]], f_d:
     return lines
 
 
-def hybrid_diagram(ax) -> dict:
+def hybrid_diagram(ax: Axes) -> dict:
     """The hybrid position/force controller (Raibert and Craig) for an arm, as a block diagram.
 
     The position servo works on the position error, the force servo on the
@@ -435,7 +443,7 @@ def hybrid_diagram(ax) -> dict:
     return {"blocks": blocks, "junctions": junctions}
 
 
-def wall_task_figure(fig, arm, wall, runs: Sequence[tuple[str, object]],
+def wall_task_figure(fig: Figure, arm: SerialArm, wall: Wall, runs: Sequence[tuple[str, object]],
                      snapshots: Sequence[float] = (0.0, 0.6, 1.0, 1.5), drawn_run: int = 0) -> dict:
     """The arm along the wall (top), and each run's contact force and position error along the wall (below).
 
@@ -526,7 +534,7 @@ def wall_task_figure(fig, arm, wall, runs: Sequence[tuple[str, object]],
     return {"arm": ax_arm, "force": ax_f, "error": ax_e, "lines": lines}
 
 
-def surface_error_figure(ax, predicted: dict, simulated: dict, f_d: float) -> dict:
+def surface_error_figure(ax: Axes, predicted: dict, simulated: dict, f_d: float) -> dict:
     """The force each controller presses with at rest, against how far the wall is from where it is believed.
 
     Parameters

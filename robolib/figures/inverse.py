@@ -7,13 +7,18 @@ drew, so that a test can check the drawing without looking at pixels.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from .._validate import as_positive, check_arm
-from ..kinematics import wrap_to_limits
+from ..kinematics import SerialArm, wrap_to_limits
 from ..plotting import draw_arm, set_axes_equal
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
 __all__ = ["planar_two_solutions", "puma_eight_solutions", "convergence"]
 
@@ -24,7 +29,9 @@ def _new_lines(ax, before):
     return ax.lines[before:]
 
 
-def planar_two_solutions(ax, arm, solutions: Sequence[ArrayLike], goal_xy: ArrayLike, l1: float, l2: float) -> dict:
+def planar_two_solutions(
+    ax: Axes, arm: SerialArm, solutions: Sequence[ArrayLike], goal_xy: ArrayLike, l1: float, l2: float
+) -> dict:
     """The planar arm at each of its solutions, with the angles beta and psi of the geometric method.
 
     The first solution is drawn solid and blue, the second dashed and orange;
@@ -104,7 +111,7 @@ def planar_two_solutions(ax, arm, solutions: Sequence[ArrayLike], goal_xy: Array
     return {"beta": beta, "psi": psi, "r": r, "arm_lines": arm_lines}
 
 
-def puma_eight_solutions(fig, arm, solutions: Sequence[ArrayLike], T: ArrayLike) -> list:
+def puma_eight_solutions(fig: Figure, arm: SerialArm, solutions: Sequence[ArrayLike], T: ArrayLike) -> list:
     """One small 3D drawing per solution of the PUMA 560 for the goal ``T``, in a grid of two rows.
 
     Each arm is blue (solid) when it is within the joint limits and grey
@@ -167,7 +174,7 @@ def puma_eight_solutions(fig, arm, solutions: Sequence[ArrayLike], T: ArrayLike)
     return drawn
 
 
-def convergence(ax, runs: Mapping[str, Sequence[float]]) -> list:
+def convergence(ax: Axes, runs: Mapping[str, Sequence[float]]) -> list:
     """The error norm |e| of each iterative run against the iteration, on a log scale.
 
     Each run gets its own colour, line style and marker.  A run whose last

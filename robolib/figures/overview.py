@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from matplotlib.patches import FancyBboxPatch, Patch
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
 
 __all__ = ["CHAPTERS", "USES", "draw_chapter_map"]
 
@@ -32,7 +37,8 @@ USES: list[tuple[str, str]] = [
 ]
 
 
-def draw_chapter_map(ax, chapters=None, uses=None, width: float = 3.2, height: float = 0.5,
+def draw_chapter_map(ax: Axes, chapters: dict[str, tuple[str, tuple[float, float], bool]] | None = None,
+                     uses: list[tuple[str, str]] | None = None, width: float = 3.2, height: float = 0.5,
                      legend: bool = True) -> dict:
     """Draw the chapters as boxes and "is used by" as arrows on ``ax``.
 

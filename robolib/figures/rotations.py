@@ -17,6 +17,9 @@ tests can check the drawing without looking at pixels.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -24,13 +27,19 @@ from .._validate import as_scalar
 from ..plotting import AXIS_COLORS, draw_frame
 from ..transforms import rot_axis, rotz, transform
 
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+    from matplotlib.text import Text
+    from mpl_toolkits.mplot3d.axes3d import Axes3D
+
 __all__ = [
     "frame2d", "frame_axes", "label3d", "euler_zyz_steps", "angle_axis_accuracy", "draw_frames_and_point",
     "draw_general_mapping", "draw_operators", "draw_compound", "draw_frame_diagram",
 ]
 
 
-def frame2d(ax, T: ArrayLike, name: str, length: float = 1.0, **style) -> list:
+def frame2d(ax: Axes, T: ArrayLike, name: str, length: float = 1.0, **style) -> list:
     """Draw frame ``T`` on 2D axes and write ``x_name``, ``y_name`` beyond its arrow tips.
 
     Parameters
@@ -70,7 +79,7 @@ def frame2d(ax, T: ArrayLike, name: str, length: float = 1.0, **style) -> list:
     return labels
 
 
-def frame_axes(ax, R: ArrayLike, title: str = "", lim: float = 1.1):
+def frame_axes(ax: Axes3D, R: ArrayLike, title: str = "", lim: float = 1.1) -> Axes3D:
     """Draw the turned frame ``R`` (bold, axes x, y, z) over the reference frame (faint, X, Y, Z) on 3D axes.
 
     Parameters
@@ -113,7 +122,7 @@ def frame_axes(ax, R: ArrayLike, title: str = "", lim: float = 1.1):
     return ax
 
 
-def label3d(ax, T: ArrayLike, name: str, offset: ArrayLike = (0.0, 0.0, 0.0)):
+def label3d(ax: Axes3D, T: ArrayLike, name: str, offset: ArrayLike = (0.0, 0.0, 0.0)) -> Text:
     """Write ``{name}`` next to the origin of frame ``T`` on 3D axes, moved by ``offset`` to clear its arrows.
 
     Parameters
@@ -151,7 +160,7 @@ def _dashed_frame(ax, R):
         ax.plot(*np.column_stack([np.zeros(3), R[:, i]]), ls="--", lw=1.3, color=color, alpha=0.8)
 
 
-def euler_zyz_steps(fig, alpha: float, beta: float, gamma: float) -> list:
+def euler_zyz_steps(fig: Figure, alpha: float, beta: float, gamma: float) -> list:
     """The Z-Y-Z Euler angles as three panels: turn by alpha about z, beta about the new y, gamma about the newest z.
 
     Each turn is about an axis of the frame as it stands before that turn
@@ -214,7 +223,7 @@ def euler_zyz_steps(fig, alpha: float, beta: float, gamma: float) -> list:
     return steps
 
 
-def angle_axis_accuracy(axes, K: ArrayLike, gaps: ArrayLike, methods: dict) -> dict:
+def angle_axis_accuracy(axes: Sequence[Axes], K: ArrayLike, gaps: ArrayLike, methods: dict) -> dict:
     """Plot the errors of angle-axis extractions as theta nears 0 (left panel) and pi (right panel).
 
     For each gap g the rotation ``rot_axis(K, theta)`` with theta = g or pi - g
@@ -283,7 +292,7 @@ def _axis_letters(ax, T, length: float, size: int = 10) -> list:
             for i, (name, color) in enumerate(zip("xyz", AXIS_COLORS))]
 
 
-def draw_frames_and_point(ax, frames: dict, P: ArrayLike, title: str = "", length: float = 1.0) -> dict:
+def draw_frames_and_point(ax: Axes3D, frames: dict, P: ArrayLike, title: str = "", length: float = 1.0) -> dict:
     """Frames in 3D, each labelled ``{name}`` and its axes x, y, z, and a grey arrow from the origin to the point ``P``.
 
     Parameters
@@ -329,7 +338,7 @@ def draw_frames_and_point(ax, frames: dict, P: ArrayLike, title: str = "", lengt
     return drawn
 
 
-def draw_general_mapping(ax, T_A_B: ArrayLike, P_A: ArrayLike) -> list:
+def draw_general_mapping(ax: Axes3D, T_A_B: ArrayLike, P_A: ArrayLike) -> list:
     """The mapping ^A P = ^A_B R ^B P + ^A P_BORG (Craig eq. 2.19) as a triangle of arrows, with frames {A} and {B}.
 
     The origin offset is dashed grey, the turned ^B P dotted purple, and
@@ -374,7 +383,7 @@ def draw_general_mapping(ax, T_A_B: ArrayLike, P_A: ArrayLike) -> list:
     return drawn
 
 
-def draw_operators(axes, P1_moved: ArrayLike, Q: ArrayLike, P1: ArrayLike, angle: float) -> dict:
+def draw_operators(axes: Sequence[Axes], P1_moved: ArrayLike, Q: ArrayLike, P1: ArrayLike, angle: float) -> dict:
     """Two panels: the translation operator moving a point by Q, and the rotation operator R_Z(angle) turning a vector.
 
     Parameters
@@ -436,7 +445,7 @@ def draw_operators(axes, P1_moved: ArrayLike, Q: ArrayLike, P1: ArrayLike, angle
     return {"P2 moved": P2_moved, "P2 turned": P2}
 
 
-def draw_compound(ax, T_A_B: ArrayLike, T_B_C: ArrayLike) -> dict:
+def draw_compound(ax: Axes, T_A_B: ArrayLike, T_B_C: ArrayLike) -> dict:
     """Frames {A}, {B}, {C} in the plane with arrows A to B, B to C and A to C = ^A_B T ^B_C T (Craig eq. 2.41).
 
     Parameters
@@ -479,7 +488,7 @@ def draw_compound(ax, T_A_B: ArrayLike, T_B_C: ArrayLike) -> dict:
     return frames
 
 
-def draw_frame_diagram(ax, frames: dict, links: list, length: float = 5.0) -> list:
+def draw_frame_diagram(ax: Axes3D, frames: dict, links: list, length: float = 5.0) -> list:
     """A frame diagram in 3D: every frame (given in one common frame) and a labelled dotted line per known transform.
 
     Parameters

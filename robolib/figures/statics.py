@@ -15,8 +15,17 @@ tests can check what was drawn without looking at pixels.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
 import numpy as np
 from matplotlib.patches import Arc, Circle, FancyArrowPatch, Polygon
+from numpy.typing import ArrayLike
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+    from ..kinematics import SerialArm
 
 __all__ = ["draw_link_free_body", "sketch_planar_arm"]
 
@@ -39,7 +48,7 @@ def _moment(ax, centre, radius, color, clockwise=False):
     return arrow
 
 
-def draw_link_free_body(ax, gravity: bool = True, com: float = 0.45) -> dict:
+def draw_link_free_body(ax: Axes, gravity: bool = True, com: float = 0.45) -> dict:
     """Draw link i as a free body: the forces and moments on it at its two joints, its centre of mass and weight.
 
     The link runs from the origin of {i} (joint i) to the origin of {i+1}
@@ -130,7 +139,14 @@ def draw_link_free_body(ax, gravity: bool = True, com: float = 0.45) -> dict:
     return drawn
 
 
-def sketch_planar_arm(ax, arm, q, names=None, tip=None, angle_names=None) -> dict:
+def sketch_planar_arm(
+    ax: Axes,
+    arm: SerialArm,
+    q: ArrayLike,
+    names: Sequence[str] | None = None,
+    tip: ArrayLike | None = None,
+    angle_names: Sequence[str] | None = None,
+) -> dict:
     """Sketch a planar arm as the notes draw it: joints, links with their lengths, and joint angles.
 
     Revolute joints (axes out of the page) are circles with an arc for theta_i

@@ -20,6 +20,7 @@ differ in line style as well as colour (:data:`robolib.plotting.PALETTE`).
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -27,6 +28,9 @@ from matplotlib.ticker import FuncFormatter, NullFormatter
 from numpy.typing import ArrayLike
 
 from ..plotting import PALETTE
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
 
 __all__ = ["profiles", "tool_paths", "joint_rates", "reach_top_view", "peak_rates", "solution_branches"]
 
@@ -49,7 +53,7 @@ def _check_axes_list(axes, count, name="axes"):
 
 
 def profiles(
-    axes,
+    axes: Sequence[Axes],
     trajectories: Mapping[str, object],
     t: ArrayLike,
     unit: str = "deg",
@@ -131,7 +135,7 @@ def profiles(
     return drawn
 
 
-def tool_paths(axes, paths: Mapping[str, ArrayLike], unit_scale: float = 1.0) -> dict:
+def tool_paths(axes: Axes | Sequence[Axes], paths: Mapping[str, ArrayLike], unit_scale: float = 1.0) -> dict:
     """Tool (or wrist) paths seen from above (x-y) and, with a second axes, from the side (x-z).
 
     Parameters
@@ -195,7 +199,7 @@ def tool_paths(axes, paths: Mapping[str, ArrayLike], unit_scale: float = 1.0) ->
 
 
 def joint_rates(
-    ax,
+    ax: Axes,
     t: ArrayLike,
     qd: ArrayLike,
     limit: float | None = None,
@@ -265,7 +269,7 @@ def joint_rates(
     return drawn
 
 
-def reach_top_view(ax, positions: ArrayLike, reachable: ArrayLike, radius: float) -> dict:
+def reach_top_view(ax: Axes, positions: ArrayLike, reachable: ArrayLike, radius: float) -> dict:
     """A path seen from above, with the cylinder its wrist cannot enter (Craig Sec. 7.5, type 1).
 
     The PUMA 560's wrist centre stays at least d3 from the z0 axis (Craig
@@ -320,7 +324,9 @@ def reach_top_view(ax, positions: ArrayLike, reachable: ArrayLike, radius: float
     return {"hole": hole, "reached": reached, "missed": missed}
 
 
-def peak_rates(ax, distances: ArrayLike, peaks: ArrayLike, speed: float | None = None, unit: str = "deg/s") -> dict:
+def peak_rates(
+    ax: Axes, distances: ArrayLike, peaks: ArrayLike, speed: float | None = None, unit: str = "deg/s"
+) -> dict:
     """The largest joint rate on a path against its closest distance to a singularity, log-log (type 2).
 
     Parameters
@@ -386,7 +392,7 @@ def peak_rates(ax, distances: ArrayLike, peaks: ArrayLike, speed: float | None =
 
 
 def solution_branches(
-    axes,
+    axes: Sequence[Axes],
     s: ArrayLike,
     branches: Mapping[str, ArrayLike],
     limits: tuple[float, float],

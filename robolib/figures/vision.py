@@ -9,11 +9,19 @@ describes; the others lay out the chapter's computed images and signals.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
+
 import matplotlib.patches as mpatches
 import numpy as np
 from matplotlib.axes import Axes
+from numpy.typing import ArrayLike
 
 from ..plotting import check_axes
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+    from matplotlib.image import AxesImage
 
 __all__ = [
     "show_image",
@@ -27,7 +35,7 @@ __all__ = [
 ]
 
 
-def show_image(ax: Axes, img, title: str = "", **kw):
+def show_image(ax: Axes, img: ArrayLike, title: str = "", **kw) -> AxesImage:
     """Show an image on ``ax`` without ticks; a gray image on the 0-255 scale unless told otherwise.
 
     Parameters
@@ -216,7 +224,7 @@ def raster_scan(ax: Axes, n_lines: int = 12) -> dict:
     return {"lines": lines, "returns": returns, "labels": labels}
 
 
-def ccd_readout(ax_chip: Axes, ax_signal: Axes, charges) -> dict:
+def ccd_readout(ax_chip: Axes, ax_signal: Axes, charges: ArrayLike) -> dict:
     """How a CCD is read (Niku Fig. 8.4 and 8.5(a), our drawing).
 
     Left: the chip.  Each photosite (a square, its charge drawn as a dot
@@ -303,7 +311,7 @@ def ccd_readout(ax_chip: Axes, ax_signal: Axes, charges) -> dict:
     return {"sites": sites, "registers": registers, "samples": samples}
 
 
-def parts_found(axes, scene, binary, parts) -> list:
+def parts_found(axes: Sequence[Axes], scene: ArrayLike, binary: ArrayLike, parts: list[dict]) -> list:
     """Three panels: the camera's image, the processed binary image, and the parts found, boxed and numbered.
 
     Parameters
@@ -350,7 +358,14 @@ def parts_found(axes, scene, binary, parts) -> list:
     return boxes
 
 
-def otsu_panels(fig, image, hist, sigma_b, t_otsu, tries=(70, 200)) -> dict:
+def otsu_panels(
+    fig: Figure,
+    image: ArrayLike,
+    hist: ArrayLike,
+    sigma_b: ArrayLike,
+    t_otsu: int,
+    tries: tuple[int, int] = (70, 200),
+) -> dict:
     """The histogram with Otsu's criterion over it, and the binary images at three thresholds.
 
     Parameters
@@ -402,7 +417,13 @@ def otsu_panels(fig, image, hist, sigma_b, t_otsu, tries=(70, 200)) -> dict:
     return {"hist": ax, "criterion": ax2, "binary": binary_axes}
 
 
-def square_wave_panels(ax_time: Axes, ax_freq: Axes, series, n, amplitude) -> list:
+def square_wave_panels(
+    ax_time: Axes,
+    ax_freq: Axes,
+    series: Callable[[np.ndarray, int], np.ndarray],
+    n: ArrayLike,
+    amplitude: ArrayLike,
+) -> list:
     """The notes' Fig. 8.7: partial sums of sin(nt)/n over two periods, and the spectrum as stems.
 
     Parameters
@@ -446,7 +467,15 @@ def square_wave_panels(ax_time: Axes, ax_freq: Axes, series, n, amplitude) -> li
     return lines
 
 
-def pixel_row_panels(ax_signal: Axes, ax_rebuilt: Axes, pixels, row, rebuilt: dict, noise=136, edges=(134, 141)):
+def pixel_row_panels(
+    ax_signal: Axes,
+    ax_rebuilt: Axes,
+    pixels: ArrayLike,
+    row: ArrayLike,
+    rebuilt: dict,
+    noise: int = 136,
+    edges: tuple[int, ...] = (134, 141),
+) -> list:
     """The notes' Fig. 8.8-8.9: a row of pixels as bars, and its rebuilds from the first harmonics.
 
     Parameters

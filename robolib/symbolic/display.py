@@ -2,10 +2,15 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import sympy
+
 __all__ = ["show", "equation"]
 
 
-def equation(lhs: str, expr) -> str:
+def equation(lhs: str, expr: sympy.Basic | sympy.MatrixBase) -> str:
     """The LaTeX of ``lhs = expr``, with ``expr`` typeset by sympy.
 
     Parameters
@@ -37,7 +42,7 @@ def equation(lhs: str, expr) -> str:
     return lhs + " = " + sp.latex(expr)
 
 
-def show(lhs: str, expr) -> None:
+def show(lhs: str, expr: sympy.Basic | sympy.MatrixBase) -> None:
     """Display ``lhs = expr`` as typeset math in a notebook (sympy's LaTeX for ``expr``).
 
     Parameters

@@ -23,8 +23,16 @@ version and a kernel-free counterpart, and are also reachable from here.
 from __future__ import annotations
 
 import io
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
-__all__ = ["figure_to_png", "STILL_NOTE", "Blit"]
+if TYPE_CHECKING:
+    from matplotlib.artist import Artist
+    from matplotlib.figure import Figure
+    from matplotlib.text import Text
+    from matplotlib.transforms import Bbox
+
+__all__ = ["figure_to_png", "STILL_NOTE", "Blit", "FigureView"]
 
 
 class Blit:
@@ -60,12 +68,27 @@ class Blit:
     (b'PNG', True, 100)
     """
 
-    def __init__(self, fig, title, moving):
+    def __init__(self, fig: Figure, title: Text, moving: Sequence[Artist]) -> None:
         self.fig, self.title, self.moving = fig, title, tuple(moving)
         self._background = None
 
     def reset(self) -> None:
-        """Forget the bitmap: the next :meth:`png` renders the still parts again."""
+        """Forget the bitmap: the next :meth:`png` renders the still parts again.
+
+        Examples
+        --------
+        After an axis limit changes, the bitmap must be made again:
+
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> from matplotlib.backends.backend_agg import FigureCanvasAgg
+        >>> from matplotlib.figure import Figure
+        >>> fig = Figure(figsize=(2, 1), dpi=50); _ = FigureCanvasAgg(fig); ax = fig.add_subplot()
+        >>> line, = ax.plot([0, 1], [0, 1]); blit = Blit(fig, ax.set_title("a"), [line])
+        >>> _ = blit.png(); _ = ax.set_ylim(0, 2)
+        >>> blit.reset()
+        >>> blit.png() == Blit(fig, ax.title, [line]).png()  # as if drawn from scratch
+        True
+        """
         self._background = None
 
     def png(self) -> bytes:
@@ -75,6 +98,18 @@ class Blit:
         -------
         bytes
             A PNG of figsize times dpi pixels.
+
+        Examples
+        --------
+        The first call renders everything; its size is the figure's:
+
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> import matplotlib.pyplot as plt
+        >>> fig, ax = plt.subplots(figsize=(2, 1), dpi=50)
+        >>> png = Blit(fig, ax.set_title("a"), ax.plot([0, 1], [0, 1])).png()
+        >>> plt.close(fig)
+        >>> png[1:4], int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")  # 2 x 1 in at 50 dpi
+        (b'PNG', 100, 50)
         """
         import cv2
         import numpy as np
@@ -97,7 +132,50 @@ class Blit:
         return cv2.imencode(".png", cv2.cvtColor(rgba, cv2.COLOR_RGBA2BGR))[1].tobytes()
 
 
-def figure_to_png(fig, dpi: float = 72, bbox_inches=None) -> bytes:
+class FigureView:
+    """A view that owns a matplotlib figure ``self.fig`` and gives it as PNG bytes.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from robolib.models import planar_2link
+    >>> from robolib.widgets.dynamics import EllipseView, TorqueView
+    >>> png = EllipseView(planar_2link(1.0, 1.0), figsize=(2.0, 2.0)).png(dpi=50)
+    >>> png[1:4], int.from_bytes(png[16:20], "big")  # 2 in at 50 dpi
+    (b'PNG', 100)
+    >>> png = TorqueView(planar_2link(1.0, 1.0), [0.0, 0.0], duration=0.1, figsize=(3, 2)).png(dpi=50)
+    >>> int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
+    (150, 100)
+    """
+
+    fig = None
+
+    def png(self, dpi: float = 80) -> bytes:
+        """The figure as PNG bytes (:func:`figure_to_png`).
+
+        Parameters
+        ----------
+        dpi : float, optional
+            Pixels per inch.
+
+        Returns
+        -------
+        bytes
+            A PNG of the whole figure, figsize times ``dpi`` pixels.
+
+        Examples
+        --------
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> from robolib.models import planar_2link
+        >>> from robolib.widgets.dynamics import EllipseView
+        >>> png = EllipseView(planar_2link(1.0, 1.0), figsize=(2.0, 1.5)).png(dpi=40)
+        >>> int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")  # 2 x 1.5 in at 40 dpi
+        (80, 60)
+        """
+        return figure_to_png(self.fig, dpi)
+
+
+def figure_to_png(fig: Figure, dpi: float = 72, bbox_inches: Bbox | None = None) -> bytes:
     """The figure as PNG bytes, without the software tag that changes between versions.
 
     By default the whole canvas is rendered; ``bbox_inches`` (a matplotlib

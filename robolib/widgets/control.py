@@ -12,10 +12,17 @@ then sends a PNG to an ``ipywidgets.Image``, so a slider move costs one redraw.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from .. import control as ctl
 from . import Blit
+
+if TYPE_CHECKING:
+    import ipywidgets
+
+    from .web import WebExplorer
 
 __all__ = ["PDExplorer", "pd_explorer", "pd_web"]
 
@@ -240,7 +247,7 @@ def pd_explorer(
     kv_max: float = 20.0,
     x0: float = 1.0,
     duration: float = 3.0,
-):
+) -> ipywidgets.VBox:
     """Live sliders for the PD gains of m x'' + b x' + k x = -kp x - kv x' (needs a kernel).
 
     Dragging kp or kv moves the two closed-loop roots and redraws the
@@ -318,7 +325,7 @@ def pd_web(
     duration: float = 3.0,
     title: str | None = None,
     caption: str | None = None,
-):
+) -> WebExplorer:
     """Kernel-free PD gains that compute in the page: kp and kv sliders, the roots and x(t) in closed form.
 
     The HTML book's counterpart of :func:`pd_explorer`.  The page gets the

@@ -18,16 +18,23 @@ live explorers show it as a PNG in an ``ipywidgets.Image``.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 from numpy.typing import ArrayLike
 
 from .._validate import as_vector, check_arm
 
-from ..dynamics import simulate
+from ..dynamics import Simulation, simulate
 from ..kinematics import SerialArm, fk, link_frames
 from ..plotting import ArmDrawing
 from ..velocity import force_ellipse, jacobian, manipulability, velocity_ellipse
-from . import figure_to_png
+from . import FigureView
+
+if TYPE_CHECKING:
+    import ipywidgets
+
+    from .web import WebExplorer
 
 __all__ = [
     "EllipseView",
@@ -74,7 +81,7 @@ def _ellipse_points(radii, axes, scale, cap):
     return (axes[:, :2] * r) @ np.vstack([np.cos(t), np.sin(t)])
 
 
-class EllipseView:
+class EllipseView(FigureView):
     """A planar arm with its velocity ellipse (blue) and force ellipse (orange) at the tip.
 
     ``v_scale`` (s) turns tip velocities (m/s) into lengths (m); ``f_scale``
@@ -225,30 +232,6 @@ class EllipseView:
         self.title.set_text(f"{angles}, manipulability {w:.3f}\n{note}")
         return w
 
-    def png(self, dpi: float = 80) -> bytes:
-        """The figure as PNG bytes (:func:`robolib.widgets.figure_to_png`).
-
-        Parameters
-        ----------
-        dpi : float, optional
-            Pixels per inch.
-
-        Returns
-        -------
-        bytes
-            A PNG of the whole figure, figsize times ``dpi`` pixels.
-
-        Examples
-        --------
-        >>> import matplotlib; matplotlib.use("Agg")
-        >>> from robolib.models import planar_2link
-        >>> png = EllipseView(planar_2link(1.0, 1.0), figsize=(2.0, 2.0)).png(dpi=50)
-        >>> png[1:4], int.from_bytes(png[16:20], "big")  # 2 in at 50 dpi
-        (b'PNG', 100)
-        """
-        return figure_to_png(self.fig, dpi)
-
-
 def _angle_sliders(arm, q0, on_change):
     import ipywidgets as w
 
@@ -263,7 +246,7 @@ def _angle_sliders(arm, q0, on_change):
     return sliders
 
 
-def ellipse_explorer(arm: SerialArm, q0: ArrayLike | None = None, **view_options):
+def ellipse_explorer(arm: SerialArm, q0: ArrayLike | None = None, **view_options) -> ipywidgets.HBox:
     """Live: one slider per joint angle; the arm, its velocity and force ellipses and the manipulability.
 
     Needs a running kernel; :func:`ellipse_web` is the kernel-free counterpart.
@@ -314,7 +297,7 @@ def ellipse_explorer(arm: SerialArm, q0: ArrayLike | None = None, **view_options
     return w.HBox([image, w.VBox(sliders)])
 
 
-class TorqueView:
+class TorqueView(FigureView):
     """A planar arm driven by constant joint torques, simulated from rest at ``q0`` under ``gravity``.
 
     Left: the arm every ``strobe`` seconds (lighter is earlier), the final pose
@@ -408,7 +391,7 @@ class TorqueView:
         axq.legend(loc="upper left", fontsize=9)
         self.fig.tight_layout()
 
-    def update(self, tau: ArrayLike):
+    def update(self, tau: ArrayLike) -> Simulation:
         """Simulate with constant torques ``tau`` (N m) and redraw; returns the :class:`~robolib.dynamics.Simulation`.
 
         Parameters
@@ -458,31 +441,7 @@ class TorqueView:
         self.title.set_text(", ".join(f"τ{i + 1} = {t:.1f} N m" for i, t in enumerate(tau)))
         return sim
 
-    def png(self, dpi: float = 80) -> bytes:
-        """The figure as PNG bytes (:func:`robolib.widgets.figure_to_png`).
-
-        Parameters
-        ----------
-        dpi : float, optional
-            Pixels per inch.
-
-        Returns
-        -------
-        bytes
-            A PNG of the whole figure, figsize times ``dpi`` pixels.
-
-        Examples
-        --------
-        >>> import matplotlib; matplotlib.use("Agg")
-        >>> from robolib.models import planar_2link
-        >>> png = TorqueView(planar_2link(1.0, 1.0), [0.0, 0.0], duration=0.1, figsize=(3, 2)).png(dpi=50)
-        >>> png[1:4], int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
-        (b'PNG', 150, 100)
-        """
-        return figure_to_png(self.fig, dpi)
-
-
-def torque_explorer(arm: SerialArm, q0: ArrayLike, tau_max: float = 40.0, **view_options):
+def torque_explorer(arm: SerialArm, q0: ArrayLike, tau_max: float = 40.0, **view_options) -> ipywidgets.VBox:
     """Live: one slider per joint torque (N m, constant in time); the simulated motion is redrawn on each move.
 
     Needs a running kernel; :func:`torque_web` is the kernel-free counterpart.
@@ -550,7 +509,7 @@ def torque_web(
     strobe: float = 0.1,
     title: str | None = None,
     caption: str | None = None,
-):
+) -> WebExplorer:
     """Kernel-free torque-driven simulation that computes in the page: a slider per joint torque, and a time.
 
     The HTML book's counterpart of :func:`torque_explorer`.  The page gets the
@@ -665,7 +624,7 @@ def ellipse_web(
     f_scale: float | None = None,
     title: str | None = None,
     caption: str | None = None,
-):
+) -> WebExplorer:
     """Kernel-free manipulability and force ellipses, computed in the page: joint sliders, both ellipses live.
 
     The HTML book's counterpart of :func:`ellipse_explorer`.  The page runs its

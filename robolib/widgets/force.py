@@ -17,13 +17,19 @@ step response).
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .. import control as ctl
 from .. import force as fo
-from .._validate import as_positive
+from .._validate import as_nonnegative, as_positive
 from . import Blit
+
+if TYPE_CHECKING:
+    import ipywidgets
+
+    from .web import WebExplorer
 
 __all__ = ["ForceExplorer", "force_explorer", "force_web"]
 
@@ -107,6 +113,7 @@ class ForceExplorer:
         duration = as_positive(duration, "duration")
         k_e_max, kpf_max = as_positive(k_e_max, "k_e_max"), as_positive(kpf_max, "kpf_max")
         kvf_max = as_positive(kvf_max, "kvf_max")
+        self.k_e_max, self.kpf_max, self.kvf_max = k_e_max, kpf_max, kvf_max
         self.dpi = dpi
         self.t = np.linspace(0.0, duration, 400)
         re_min = -1.05 * kvf_max
@@ -217,6 +224,11 @@ class ForceExplorer:
         return self._blit.png()
 
 
+def _kvf_stops(kvf_max, kvf):
+    """The kvf slider's stops, 1/s: every whole number from 0 to ``kvf_max``, and ``kvf`` itself."""
+    return sorted({float(v) for v in np.arange(0.0, math.floor(kvf_max) + 1.0)} | {float(kvf)})
+
+
 def force_explorer(
     m: float = 2.0,
     f_d: float = 10.0,
@@ -228,14 +240,17 @@ def force_explorer(
     kpf_max: float = 2000.0,
     kvf_max: float = 300.0,
     duration: float = 0.5,
-):
+) -> ipywidgets.VBox:
     """Live sliders for force control of a mass on an environment spring (needs a kernel).
 
-    k_e moves on a logarithmic slider from 100 N/m to ``k_e_max``; kpf and
-    kvf on linear ones from 0; a menu picks beta.  Under the sliders a line
-    gives the kvf that would make the loop critically damped in the current
-    environment (:func:`robolib.force.critical_force_gains`).  Returns an
-    ``ipywidgets.VBox``.
+    k_e moves over the preferred numbers from 100 N/m to ``k_e_max`` (twenty
+    per decade, :func:`robolib.widgets.web.renard_series`), kpf in steps of
+    10 / s^2 and kvf in steps of 1 / s with ``kvf`` itself as one more stop, as
+    in :func:`force_web`: every stop is an exact value, so 5000 N/m is 5000 and
+    gains tuned critical stay critical.  A menu picks beta.  Under the sliders
+    a line gives the kvf that would make the loop critically damped in the
+    current environment (:func:`robolib.force.critical_force_gains`).  Returns
+    an ``ipywidgets.VBox``.
 
     Parameters
     ----------
@@ -244,7 +259,7 @@ def force_explorer(
     f_d : float, optional
         The desired force, N.
     k_e, kpf, kvf : float, optional
-        The starting values, N/m, 1/s^2, 1/s.
+        The starting values, N/m, 1/s^2, 1/s: the nearest stops of their sliders.
     feedforward : {"desired", "measured", "none"}, optional
         The starting beta.
     k_e_max, kpf_max, kvf_max : float, optional
@@ -271,23 +286,39 @@ def force_explorer(
     >>> box = force_explorer()
     >>> s_ke, s_kpf, s_kvf = box.children[0].children
     >>> menu, hint = box.children[1].children
-    >>> (s_ke.description, s_kpf.max, s_kvf.value, menu.value)
-    ('k_e (N/m)', 2000.0, 110.0, 'desired')
+    >>> (s_ke.description, s_kpf.options[-1], s_kvf.value, menu.value)
+    ('k_e (N/m)', ('2000', 2000.0), 110.0, 'desired')
     >>> hint.value
     'critically damped at this k_e: kvf = 107.7'
     >>> before = box.children[2].value
     >>> s_ke.value = 20000.0      # what dragging the slider does: a stiffer surface
     >>> box.children[2].value != before, hint.value
     (True, 'critically damped at this k_e: kvf = 204')
+
+    One step of the stiffness slider, as the arrow key gives, lands on the
+    next round value:
+
+    >>> s_ke.index = s_ke.index + 1
+    >>> s_ke.value, s_ke.label
+    (22400.0, '22400')
     """
     import ipywidgets as w
 
+    from .web import renard_series
+
     ex = ForceExplorer(m, f_d, duration=duration, k_e_max=k_e_max, kpf_max=kpf_max, kvf_max=kvf_max)
     style = {"description_width": "initial"}
-    s_ke = w.FloatLogSlider(value=k_e, base=10, min=2.0, max=float(np.log10(k_e_max)), step=0.05,
-                            description="k_e (N/m)", style=style, readout_format=".3g")
-    s_kpf = w.FloatSlider(value=kpf, min=0.0, max=kpf_max, step=10.0, description="kpf (1/s²)", style=style)
-    s_kvf = w.FloatSlider(value=kvf, min=0.0, max=kvf_max, step=0.1, description="kvf (1/s)", style=style)
+
+    def stops(label, values, value, fmt):
+        value = min(values, key=lambda v: abs(v - value))
+        return w.SelectionSlider(options=[(format(v, fmt), v) for v in values], value=value,
+                                 description=label, style=style)
+
+    s_ke = stops("k_e (N/m)", renard_series(100.0, ex.k_e_max, per_decade=20), as_positive(k_e, "k_e"), "g")
+    s_kpf = stops("kpf (1/s²)", [float(v) for v in np.arange(0.0, ex.kpf_max + 5.0, 10.0)], as_nonnegative(kpf, "kpf"),
+                  "g")
+    kvf = as_nonnegative(kvf, "kvf")
+    s_kvf = stops("kvf (1/s)", _kvf_stops(ex.kvf_max, kvf), kvf, ".4g")
     names = {"desired": "f_d (desired)", "measured": "f_e (measured)", "none": "0 (none)"}
     menu = w.Dropdown(options=[(names[k], k) for k in fo.FEEDFORWARD], value=feedforward, description="beta =",
                       style=style)
@@ -324,7 +355,7 @@ def force_web(
     probes: tuple[float, ...] = (0.02, 0.05, 0.1),
     title: str | None = None,
     caption: str | None = None,
-):
+) -> WebExplorer:
     """Kernel-free force control that computes in the page: k_e, kpf and kvf sliders and a menu for beta.
 
     The HTML book's counterpart of :func:`force_explorer`.  The page gets the
@@ -407,8 +438,7 @@ def force_web(
     if not 0 <= kpf <= kpf_max or not 0 <= kvf <= kvf_max:
         raise ValueError(f"kpf and kvf must start on their sliders, 0 to {kpf_max:g} and 0 to {kvf_max:g}, "
                          f"got {kpf:g} and {kvf:g}")
-    grid = [float(v) for v in np.arange(0.0, math.floor(kvf_max) + 1.0)]
-    kvf_values = sorted(set(grid) | {float(kvf)})
+    kvf_values = _kvf_stops(kvf_max, kvf)
     sliders = [
         ke_slider,
         slider("kpf", "kpf (1/s²)", 0.0, kpf_max, 10.0, kpf, "per second squared", 0),

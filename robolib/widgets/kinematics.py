@@ -19,6 +19,8 @@ the benchmarks time their ``update`` and ``png`` methods.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -29,6 +31,11 @@ from ..kinematics import SerialArm, fk
 from ..plotting import ArmDrawing, set_axes_equal
 from ..transforms import euler_zyz, transform
 from . import figure_to_png
+
+if TYPE_CHECKING:
+    import ipywidgets
+
+    from .web import WebExplorer
 
 __all__ = [
     "ArmView",
@@ -381,7 +388,9 @@ def _values(arm, sliders):
     return np.array([np.radians(s.value) if link.is_revolute else s.value for s, link in zip(sliders, arm.links)])
 
 
-def fk_explorer(arm: SerialArm, q0: ArrayLike | None = None, frames: str | None = "tool", trace: int = 40):
+def fk_explorer(
+    arm: SerialArm, q0: ArrayLike | None = None, frames: str | None = "tool", trace: int = 40
+) -> ipywidgets.HBox:
     """Live forward kinematics: one slider per joint, the arm redrawn at once, and ^0_T T printed.
 
     Planar arms are drawn in the x-y plane, others in 3D.  Needs a running
@@ -444,7 +453,7 @@ def fk_web(
     title: str | None = None,
     caption: str | None = None,
     trace: int = 40,
-):
+) -> WebExplorer:
     """Kernel-free forward kinematics that computes in the page: every joint on a slider, ^0_T T live.
 
     The HTML book's counterpart of :func:`fk_explorer`.  The page gets the
@@ -671,7 +680,7 @@ def _goal_sliders(kind, goal, view=None, length_step=0.005):
             for i, ((name, label), (lo, hi), v) in enumerate(zip(names, limits, goal))]
 
 
-def ik_explorer(arm: SerialArm, goal: tuple[float, float, float] = (0.12, 0.14, np.radians(100))):
+def ik_explorer(arm: SerialArm, goal: tuple[float, float, float] = (0.12, 0.14, np.radians(100))) -> ipywidgets.HBox:
     """Live inverse kinematics of the planar arm: sliders for the goal (x, y, phi), every solution drawn.
 
     Needs a running kernel; :func:`ik_web` is the kernel-free counterpart.
@@ -829,7 +838,7 @@ def _puma_goal(x, y, z, alpha, beta, gamma):
     return transform(euler_zyz(np.radians(alpha), np.radians(beta), np.radians(gamma)), [x, y, z])
 
 
-def puma_ik_explorer(arm: SerialArm, goal: tuple[float, ...] = (0.45, 0.15, -0.2, 0.0, 180.0, 0.0)):
+def puma_ik_explorer(arm: SerialArm, goal: tuple[float, ...] = (0.45, 0.15, -0.2, 0.0, 180.0, 0.0)) -> ipywidgets.HBox:
     """Live inverse kinematics of the PUMA 560: sliders for the goal position and Z-Y-Z Euler angles of {6}.
 
     Needs a running kernel; :func:`puma_ik_web` is the kernel-free counterpart.
@@ -883,7 +892,7 @@ def ik_web(
     goal: tuple[float, float, float] = (0.12, 0.14, np.radians(100)),
     title: str | None = None,
     caption: str | None = None,
-):
+) -> WebExplorer:
     """Kernel-free inverse kinematics of the planar arm, computed in the page: goal sliders, every solution drawn.
 
     The HTML book's counterpart of :func:`ik_explorer`.  The page runs its own
@@ -946,7 +955,7 @@ def puma_ik_web(
     goal: tuple[float, ...] = (0.45, 0.15, -0.2, 0.0, 180.0, 0.0),
     title: str | None = None,
     caption: str | None = None,
-):
+) -> WebExplorer:
     """Kernel-free PUMA 560 inverse kinematics, computed in the page: six goal sliders, every solution in 3-D.
 
     The HTML book's counterpart of :func:`puma_ik_explorer`.  The page runs its

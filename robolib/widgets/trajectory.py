@@ -15,11 +15,17 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .. import trajectory as tr
 from . import Blit
+
+if TYPE_CHECKING:
+    import ipywidgets
+
+    from .web import WebExplorer
 
 __all__ = ["ViaExplorer", "via_explorer", "via_web", "via_paths", "SCHEMES"]
 
@@ -115,7 +121,7 @@ class ViaExplorer:
         self._blit = Blit(self.fig, self.title, (self.line_q, self.dots, self.line_v, self.line_a))
         self._fresh = np.ones(3, dtype=bool)  # which axes have not been fitted to a curve yet
 
-    def path(self, values: Sequence[float] | None = None, scheme: str = "continuous"):
+    def path(self, values: Sequence[float] | None = None, scheme: str = "continuous") -> tr.Trajectory:
         """The trajectory for interior via points ``values`` (degrees) and a scheme of :data:`SCHEMES`.
 
         Parameters
@@ -133,6 +139,14 @@ class ViaExplorer:
         ValueError
             For an unknown scheme, the wrong number of values, or an "lspb"
             acceleration too small for the new points.
+
+        Examples
+        --------
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> ex = ViaExplorer([0, 40, 20, 60], [0, 1, 2, 3], figsize=(3.0, 3.0))
+        >>> q, qd, qdd = ex.path([30, 10], "continuous")(np.array([0.0, 1.0, 2.0, 3.0]))
+        >>> (q.round(9) + 0.0).tolist(), ex.points.tolist()  # through the new points, which become the current ones
+        ([0.0, 30.0, 10.0, 60.0], [0.0, 30.0, 10.0, 60.0])
         """
         if scheme not in SCHEMES:
             raise ValueError(f"scheme must be one of {SCHEMES}, got {scheme!r}")
@@ -164,6 +178,15 @@ class ViaExplorer:
         ------
         ValueError
             For an unknown scheme or the wrong number of values.
+
+        Examples
+        --------
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> ex = ViaExplorer([0, 40, 60], [0, 1, 2], figsize=(3.0, 3.0), acc=10.0)
+        >>> ex.draw([30], "lspb")  # a blend of 10 deg/s² cannot turn the path in time
+        'LSPB: 10 deg/s² is too small for these points'
+        >>> ex.draw([30], "heuristic").startswith("heuristic velocities: peak")
+        True
         """
         names = {"heuristic": "heuristic velocities", "continuous": "continuous acceleration", "lspb": "LSPB"}
         try:
@@ -236,7 +259,7 @@ def via_explorer(
     scheme: str = "continuous",
     acc: float = 400.0,
     span: float = 60.0,
-):
+) -> ipywidgets.VBox:
     """Live sliders for the interior via points of one joint's path (needs a kernel).
 
     Each interior via point has a slider (degrees); buttons choose the
@@ -363,7 +386,7 @@ def via_web(
     samples: int = 301,
     title: str | None = None,
     caption: str | None = None,
-):
+) -> WebExplorer:
     """Kernel-free via points that compute in the page: the three schemes of :data:`SCHEMES`, redrawn live.
 
     The HTML book's counterpart of :func:`via_explorer`.  The page gets the via

@@ -15,12 +15,22 @@ itself works in radians.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
 import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import transforms as tf
 from ..plotting import AXIS_COLORS, draw_frame
 from . import figure_to_png
+
+if TYPE_CHECKING:
+    import ipywidgets
+    from matplotlib.figure import Figure
+    from mpl_toolkits.mplot3d.axes3d import Axes3D
+
+    from .web import WebExplorer
 
 __all__ = [
     "CONVENTIONS",
@@ -260,7 +270,9 @@ def _draw(ax, R, lim=1.2):
     ax.view_init(elev=22, azim=35)
 
 
-def orientation_figure(convention: str = "zyx", with_text: bool = True, figsize: tuple[float, float] | None = None):
+def orientation_figure(
+    convention: str = "zyx", with_text: bool = True, figsize: tuple[float, float] | None = None
+) -> tuple[Figure, Axes3D, Callable[[float, float, float], np.ndarray]]:
     """``(fig, ax, update)``: a figure of frame {B}, and ``update(alpha, beta, gamma)`` (degrees) that redraws it.
 
     With ``with_text`` the readings in every convention are printed beside the frame.
@@ -326,7 +338,9 @@ def orientation_figure(convention: str = "zyx", with_text: bool = True, figsize:
     return fig, ax, update
 
 
-def rotation_explorer(alpha: float = 30.0, beta: float = 20.0, gamma: float = 10.0, convention: str = "zyx"):
+def rotation_explorer(
+    alpha: float = 30.0, beta: float = 20.0, gamma: float = 10.0, convention: str = "zyx"
+) -> ipywidgets.VBox:
     """Live explorer (needs a kernel): three angle sliders, a convention menu, the frame and its readings.
 
     The picture is re-rendered to a PNG on every move, so it works with any
@@ -403,7 +417,7 @@ def rotation_web(
     convention: str = "zyx",
     title: str | None = None,
     caption: str | None = None,
-):
+) -> WebExplorer:
     """Kernel-free rotation explorer that computes in the page: three angle sliders, the frame in 3-D, every reading.
 
     The HTML book's counterpart of :func:`rotation_explorer`.  The page runs

@@ -13,11 +13,18 @@ Their PNG still for the PDF draws the same content with matplotlib.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import cv2
 import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import vision as vis
+
+if TYPE_CHECKING:
+    import ipywidgets
+
+    from .web import WebExplorer
 
 __all__ = [
     "ThresholdExplorer",
@@ -175,7 +182,7 @@ class ThresholdExplorer:
         return _png(binary), _png(hist), on
 
 
-def threshold_explorer(image: ArrayLike, t: int | None = None):
+def threshold_explorer(image: ArrayLike, t: int | None = None) -> ipywidgets.VBox:
     """A live threshold slider: the binary image and the histogram with the cut marked (needs a kernel).
 
     Starts at Otsu's threshold.  Returns an ``ipywidgets.VBox``.
@@ -405,7 +412,7 @@ class FilterExplorer:
         return _png(np.hstack([a, gap, b, gap, c]))
 
 
-def filter_explorer(image: ArrayLike, cutoff: float = 0.2, shape: str = "gaussian"):
+def filter_explorer(image: ArrayLike, cutoff: float = 0.2, shape: str = "gaussian") -> ipywidgets.VBox:
     """A live cutoff slider for the frequency-domain filters (needs a kernel).
 
     Shows the low-pass result, the high-pass result and the part of the
@@ -525,7 +532,9 @@ def _pixels(gray):
             "pixels": base64.b64encode(gray.tobytes()).decode("ascii")}
 
 
-def threshold_web(image: ArrayLike, t: int | None = None, title: str | None = None, caption: str | None = None):
+def threshold_web(
+    image: ArrayLike, t: int | None = None, title: str | None = None, caption: str | None = None
+) -> WebExplorer:
     """Kernel-free threshold slider, computed in the page on the image's own pixels.
 
     The HTML book's counterpart of :func:`threshold_explorer`.  The image's
@@ -601,7 +610,7 @@ def filter_web(
     shape: str = "gaussian",
     title: str | None = None,
     caption: str | None = None,
-):
+) -> WebExplorer:
     """Kernel-free frequency-domain filters, computed in the page: a cutoff slider and a shape menu.
 
     The HTML book's counterpart of :func:`filter_explorer`.  The image's pixels

@@ -41,10 +41,18 @@ import json
 import math
 import os
 import textwrap
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import STILL_NOTE, figure_to_png
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+    from ..kinematics import SerialArm
 
 __all__ = ["WebExplorer", "web_explorer", "still_png", "slider", "table_slider", "arm_data", "arm_dynamics_data",
            "joint_sliders", "renard_series", "setting_text", "TEXT", "MARKER", "KINDS"]
@@ -135,7 +143,7 @@ class WebExplorer:
     True
     """
 
-    def __init__(self, kind: str, data: dict, title: str, caption: str, still: bytes | None = None):
+    def __init__(self, kind: str, data: dict, title: str, caption: str, still: bytes | None = None) -> None:
         if kind not in KINDS:
             raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
         if not str(title).strip() or not str(caption).strip():
@@ -170,7 +178,7 @@ class WebExplorer:
         return TEXT
 
 
-def still_png(fig, setting: str, dpi: float = 72, colors: int = 96) -> bytes:
+def still_png(fig: Figure, setting: str, dpi: float = 72, colors: int = 96) -> bytes:
     """A PNG of ``fig`` with the :data:`~robolib.widgets.STILL_NOTE` line under it, in a small palette.
 
     The figure is cropped to its tight box; the note says where the sliders
@@ -232,8 +240,8 @@ def still_png(fig, setting: str, dpi: float = 72, colors: int = 96) -> bytes:
     return buf.getvalue()
 
 
-def web_explorer(kind: str, data: dict, title: str, caption: str, still_figure=None, setting: str = "",
-                 dpi: float = 72) -> WebExplorer:
+def web_explorer(kind: str, data: dict, title: str, caption: str, still_figure: Figure | None = None,
+                 setting: str = "", dpi: float = 72) -> WebExplorer:
     """A :class:`WebExplorer`, with its still drawn from ``still_figure`` (then closed if it is pyplot's).
 
     Parameters
@@ -326,7 +334,7 @@ def slider(name: str, label: str, lo: float, hi: float, step: float, value: floa
             "value": round(value, digits), "unit": unit, "digits": int(digits)}
 
 
-def table_slider(name: str, label: str, values, value: float, unit: str = "", digits: int = 0) -> dict:
+def table_slider(name: str, label: str, values: Sequence[float], value: float, unit: str = "", digits: int = 0) -> dict:
     """A slider over a table of values (a logarithmic series, say): the range input holds the index.
 
     The page shows ``values[index]`` beside the slider and tells screen
@@ -421,7 +429,7 @@ def renard_series(lo: float, hi: float, per_decade: int = 10) -> list:
     return out
 
 
-def arm_data(arm) -> dict:
+def arm_data(arm: SerialArm) -> dict:
     """The arm as ``explorers.js`` reads it: the modified DH table, joint types, tool and joint limits.
 
     Parameters
@@ -455,7 +463,7 @@ def arm_data(arm) -> dict:
     }
 
 
-def arm_dynamics_data(arm) -> dict:
+def arm_dynamics_data(arm: SerialArm) -> dict:
     """:func:`arm_data` with each link's mass properties, for the page's Newton-Euler.
 
     Parameters
@@ -484,7 +492,7 @@ def arm_dynamics_data(arm) -> dict:
     return out
 
 
-def joint_sliders(arm, q0) -> list:
+def joint_sliders(arm: SerialArm, q0: ArrayLike) -> list:
     """One slider per joint: revolute in degrees (step 1) over the limits or +-180, prismatic in m (step 0.005).
 
     Parameters
@@ -517,7 +525,7 @@ def joint_sliders(arm, q0) -> list:
     return out
 
 
-def setting_text(sliders) -> str:
+def setting_text(sliders: Sequence[dict]) -> str:
     """Where the sliders stand, for a still's note: ``"θ1 = 30°, θ2 = 40°"``.
 
     Parameters

@@ -84,8 +84,9 @@ $(AXE): tests/browser/axe/package-lock.json
 	@command -v npm >/dev/null || { echo "The accessibility test needs npm (Node.js): apt-get install npm"; exit 1; }
 	cd tests/browser/axe && npm ci --no-audit --no-fund --loglevel=error
 
+# The slowest twelve are listed at the end, to show where the run's time goes (CI aims at 15 minutes in all).
 browser: venv $(CHROMIUM) $(AXE)
-	$(BIN)/python -m pytest $(BROWSER_PARALLEL) tests/browser -q
+	$(BIN)/python -m pytest $(BROWSER_PARALLEL) tests/browser -q --durations=12
 
 # Re-execute notebooks in place in fresh kernels and store their outputs (NB=notebooks/x.ipynb for one).
 execute: venv

@@ -55,12 +55,21 @@ def test_the_keyboard_reaches_the_first_explorer_and_the_arrow_keys_move_it(brow
     context, page = open_in_mode(browser, base_url + "notebooks/ch03_forward_kinematics.html", "light")
     try:
         slider = page.locator(".robolib-explorer input[type=range]").first
+        # Hundreds of stops come first (links, copy buttons, equations); asking after every press would
+        # double the round trips, so the page counts focus moves and notes when the slider gets focus.
+        slider.evaluate("""el => { window.rxFocusMoves = 0; window.rxReachedAt = null;
+            document.addEventListener('focusin', e => { window.rxFocusMoves++;
+                if (e.target === el && window.rxReachedAt === null) window.rxReachedAt = window.rxFocusMoves; }); }""")
         for presses in range(1, 1000):
             page.keyboard.press("Tab")
-            if slider.evaluate("el => el === document.activeElement"):
+            if presses % 25 == 0 and page.evaluate("() => window.rxReachedAt !== null"):
                 break
         else:
             pytest.fail("1000 presses of Tab never reached the first explorer's slider")
+        back = page.evaluate("() => window.rxFocusMoves - window.rxReachedAt")
+        for _ in range(back):
+            page.keyboard.press("Shift+Tab")  # back to the slider, the way it came
+        assert slider.evaluate("el => el === document.activeElement"), f"Shift+Tab {back} times did not return to it"
         readout = page.locator(".robolib-explorer .rx-readout").first
         before = (slider.input_value(), readout.inner_text())
         page.keyboard.press("ArrowRight")

@@ -3,8 +3,9 @@
 Serves _build/html on 127.0.0.1 and opens every page in headless Chromium
 (Debian's /usr/bin/chromium, driven by playwright).  A page fails on any
 request outside the book's own server, on a console error, on an image without
-alt text, and, for chapters, on math that MathJax did not typeset.  The
-kernel-free explorers' sliders are tested in test_explorers.py.
+alt text, and, for chapters, on math that MathJax did not typeset; one load
+per page checks all of these.  The kernel-free explorers' sliders are tested
+in test_explorers.py.
 
 Run `make book` first; `make test` does.
 """
@@ -78,25 +79,19 @@ def test_the_book_has_its_pages():
 
 @pytest.mark.parametrize("path", ["index.html"] + PAGES)
 def test_page_is_self_contained_and_clean(visit, path):
+    """One load per page: no outside request (typesetting included), no console error, alt text, and typeset math."""
     v = visit(path)
     v.page.wait_for_timeout(300)
-    assert v.outside == [], f"{path} requested outside resources: {v.outside}"
-    assert v.errors == [], f"{path} logged console errors: {v.errors}"
     missing_alt = v.page.eval_on_selector_all(
         "img", "imgs => imgs.filter(i => !(i.getAttribute('alt') || '').trim()).map(i => i.src.slice(0, 80))"
     )
     assert missing_alt == [], f"{path} has images without alt text: {missing_alt}"
-    if v.page.evaluate("() => !!document.querySelector('script[src*=mathjax]')"):
-        v.wait_for_math()
+    if path in CHAPTERS or v.page.evaluate("() => !!document.querySelector('script[src*=mathjax]')"):
+        typeset = v.wait_for_math()
+        assert typeset > 0 or path not in CHAPTERS, f"{path}: MathJax typeset no math"
         assert v.page.locator("mjx-merror").count() == 0, f"{path}: MathJax reported a TeX error"
-
-
-@pytest.mark.parametrize("path", CHAPTERS)
-def test_chapter_math_is_typeset(visit, path):
-    v = visit(path)
-    assert v.wait_for_math() > 0, f"{path}: MathJax typeset no math"
-    assert v.page.locator("mjx-merror").count() == 0, f"{path}: MathJax reported a TeX error"
-    assert v.outside == [], f"{path} requested outside resources while typesetting: {v.outside}"
+    assert v.outside == [], f"{path} requested outside resources: {v.outside}"
+    assert v.errors == [], f"{path} logged console errors: {v.errors}"
 
 
 def test_search_works_offline(visit):

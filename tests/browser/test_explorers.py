@@ -62,6 +62,22 @@ class Chapter:
         self.page.wait_for_function("() => window.robolibExplorers && robolibExplorers.all.length > 0", timeout=20000)
         self.explorers = self.page.evaluate(
             "() => robolibExplorers.all.map(e => ({id: e.id, kind: e.kind, data: e.data}))")
+        self.labelled_and_described()
+
+    def labelled_and_described(self):
+        """Every explorer as a screen reader meets it: described, a live region, labelled controls with units."""
+        for ex in self.explorers:
+            root = self.page.locator(f"#{ex['id']}")
+            desc = root.get_attribute("aria-describedby")
+            assert desc and self.page.locator(f"#{desc}").inner_text().strip(), f"{ex['id']} has no description"
+            assert root.locator("[aria-live]").count() >= 1, f"{ex['id']} has no live region"
+            unlabelled = root.locator("input, select").evaluate_all(
+                "els => els.filter(e => !document.querySelector(`label[for='${e.id}']`)).map(e => e.id)")
+            assert unlabelled == [], f"controls without a label: {unlabelled}"
+            assert root.locator("svg[role=img][aria-label], canvas[role=img][aria-label]").count() >= 1
+            assert root.locator(".robolib-explorer-fallback").is_hidden(), "the page did not start the explorer"
+            units = [s["label"] for s in ex["data"]["sliders"]]
+            assert all("(" in u for u in units), f"a slider label without its unit: {units}"
 
     def of_kind(self, kind):
         found = [e for e in self.explorers if e["kind"] == kind]
@@ -235,21 +251,12 @@ def test_an_explorer_works_with_the_keyboard(chapter):
     assert c.read(planar) == before
 
 
-@pytest.mark.parametrize("path", [CH02, CH03, CH04, CH05, CH06, CH07, CH09, CH11, VISION])
-def test_every_explorer_is_labelled_and_described_for_screen_readers(chapter, path):
-    c = chapter(path)
-    for ex in c.explorers:
-        root = c.page.locator(f"#{ex['id']}")
-        desc = root.get_attribute("aria-describedby")
-        assert desc and c.page.locator(f"#{desc}").inner_text().strip(), f"{ex['id']} has no description"
-        assert root.locator("[aria-live]").count() >= 1, f"{ex['id']} has no live region"
-        unlabelled = root.locator("input, select").evaluate_all(
-            "els => els.filter(e => !document.querySelector(`label[for='${e.id}']`)).map(e => e.id)")
-        assert unlabelled == [], f"controls without a label: {unlabelled}"
-        assert root.locator("svg[role=img][aria-label], canvas[role=img][aria-label]").count() >= 1
-        assert root.locator(".robolib-explorer-fallback").is_hidden(), "the page did not start the explorer"
-        units = [s["label"] for s in ex["data"]["sliders"]]
-        assert all("(" in u for u in units), f"a slider label without its unit: {units}"
+def test_every_chapter_with_explorers_is_opened_here():
+    """Chapter.labelled_and_described runs on every page a test opens: each chapter with explorers must be one."""
+    opened = {CH02, CH03, CH04, CH05, CH06, CH07, CH09, CH11, VISION}
+    with_explorers = {p.relative_to(HTML).as_posix() for p in HTML.glob("notebooks/*.html")
+                      if "robolib-explorer" in p.read_text(encoding="utf-8")}
+    assert with_explorers <= opened, f"chapters with explorers that no test opens: {sorted(with_explorers - opened)}"
 
 
 # ----------------------------------------------------------------------------- Chapter 9

@@ -52,6 +52,8 @@ def main(modules):
     counts, survivors = parse_results(text)
     if modules:
         survivors = [name for name in survivors if name.split(".")[1] in modules]
+    commit = subprocess.run(["git", "describe", "--always", "--dirty"], cwd=ROOT, capture_output=True,
+                            text=True).stdout.strip()
     report = {}
     print(f"\n{'module':<12} {'mutants':>8} {'killed':>8} {'survived':>9} {'other':>6} {'kill rate':>10}")
     for module in sorted(counts):
@@ -62,7 +64,7 @@ def main(modules):
             continue  # not run this time: its earlier figures in mutants.json stand
         rate = caught / judged if judged else float("nan")
         report[module] = {"mutants": sum(c.values()), "killed": caught, "survived": c["survived"],
-                          "other": sum(c.values()) - judged, "kill_rate": round(rate, 4)}
+                          "other": sum(c.values()) - judged, "kill_rate": round(rate, 4), "commit": commit}
         mark = "meets goal" if rate >= GOAL else "BELOW GOAL"
         print(f"{module:<12} {sum(c.values()):>8} {caught:>8} {c['survived']:>9} {sum(c.values()) - judged:>6} "
               f"{rate:>9.1%}  {mark}")

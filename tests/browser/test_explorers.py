@@ -129,9 +129,12 @@ def number(text):
     return {"∞": np.inf, "-∞": -np.inf}.get(text, None) if text in ("∞", "-∞") else float(text)
 
 
-def agree(printed, value, digits):
-    """Whether ``printed`` is ``value`` to ``digits`` decimals (half a unit of the last digit, and rounding noise)."""
-    return abs(number(printed) - value) <= 0.5 * 10.0 ** -digits + 1e-9
+def agree(printed, value, digits, spread=0.0):
+    """Whether ``printed`` is ``value`` to ``digits`` decimals (half a unit of the last digit, and rounding noise).
+
+    ``spread`` widens the bound where ``value`` itself is only that certain (a chaotic simulation).
+    """
+    return abs(number(printed) - value) <= 0.5 * 10.0 ** -digits + 1e-9 + spread
 
 
 def random_values(rng, sliders, skip=()):
@@ -516,24 +519,35 @@ def test_torque_driven_arm_is_robolibs_simulation(chapter):
     hold = {"tau1": table_index(sl, "tau1", d["G"][0]), "tau2": table_index(sl, "tau2", d["G"][1]), "t": 2.0}
     trials = [{}, hold, {**hold, "tau1": 0, "t": 0.37}, {"tau1": len(sl[0]["values"]) - 1, "tau2": 0, "t": 1.5}]
     trials += [random_values(rng, sl) for _ in range(TRIALS)]
+
+    def run(tau, start):
+        return simulate(arm, tau, start, np.zeros(2), dt, steps * dt, "rk4", g, progress=False)
+
     for values in trials:
         out = c.set(ex, values) if values else c.read(ex)
         values = values or {s["name"]: s["value"] for s in sl}
         tau = [value_of(values, sl, f"tau{i}") for i in (1, 2)]
-        sim = simulate(arm, tau, q0, np.zeros(2), dt, steps * dt, "rk4", g, progress=False)
+        sim = run(tau, q0)
+        # Driven hard, the arm is chaotic: a start moved by 1e-14 rad, about the rounding that differs between
+        # the page's arithmetic and numpy's, can end a degree away.  Each reading may differ by that much.
+        nudged = [run(tau, q0 + 1e-14 * e) for e in (np.array([1.0, 0.0]), np.array([0.0, -1.0]))]
+        spread_q = np.degrees(np.max([np.abs(s.q - sim.q) for s in nudged], axis=0))
+        spread_qd = np.degrees(np.max([np.abs(s.qd - sim.qd) for s in nudged], axis=0))
         k = int(round(value_of(values, sl, "t") / dt))
         deg, rate = np.degrees(sim.q[k]), np.degrees(sim.qd[k])
         for i in range(2):
-            assert agree(out[f"q{i + 1}"], deg[i], 2) and agree(out[f"qd{i + 1}"], rate[i], 2), (values, out, deg, rate)
+            assert (agree(out[f"q{i + 1}"], deg[i], 2, spread_q[k, i])
+                    and agree(out[f"qd{i + 1}"], rate[i], 2, spread_qd[k, i])), (values, out, deg, rate, spread_q[k])
         T = fk(arm, sim.q[k])
-        assert agree(out["x"], T[0, 3], 3) and agree(out["y"], T[1, 3], 3) and agree(out["t"], sim.t[k], 2)
-        for printed, want in zip(out["qend"].split(","), np.degrees(sim.q[-1])):
-            assert agree(printed, want, 2), (values, out["qend"], np.degrees(sim.q[-1]))
+        reach = np.radians(spread_q[k].sum())  # how far the tip can move for that spread (links of 1 m)
+        assert agree(out["x"], T[0, 3], 3, reach) and agree(out["y"], T[1, 3], 3, reach) and agree(out["t"], sim.t[k], 2)
+        for printed, want, spread in zip(out["qend"].split(","), np.degrees(sim.q[-1]), spread_q[-1]):
+            assert agree(printed, want, 2, spread), (values, out["qend"], np.degrees(sim.q[-1]), spread_q[-1])
         if values is hold:  # the holding torques hold the arm where it started
             assert all(agree(out[f"q{i}"], 0.0, 2) for i in (1, 2)), out
     # the whole run, as drawn, is robolib's
     q = c.page.evaluate(f"() => robolibExplorers.get('{ex['id']}').state.q")
-    assert np.allclose(q, sim.q, rtol=0, atol=1e-9)
+    assert np.all(np.abs(np.array(q) - sim.q) <= 1e-9 + np.radians(spread_q)), "the drawn run is not robolib's"
 
 
 # ----------------------------------------------------------------------------- Chapter 7

@@ -562,7 +562,7 @@ def singularity(arm: SerialArm, q: ArrayLike, rows: Sequence[int] | None = None,
     The test is on the base-frame Jacobian restricted to ``rows`` (default all
     six; for a planar arm ``rows=(0, 1)`` asks about x-y motion of the tip, and
     ``rows=(0, 1, 5)`` about x, y and the orientation).  It is singular when
-    its smallest singular value is below ``tol`` times the largest: then some
+    its smallest singular value is at most ``tol`` times the largest: then some
     Cartesian direction (``lost_direction``) cannot be produced by any joint
     rates, and some joint motion (``null_motion``) moves nothing.
 
@@ -586,7 +586,7 @@ def singularity(arm: SerialArm, q: ArrayLike, rows: Sequence[int] | None = None,
         Which rows of the base-frame Jacobian (0-2 linear, 3-5 angular) to
         test; default all six.
     tol : float, optional
-        Relative tolerance, > 0: a singular value below ``tol`` times the
+        Relative tolerance, > 0: a singular value at or below ``tol`` times the
         largest counts as zero.  The default, 1e-6, is far above the rounding
         noise of a Jacobian computed in floating point (about 1e-16 of its
         largest singular value), so a pose that is singular on paper is found

@@ -555,7 +555,8 @@ def cubic_via(
     -------
     Trajectory
         The callable t -> (q, qd, qdd) on [times[0], times[-1]], with
-        ``info["velocities"]`` (k, n) the velocities at the points.
+        ``info["velocities"]`` (k, n) the velocities at the points, and
+        ``info["points"]`` and ``info["times"]`` as given.
 
     Raises
     ------
@@ -749,8 +750,8 @@ def lspb_via(points: ArrayLike, times: ArrayLike, acc: ArrayLike) -> Trajectory:
     Trajectory
         Quadratic pieces, 2k - 1 per joint; ``info`` holds ``"blend_times"``
         (k, n), ``"velocities"`` (k - 1, n) of the lines, ``"linear_times"``
-        (k - 1, n) the time spent on each line, and ``"acc"`` (k, n) the signed
-        blend accelerations.
+        (k - 1, n) the time spent on each line, ``"acc"`` (k, n) the signed
+        blend accelerations, and ``"points"`` and ``"times"`` as given.
 
     Raises
     ------
@@ -1014,7 +1015,8 @@ class JointPath:
         The joint path followed from the start solution, rad, continuous (not
         wrapped into (-pi, pi]); NaN from the point where it cannot go on.
     qd : numpy.ndarray, shape (m, 6)
-        Its joint rates by finite differences in t, rad/s; NaN where ``q`` is.
+        Its joint rates by finite differences in t, rad/s; NaN where ``q`` is,
+        and everywhere when only one point is followed.
     reachable : numpy.ndarray of bool, shape (m,)
         Whether the pose has any inverse-kinematics solution (the workspace).
     admissible : numpy.ndarray of bool, shape (m,)
@@ -1033,8 +1035,11 @@ class JointPath:
 
     Examples
     --------
-    A line that passes the PUMA's z0 axis, where the wrist centre cannot go
-    (:func:`joint_path`'s example): the arm follows two points of eleven.
+    A line that passes the PUMA's z0 axis (:func:`joint_path`'s example).  The
+    wrist centre cannot enter the cylinder about z0 (points 4 to 6), but the
+    arm stops before it: at point 2 its solution meets joint 3's limit and no
+    solution within the limits reaches that point.  It follows two points of
+    eleven.
 
     >>> from robolib.kinematics import fk
     >>> from robolib.models import puma560
@@ -1132,7 +1137,8 @@ def _track(start, cand, ok, lo, hi, jump_tol):
 
 def _wrap_into(c, lo, hi):
     """Each angle shifted by a multiple of 2 pi towards the middle of its range (as wrap_to_limits does)."""
-    mid = np.where(np.isfinite(lo) & np.isfinite(hi), 0.5 * (lo + hi), 0.0)
+    finite = np.isfinite(lo) & np.isfinite(hi)
+    mid = 0.5 * (np.where(finite, lo, 0.0) + np.where(finite, hi, 0.0))  # no inf - inf for an unlimited joint
     return c - 2 * np.pi * np.round((c - mid) / (2 * np.pi))
 
 
@@ -1300,8 +1306,8 @@ def joint_path(
         elif why == "solution":
             problems.append(PathProblem(
                 "solution", i, float(times[i]),
-                f"the arm's solution runs into the limit of joint {joint + 1} here; the rest of the path "
-                "is reachable only in another solution",
+                f"the arm's solution runs into the limit of joint {joint + 1} here; this point is "
+                "reachable within the limits only in another solution",
             ))
         elif why == "limits":
             problems.append(PathProblem(

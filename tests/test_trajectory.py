@@ -6,9 +6,12 @@ cubics; scipy's ``solve_ivp`` integrating the blends' piecewise-constant
 acceleration for LSPB; scipy's ``Rotation`` for the orientation of Cartesian
 lines; plain geometry for the PUMA 560's unreachable cylinder and its joint-1
 limit; and the Jacobian (Chapter 5), not the inverse kinematics, for the joint
-rates along a Cartesian path.  Every comparison states its absolute
-tolerance, with rtol = 0.
+rates along a Cartesian path; a turn about one wrist axis at the wrist centre,
+which moves that joint alone, for joint_path's limits and rate messages.
+Every comparison states its absolute tolerance, with rtol = 0.
 """
+
+import re
 
 import numpy as np
 import pytest
@@ -22,7 +25,7 @@ from robolib import control as ctl
 from robolib import trajectory as tr
 from robolib.kinematics import fk, wrap_to_limits
 from robolib.models import puma560
-from robolib.transforms import rotx, roty, transform
+from robolib.transforms import rotx, roty, rotz, transform
 from robolib.velocity import jacobian
 
 ARM = puma560()
@@ -513,3 +516,420 @@ def test_a_path_whose_start_is_out_of_reach_is_refused():
     Ts = _line([0.0, 0.0, 0.3], [0.5, 0.0, 0.3], rotx(np.pi), 11)
     with pytest.raises(ValueError, match="no solution within the joint limits"):
         tr.joint_path(ARM, Ts)
+
+
+# ----------------------------------------------------------------------------
+# the Trajectory object: what it keeps, names and returns
+# ----------------------------------------------------------------------------
+
+
+def test_a_trajectory_keeps_float_coefficients_and_breaks_its_kind_and_its_info():
+    ramp = tr.Trajectory([[0], [1]], 2, False, "ramp", info={"made by": "hand"})
+    assert ramp.coeffs.dtype == np.float64 and ramp.kind == "ramp" and ramp.info == {"made by": "hand"}
+    tri = tr.Trajectory.piecewise([0, 1, 2], [[[0], [1]], [[1], [-1]]], False, "triangle", info={"peak": 1})
+    assert tri.coeffs.dtype == np.float64 and tri.breaks.dtype == np.float64
+    assert tri.kind == "triangle" and tri.info == {"peak": 1}
+    assert repr(tri) == "Trajectory(triangle, tf=2, joints=1, pieces=2)"
+    q, qd, _ = tri(np.array([0.5, 1.5]))
+    assert close(q[:, 0], [0.5, 0.5], atol=1e-15) and close(qd[:, 0], [1.0, -1.0], atol=0)
+
+
+def test_each_maker_names_its_kind():
+    kinds = {
+        "cubic": tr.cubic(0.0, 1.0, 1.0),
+        "quintic": tr.quintic(0.0, 1.0, 1.0),
+        "cubic via points (heuristic)": tr.cubic_via([0.0, 1.0, 0.5], [0.0, 1.0, 2.0]),
+        "cubic via points (continuous)": tr.cubic_via([0.0, 1.0, 0.5], [0.0, 1.0, 2.0], "continuous"),
+        "cubic via points (given velocities)": tr.cubic_via([0.0, 1.0, 0.5], [0.0, 1.0, 2.0], [0.0, 0.5, 0.0]),
+        "lspb": tr.lspb(0.0, 1.0, 1.0, 10.0),
+        "lspb via points": tr.lspb_via([0.0, 1.0, 0.0], [0.0, 1.0, 2.0], 20.0),
+    }
+    for kind, traj in kinds.items():
+        assert traj.kind == kind and repr(traj).startswith(f"Trajectory({kind}, ")
+    assert tr.lspb_via([0.2, 1.4], [1.0, 3.0], 4.0).kind == "lspb"  # two points: one lspb, shifted in time
+    assert repr(tr.cubic(15.0, 75.0, 3.0)) == "Trajectory(cubic, tf=3, joints=1)"  # one piece: no count
+    assert repr(tr.lspb([0.0, 1.0], 2.0, 3.0, 10.0)) == "Trajectory(lspb, tf=3, joints=2, pieces=3)"
+
+
+def test_outside_its_interval_the_acceleration_is_zero_even_where_the_ends_accelerate():
+    """The rest-to-rest cubic 0 -> 1 in 2 s accelerates with 6 h / T^2 = 1.5 at 0 and -1.5 at 2 (eq. 7.6)."""
+    _, _, qdd = tr.cubic(0.0, 1.0, 2.0)(np.array([-1.0, 0.0, 2.0, 3.0]))
+    assert close(qdd, [0.0, 1.5, -1.5, 0.0], atol=1e-12)
+
+
+def test_at_a_break_of_its_own_each_joint_uses_the_later_piece():
+    """Two joints with different blend times: at t = tb exactly the joint coasts, at tf - tb it slows down."""
+    q0, qf, tf, acc = np.array([0.0, 1.0]), np.array([1.0, -1.0]), 2.0, np.array([4.0, 10.0])
+    path = tr.lspb(q0, qf, tf, acc)
+    tb = tf / 2 - np.sqrt(acc**2 * tf**2 - 4 * acc * np.abs(qf - q0)) / (2 * acc)  # eq. 7.22
+    assert tb[0] != tb[1]
+    for j in range(2):
+        _, qd, qdd = path(np.array([path.breaks[1, j], path.breaks[2, j]]))
+        sign = np.sign(qf[j] - q0[j])
+        assert qdd[0, j] == 0.0 and qdd[1, j] == -sign * acc[j]
+        assert close(qd[:, j], sign * acc[j] * tb[j], atol=1e-12)
+
+
+# ----------------------------------------------------------------------------
+# more of the via points and blends, by hand
+# ----------------------------------------------------------------------------
+
+
+def test_a_single_joint_through_via_points_with_given_velocities():
+    points, times, vel = [0.0, 1.0, 0.5, 2.0], [0.0, 1.0, 3.0, 4.0], [0.5, -1.0, 2.0, 0.0]
+    traj = tr.cubic_via(points, times, vel)
+    q, qd, _ = traj(np.array(times))
+    assert q.shape == qd.shape == (4,)
+    assert close(q, points, atol=1e-12) and close(qd, vel, atol=1e-12)
+    assert close(traj.info["velocities"][:, 0], vel, atol=0) and traj.info["velocities"].shape == (4, 1)
+    assert close(traj.info["points"][:, 0], points, atol=0) and close(traj.info["times"], times, atol=0)
+    q, _, _ = tr.cubic_via(points, times)(np.linspace(0.0, 4.0, 7))
+    assert q.shape == (7,)
+
+
+def test_lspb_reports_its_line_velocity_signed_acceleration_and_least_acceleration():
+    q0, qf, tf, acc = np.array([0.0, 1.0]), np.array([1.0, -1.0]), 2.0, np.array([4.0, 10.0])
+    path = tr.lspb(q0, qf, tf, acc)
+    h = qf - q0
+    tb = tf / 2 - np.sqrt(acc**2 * tf**2 - 4 * acc * np.abs(h)) / (2 * acc)  # eq. 7.22
+    assert close(path.info["tb"], tb, atol=1e-12)
+    assert close(path.info["velocity"], np.sign(h) * acc * tb, atol=1e-12)  # the blend's final velocity
+    assert close(path.info["acc"], [4.0, -10.0], atol=0)
+    assert close(path.info["min_acc"], 4 * np.abs(h) / tf**2, atol=1e-12)  # eq. 7.23: [1, 2]
+
+
+def test_lspb_accepts_the_least_acceleration_within_its_documented_slack():
+    least = 4.0 * 60.0 / 3.0**2  # eq. 7.23 for Example 7.1's move
+    path = tr.lspb(15.0, 75.0, 3.0, (1.0 - tr.ACC_TOL) * least)
+    assert close(path.info["tb"], 1.5, atol=1e-5)  # the blends meet in the middle
+    q, qd, _ = path(np.array([0.0, 3.0]))
+    assert close(q, [15.0, 75.0], atol=1e-9) and close(qd, 0.0, atol=1e-9)
+
+
+def test_lspb_via_by_craigs_formulas():
+    """Four points, eq. 7.24-7.26 worked out: the end blends inside their segments, the interior ones centred."""
+    q, T, a = np.array([0.0, 2.0, 3.0, 1.0]), np.array([0.0, 2.0, 3.0, 5.0]), 10.0
+    path = tr.lspb_via(q, T, a)
+    t1 = 2.0 - np.sqrt(2.0**2 - 2 * 2.0 / a)  # first blend: t_d12 - sqrt(t_d12^2 - 2 (q_2 - q_1) / acc_1)
+    t4 = 2.0 - np.sqrt(2.0**2 - 2 * 2.0 / a)  # last blend, mirrored: |q_4 - q_3| = 2 in t_d34 = 2 s
+    v12, v23, v34 = 2.0 / (2.0 - t1 / 2), 1.0, -2.0 / (2.0 - t4 / 2)
+    t2, t3 = abs(v23 - v12) / a, abs(v34 - v23) / a
+    lines = [2.0 - t1 - t2 / 2, 1.0 - t2 / 2 - t3 / 2, 2.0 - t4 - t3 / 2]
+    assert close(path.info["blend_times"][:, 0], [t1, t2, t3, t4], atol=1e-12)
+    assert close(path.info["velocities"][:, 0], [v12, v23, v34], atol=1e-12)
+    assert close(path.info["linear_times"][:, 0], lines, atol=1e-12)
+    assert close(path.info["acc"][:, 0], [a, -a, -a, a], atol=0)  # SGN(v_kl - v_jk); the last against the motion
+    assert close(sum(lines) + t1 + t2 + t3 + t4, T[-1] - T[0], atol=1e-12)
+    assert close(path.info["points"][:, 0], q, atol=0) and close(path.info["times"], T, atol=0)
+    _, _, qdd = path(np.array([1.0, 2.5, 3.5]))  # on lines 1, 2 and 3, where nothing accelerates
+    assert close(qdd, 0.0, atol=0)
+
+
+def test_lspb_via_with_no_time_on_its_lines_is_bang_bang():
+    """acc = 20 from rest: 10 rad in the first second exactly (t_1 = t_d12), then back to rest at 20 rad."""
+    path = tr.lspb_via([0.0, 10.0, 20.0], [0.0, 1.0, 2.0], 20.0)
+    assert close(path.info["blend_times"][:, 0], [1.0, 0.0, 1.0], atol=0)
+    assert close(path.info["linear_times"], 0.0, atol=0)
+    q, qd, _ = path(np.array([0.0, 0.5, 1.0, 2.0]))
+    assert close(q, [0.0, 2.5, 10.0, 20.0], atol=1e-12) and close(qd, [0.0, 10.0, 20.0, 0.0], atol=1e-12)
+
+
+def test_lspb_via_through_two_points_reports_lspbs_blend_time():
+    path = tr.lspb_via([0.2, 1.4], [1.0, 3.0], 4.0)
+    assert close(path.info["tb"], 1.0 - np.sqrt(16.0 * 4 - 4 * 4.0 * 1.2) / 8.0, atol=1e-12)  # eq. 7.22
+
+
+# ----------------------------------------------------------------------------
+# the messages that name an argument, a joint, a point or a segment
+# ----------------------------------------------------------------------------
+
+
+_NEAR = _near_singular(0.1, m=5)[0]
+
+
+@pytest.mark.parametrize(
+    "call, exc, says",
+    [
+        (lambda: tr.cubic(0, 1, 1)("now"), TypeError, "^t must be numeric"),
+        (lambda: tr.cubic(0, 1, 1)(np.nan), ValueError, "^t must be finite"),
+        (lambda: tr.cubic(np.nan, 1, 1), ValueError, "^q0 must be finite"),
+        (lambda: tr.cubic(0, "one", 1), TypeError, "^qf must be numeric"),
+        (lambda: tr.cubic([0, 0], ["a", "b"], 1), TypeError, "^qf must be numeric"),
+        (lambda: tr.cubic([[0, 1]], [1, 2], 1), ValueError, r"q0 must be a number or a vector .* got shape \(1, 2\)"),
+        (lambda: tr.cubic(0, 1, 1, qd0=np.nan), ValueError, "^qd0 must be finite"),
+        (lambda: tr.cubic(0, 1, 1, qdf=np.nan), ValueError, "^qdf must be finite"),
+        (lambda: tr.quintic(0, 1, 1, qd0=np.nan), ValueError, "^qd0 must be finite"),
+        (lambda: tr.quintic(0, 1, 1, qdf=np.nan), ValueError, "^qdf must be finite"),
+        (lambda: tr.quintic(0, 1, 1, qddf=np.nan), ValueError, "^qddf must be finite"),
+        (lambda: tr.cubic_via("ab", [0, 1]), TypeError, "^points must be numeric"),
+        (lambda: tr.cubic_via([0, np.nan], [0, 1]), ValueError, "^points must be finite"),
+        (lambda: tr.cubic_via([0.0], [0.0]), ValueError, r"at least 2 points \(a start and a goal\), got shape \(1,\)"),
+        (lambda: tr.cubic_via([0, 1], "ab"), TypeError, "^times must be numeric"),
+        (lambda: tr.cubic_via([0, 1], [0, np.nan]), ValueError, "^times must be finite"),
+        (lambda: tr.cubic_via([0, 1, 2], [0, 0.5, 0.5]), ValueError,
+         r"^times must increase strictly, got times\[1\] = 0.5 and times\[2\] = 0.5$"),
+        (lambda: tr.cubic_via([0, 1, 2], [0, 1, 2], [0, "a", 0]), TypeError, "^velocities must be numeric"),
+        (lambda: tr.cubic_via([0, 1, 2], [0, 1, 2], [0, np.nan, 0]), ValueError, "^velocities must be finite"),
+        (lambda: tr.cubic_via([0, 1, 2], [0, 1, 2], [0, 1]), ValueError,
+         r"velocities must have the shape of points, \(3,\), one per point, got shape \(2,\)"),
+        (lambda: tr.lspb(0, 1, 1, np.nan), ValueError, "^acc must be finite"),
+        (lambda: tr.lspb(0, 1, 1, "fast"), TypeError, "^acc must be numeric"),
+        (lambda: tr.lspb(0, 1, 1, -5), ValueError, r"^acc must be > 0 .*, got \[-5.0\]$"),
+        (lambda: tr.lspb(15.0, 75.0, 3.0, 20.0), ValueError,
+         r"^acc = 20 is too small to move from q0 = 15 to qf = 75 in tf = 3 s: the blends could not reach the line "
+         r"through the midpoint.  A linear segment with parabolic blends needs acc >= "),
+        (lambda: tr.lspb_via([0, 1, 2], [0, 1, 2], "fast"), TypeError, "^acc must be numeric"),
+        (lambda: tr.lspb_via([0, 1], [0, 1], [5, 6]), ValueError, "^acc must be the same at both ends"),
+        (lambda: tr.lspb_via([[0, 0], [10, 15], [20, 30]], [0, 2, 4], 5.0), ValueError,
+         r"^acc = 5 at the first point of joint 2 is too small: its blend cannot reach the line to the next point in "
+         r"2 s; it needs at least 2 \|q_2 - q_1\| / t_d12\^2 = 7.5$"),
+        (lambda: tr.lspb_via([0.0, 1.0, 0.5, 8.5], [0.0, 2.0, 3.0, 4.0], 5.0), ValueError,
+         r"^acc = 5 at the last point is too small: its blend cannot reach the line to the previous point in 1 s"),
+        (lambda: tr.lspb_via([0.0, 1.0, -1.0, 0.0], [0.0, 1.0, 1.2, 3.0], 20.0), ValueError,
+         r"^acc is too small for segment 1 -> 2: the blends"),
+        (lambda: tr.lspb_via([[0, 0], [1, 1], [2, -1], [3, 0]], [0.0, 1.0, 1.2, 3.0], 20.0), ValueError,
+         r"^acc is too small for segment 1 -> 2 of joint 2: the blends"),
+        (lambda: tr.cartesian_interpolate(np.eye(4), np.eye(3), [0.5]), ValueError, r"^T1 must have shape \(4, 4\)"),
+        (lambda: tr.cartesian_interpolate(np.eye(4), np.eye(4), "half"), TypeError, "^s must be numeric"),
+        (lambda: tr.cartesian_interpolate(np.eye(4), np.eye(4), [np.nan]), ValueError, "^s must be finite"),
+        (lambda: tr.cartesian_interpolate(np.eye(4), np.eye(4), [[0.5]]), ValueError, "^s must be a vector"),
+        (lambda: tr.cartesian_line(np.eye(4), np.eye(4), 2.0), TypeError, "^n must be an integer .*, got float 2.0$"),
+        (lambda: tr.joint_path(ARM, np.zeros((2, 3, 3))), ValueError, "^Ts must have shape"),
+        (lambda: tr.joint_path(ARM, _NEAR, t=["a"] * 5), TypeError, "^t must be numeric"),
+        (lambda: tr.joint_path(ARM, _NEAR, t=[0, 1, np.nan, 3, 4]), ValueError, "^t must be finite"),
+        (lambda: tr.joint_path(ARM, _NEAR, t=[0, 1, 2, 2, 3]), ValueError, "^t must increase strictly$"),
+        (lambda: tr.joint_path(ARM, _NEAR, t=[0, 1, 3, 2, 4]), ValueError, "^t must increase strictly$"),
+        (lambda: tr.joint_path(ARM, _NEAR, jump_tol=0), ValueError, "^jump_tol must be > 0"),
+        (lambda: tr.joint_path(ARM, _NEAR, q_start=np.zeros(5)), ValueError, r"^q_start must have shape \(6,\)"),
+    ],
+)
+def test_messages_name_the_argument_the_joint_and_the_point(call, exc, says):
+    with pytest.raises(exc, match=says):
+        call()
+
+
+# ----------------------------------------------------------------------------
+# joint_path: its fields and its problems, on paths whose answer is known geometrically
+# ----------------------------------------------------------------------------
+
+Q_FRONT = np.radians([0, -30, 30, 0, 45, 0])  # the configuration of joint_path's examples
+
+
+def _through_the_axis(m=11):
+    """joint_path's example: from in front of the arm straight through the z0 axis to the mirror point."""
+    T0 = fk(ARM, Q_FRONT)
+    T1 = T0.copy()
+    T1[:2, 3] *= -1
+    return tr.cartesian_line(T0, T1, m)
+
+
+def test_the_arm_follows_a_line_to_the_first_point_inside_the_shoulder_cylinder():
+    """x = 0.5 - 0.05 i at y = 0.1: px^2 + py^2 < d3^2 for |x| < 0.112, the points 8 to 12 of 21."""
+    Ts = _line([0.5, 0.1, 0.3], [-0.5, 0.1, 0.3], rotx(np.pi), 21)
+    path = tr.joint_path(ARM, Ts)
+    inside = Ts[:, 0, 3] ** 2 + Ts[:, 1, 3] ** 2 < D3**2
+    first = int(np.argmax(inside))
+    assert first == 8 and inside.sum() == 5 and np.array_equal(path.reachable, ~inside)
+    assert path.followed == first and close(path.t, np.linspace(0.0, 1.0, 21), atol=0) and path.max_rate == np.pi
+    assert close(fk(ARM, path.q[:first]), Ts[:first], atol=1e-9) and np.isnan(path.q[first:]).all()
+    assert np.isnan(path.qd[first:]).all() and not np.isnan(path.qd[:first]).any()
+    problem = path.problems[-1]
+    assert (problem.kind, problem.index, problem.t) == ("unreachable", first, path.t[first])
+    assert problem.message == "5 of the 21 points are outside the workspace: no joint values reach them"
+    assert repr(path) == "JointPath(21 points, followed 8):\n" + "\n".join(f"  {p}" for p in path.problems)
+
+
+def test_the_line_through_the_z0_axis_meets_joint_3s_limit_before_the_cylinder():
+    """joint_path's example: the wrist centre comes within d3 of z0 at the points 4 to 6 of 11; already at
+    point 2 no solution is within the limits, and the arm's runs into joint 3's."""
+    Ts = _through_the_axis()
+    path = tr.joint_path(ARM, Ts)
+    inside = Ts[:, 0, 3] ** 2 + Ts[:, 1, 3] ** 2 < D3**2
+    assert np.array_equal(np.flatnonzero(inside), [4, 5, 6]) and np.array_equal(path.reachable, ~inside)
+    assert not (wrap_to_limits(ARM, path.candidates[2])[1] & path.ok[2]).any() and not path.admissible[2]
+    limit, workspace = path.problems
+    assert (limit.kind, limit.index, limit.t) == ("unreachable", 2, path.t[2])
+    assert limit.message == (
+        "the arm's solution runs into the limit of joint 3 and no solution within the limits reaches this point"
+    )
+    assert (workspace.kind, workspace.index, workspace.t) == ("unreachable", 4, path.t[4])
+    assert workspace.message == "3 of the 11 points are outside the workspace: no joint values reach them"
+    # two points followed: the rates are their difference quotient, NaN after
+    assert path.followed == 2 and close(fk(ARM, path.q[:2]), Ts[:2], atol=1e-9) and np.isnan(path.q[2:]).all()
+    assert close(path.qd[:2], (path.q[1] - path.q[0]) / (path.t[1] - path.t[0]), atol=1e-12)
+    assert np.isnan(path.qd[2:]).all()
+
+
+def test_the_points_not_followed_count_for_no_joint_rate():
+    """10 s a step: no joint can exceed its jump_tol (pi / 2) per step, so no rate reaches 0.5 rad/s."""
+    path = tr.joint_path(ARM, _through_the_axis(), t=np.linspace(0.0, 100.0, 11), max_rate=0.5)
+    assert path.kinds() == ["unreachable"] and path.max_rate == 0.5
+    assert np.nanmax(np.abs(path.qd)) <= (np.pi / 2) / 10.0
+
+
+def test_a_path_followed_from_a_given_start_begins_there():
+    T0 = fk(ARM, Q_FRONT)
+    T1 = T0.copy()
+    T1[:3, 3] += [0.0, 0.1, 0.05]
+    Ts = tr.cartesian_line(T0, T1, 50)
+    path = tr.joint_path(ARM, Ts, q_start=Q_FRONT)
+    assert path.feasible and path.followed == 50 and np.array_equal(path.q[0], Q_FRONT)
+    assert repr(path) == "JointPath(50 points, followed 50, no problems)"
+    assert close(fk(ARM, path.q), Ts, atol=1e-9)
+    two = tr.joint_path(ARM, Ts[[0, -1]], q_start=Q_FRONT)  # the least path: two poses
+    assert two.followed == 2 and close(two.q[1], path.q[-1], atol=1e-9)
+    off = Q_FRONT + [1e-9, 0, 0, 0, 0, 0]  # reproduces Ts[0] within the 1e-6 accepted: the arm is there
+    assert np.array_equal(tr.joint_path(ARM, Ts, q_start=off).q[0], off)
+
+
+def test_a_start_on_its_joint_limits_is_within_them_and_one_beyond_is_refused():
+    lo, hi = ARM.qlim[:, 0], ARM.qlim[:, 1]
+    q = np.radians([20.12345, -30, 30, 0, 45, 0])
+    q[0], q[5] = lo[0], hi[5]  # joint 1 at -160 deg, joint 6 at +266 deg: on the limits
+    assert wrap_to_limits(ARM, q)[1]
+    Ts = tr.cartesian_line(fk(ARM, q), fk(ARM, q), 3)
+    assert np.array_equal(tr.joint_path(ARM, Ts, q_start=q).q[0], q)
+    q = np.radians([20.12345, -30, 30, 0, 45, 0])
+    beyond = q + [0, 0, 0, 0, 0, 2 * np.pi]  # the same pose, joint 6 at 360 deg
+    with pytest.raises(ValueError, match=r"^q_start must be within the joint limits, got \[20\.123, -30\.0, 30\.0, "
+                                         r"0\.0, 45\.0, 360\.0\] deg$"):
+        tr.joint_path(ARM, tr.cartesian_line(fk(ARM, q), fk(ARM, q), 3), q_start=beyond)
+
+
+def test_the_start_pose_itself_must_have_a_solution_within_the_limits():
+    Ts = _line([0.0, 0.0, 0.3], [0.5, 0.0, 0.3], rotx(np.pi), 2)  # on the z0 axis, then well clear of it
+    with pytest.raises(ValueError, match=r"^Ts\[0\] has no solution within the joint limits"):
+        tr.joint_path(ARM, Ts)
+
+
+def test_the_default_start_is_a_solution_of_the_start_within_the_limits():
+    Ts = _line([-0.35, 0.45, 0.2], [-0.35, -0.3, 0.2], roty(np.pi / 2), 101)[[0, -1]]  # type 3's ends
+    path = tr.joint_path(ARM, Ts)
+    assert close(fk(ARM, path.q[0]), Ts[0], atol=1e-9)
+    assert np.all((path.q[0] >= ARM.qlim[:, 0]) & (path.q[0] <= ARM.qlim[:, 1]))
+
+
+@pytest.mark.filterwarnings("error::RuntimeWarning")  # an unlimited joint: no inf - inf in the middle of its range
+def test_without_joint_limits_the_start_solution_is_taken_in_minus_pi_to_pi():
+    arm = puma560(limits=False)
+    q = np.radians([10, -30, 30, 20, 45, -170])
+    Ts = tr.cartesian_line(fk(arm, q), fk(arm, q), 2)
+    path = tr.joint_path(arm, Ts)
+    assert np.all(np.abs(path.q[0]) <= np.pi) and close(fk(arm, path.q[0]), Ts[0], atol=1e-9)
+
+
+def test_turning_past_joint_5s_limit_is_out_of_reach_within_the_limits():
+    """A turn about z5 at the wrist centre moves joint 5 alone, 45 + 80 s deg: it passes 100 deg after s = 0.6875."""
+    J = jacobian(ARM, Q_FRONT)
+    z5 = J[3:, 4]  # joint 5's axis in the base frame; the wrist centre is on it
+    T0 = fk(ARM, Q_FRONT)
+    T1 = T0.copy()
+    T1[:3, :3] = Rotation.from_rotvec(np.radians(80) * z5).as_matrix() @ T0[:3, :3]
+    Ts = tr.cartesian_line(T0, T1, 41)
+    path = tr.joint_path(ARM, Ts, q_start=Q_FRONT)
+    s = np.linspace(0.0, 1.0, 41)
+    first = int(np.argmax(45 + 80 * s > 100))
+    assert first == 28 and path.followed == first
+    assert close(np.degrees(path.q[:first, 4]), 45 + 80 * s[:first], atol=1e-9)
+    assert path.reachable.all() and not path.admissible[first:].any()
+    for i in (first, 40):  # no candidate fits the limits, checked with kinematics.wrap_to_limits
+        assert not (wrap_to_limits(ARM, path.candidates[i])[1] & path.ok[i]).any()
+    (problem,) = path.problems
+    assert (problem.kind, problem.index, problem.t) == ("unreachable", first, path.t[first])
+    assert problem.message == (
+        "the arm's solution runs into the limit of joint 5 and no solution within the limits reaches this point"
+    )
+
+
+def test_type_3_turning_past_joint_5s_limit_where_the_other_shoulder_would_do():
+    """From the solution of the other shoulder, a turn of -120 deg about its z5 moves its joint 5 alone,
+    theta5 - 120 s deg, past -100 deg; there the solution the arm started from in the other examples fits."""
+    T0 = fk(ARM, Q_FRONT)
+    probe = tr.joint_path(ARM, tr.cartesian_line(T0, T0, 2), q_start=Q_FRONT)
+    wrapped, fits = wrap_to_limits(ARM, probe.candidates[0])
+    (other,) = [q for q, f in zip(wrapped, fits & probe.ok[0]) if f and abs(q[0]) > 1.0]  # theta1 = -138 deg
+    z5 = jacobian(ARM, other)[3:, 4]
+    T1 = T0.copy()
+    T1[:3, :3] = Rotation.from_rotvec(np.radians(-120) * z5).as_matrix() @ T0[:3, :3]
+    path = tr.joint_path(ARM, tr.cartesian_line(T0, T1, 41), q_start=other)
+    s = np.linspace(0.0, 1.0, 41)
+    theta5 = np.degrees(other[4]) - 120 * s
+    first = int(np.argmax(theta5 < -100))
+    assert 0 < first < 40 and path.followed == first
+    assert close(np.degrees(path.q[:first, 4]), theta5[:first], atol=1e-9)
+    assert (wrap_to_limits(ARM, path.candidates[first])[1] & path.ok[first]).any() and path.admissible[first]
+    (problem,) = path.problems
+    assert (problem.kind, problem.index, problem.t) == ("solution", first, path.t[first])
+    assert problem.message == (
+        "the arm's solution runs into the limit of joint 5 here; this point is reachable within the limits only in "
+        "another solution"
+    )
+
+
+def test_type_3_the_problem_says_when_and_that_another_solution_would_do():
+    Ts = _line([-0.35, 0.45, 0.2], [-0.35, -0.3, 0.2], roty(np.pi / 2), 101)
+    path = tr.joint_path(ARM, Ts, t=np.linspace(0.0, 2.0, 101))
+    (problem,) = path.problems
+    assert problem.kind == "solution" and problem.t == path.t[problem.index]
+    assert problem.message == (
+        "the arm's solution runs into the limit of joint 1 here; this point is reachable within the limits only in "
+        "another solution"
+    )
+
+
+def test_type_2_a_jump_at_the_point_above_the_wrist_singularity():
+    """21 points, the middle one 1 mm above the singularity: the wrist joints 4 and 6 swing there."""
+    T_s = fk(ARM, np.radians([0, -90, 0, 0, 0, 0]))
+    mid = T_s[:3, 3] + [0.0, 0.0, 0.001]
+    Ts = _line(mid - [0, 0.15, 0], mid + [0, 0.15, 0], T_s[:3, :3], 21)
+    first = tr.joint_path(ARM, Ts)  # the start: the solution of Ts[0] with the arm near (0, -90, 0) deg
+    c = first.candidates[0][first.ok[0]]
+    start = c[np.argmin(np.abs(c[:, :3] - np.radians([0, -90, 0])).max(axis=1))]
+    path = tr.joint_path(ARM, Ts, q_start=start, jump_tol=1.0, max_rate=1e3)
+    assert path.followed == 10 and np.isnan(path.q[10:]).all()
+    (problem,) = path.problems
+    assert (problem.kind, problem.index, problem.t) == ("joint rate", 10, path.t[10])
+    assert re.fullmatch(
+        "joint [46] would have to jump by more than 1 rad between two points: the path passes too close to a "
+        "singularity",
+        problem.message,
+    )
+
+
+def test_type_2_the_rate_problem_names_the_first_fast_point_and_the_joints_at_the_peak():
+    Ts, t = _near_singular(0.04)
+    path = tr.joint_path(ARM, Ts, t=t)
+    nu = np.array([0.0, 0.2, 0.0, 0.0, 0.0, 0.0])
+    exact = np.array([np.abs(np.linalg.solve(jacobian(ARM, q), nu)).max() for q in path.q])  # the Jacobian's rates
+    first_fast = int(np.argmax(exact > np.pi))
+    (problem,) = path.problems
+    assert problem.kind == "joint rate" and problem.t == path.t[problem.index]
+    assert first_fast > 0 and abs(problem.index - first_fast) <= 1
+    # at the wrist singularity joints 4 and 6 line up and counter-rotate: they share the peak
+    assert re.fullmatch(r"the joint rates exceed 3.142 rad/s from here; joints 4 and 6 peak at \S+ rad/s",
+                        problem.message)
+
+
+def test_type_2_turning_about_z6_turns_joint_6_alone():
+    T0 = fk(ARM, Q_FRONT)
+    path = tr.joint_path(ARM, tr.cartesian_line(T0, T0 @ transform(rotz(1.0), [0, 0, 0]), 21),
+                         q_start=Q_FRONT, max_rate=0.5)
+    assert close(path.qd[:, 5], 1.0, atol=1e-9) and close(path.qd[:, :5], 0.0, atol=1e-9)  # 1 rad in 1 s
+    (problem,) = path.problems
+    assert (problem.kind, problem.index) == ("joint rate", 0)
+    assert problem.message == "the joint rates exceed 0.5 rad/s from here; joint 6 peaks at 1 rad/s"
+
+
+def test_type_2_turning_about_z4_plus_z5_plus_z6_turns_the_three_wrist_joints_alike():
+    """omega = w k with k along z4 + z5 + z6 (the Jacobian's angular columns): qd4 = qd5 = qd6 = w / |z4 + z5 + z6|."""
+    J = jacobian(ARM, Q_FRONT)
+    k = J[3:, 3:].sum(axis=1)
+    T0 = fk(ARM, Q_FRONT)
+    T1 = T0.copy()
+    T1[:3, :3] = Rotation.from_rotvec(0.01 * k / np.linalg.norm(k)).as_matrix() @ T0[:3, :3]
+    rate = 0.01 / np.linalg.norm(k)
+    path = tr.joint_path(ARM, tr.cartesian_line(T0, T1, 11), q_start=Q_FRONT, max_rate=rate / 2)
+    assert close(path.qd[:, 3:], rate, atol=0.005 * rate) and close(path.qd[:, :3], 0.0, atol=1e-12)
+    (problem,) = path.problems
+    assert re.fullmatch(r"the joint rates exceed \S+ rad/s from here; joints 4, 5 and 6 peak at \S+ rad/s",
+                        problem.message)

@@ -71,6 +71,16 @@ __all__ = [
 #: meet in the middle and the linear segment has no length).
 ACC_TOL = 1e-12
 
+# How far past a joint limit an inverse-kinematics solution may lie and still count as on it, rad.  A solution
+# of a pose whose joint sits exactly on its limit comes back a few ulps to either side (about 1e-15 rad); 1e-9
+# is far above that and far below anything a joint could resolve (a thousandth of a degree is 1.7e-5 rad).
+_LIMIT_TOL = 1e-9
+
+
+def _within(q, lo, hi):
+    """Where joint values q lie within [lo, hi], with the slack _LIMIT_TOL."""
+    return (q >= lo - _LIMIT_TOL) & (q <= hi + _LIMIT_TOL)
+
 
 # --------------------------------------------------------------------------
 # the trajectory object: polynomial pieces
@@ -1117,7 +1127,7 @@ def _track(start, cand, ok, lo, hi, jump_tol):
             return q, i, (i, "unreachable", None)
         step = wrap_angle(c - prev, check=False)
         new = prev + step
-        inside = np.all((new >= lo) & (new <= hi), axis=1)
+        inside = np.all(_within(new, lo, hi), axis=1)
         size = np.max(np.abs(step), axis=1)
         near = size <= jump_tol
         good = near & inside
@@ -1127,9 +1137,9 @@ def _track(start, cand, ok, lo, hi, jump_tol):
             continue
         if np.any(near):
             j = int(np.argmin(np.where(near, size, np.inf)))
-            joint = int(np.argmax((new[j] < lo) | (new[j] > hi)))
+            joint = int(np.argmax(~_within(new[j], lo, hi)))
             # the continuation leaves the limits: does another solution exist here?
-            others = np.any(np.all((_wrap_into(c, lo, hi) >= lo) & (_wrap_into(c, lo, hi) <= hi), axis=1))
+            others = np.any(np.all(_within(_wrap_into(c, lo, hi), lo, hi), axis=1))
             return q, i, (i, "solution" if others else "limits", joint)
         return q, i, (i, "jump", int(np.argmax(np.abs(step[int(np.argmin(size))]))))
     return q, m, None
@@ -1252,7 +1262,7 @@ def joint_path(
     lim = arm.qlim
     lo, hi = lim[:, 0], lim[:, 1]
     wrapped = _wrap_into(cand, lo, hi)
-    inside = ok & np.all((wrapped >= lo) & (wrapped <= hi), axis=2)
+    inside = ok & np.all(_within(wrapped, lo, hi), axis=2)
     reachable, admissible = ok.any(axis=1), inside.any(axis=1)
     if q_start is not None:
         q0 = as_vector(q_start, 6, "q_start")

@@ -796,6 +796,18 @@ def test_a_start_on_its_joint_limits_is_within_them_and_one_beyond_is_refused():
         tr.joint_path(ARM, tr.cartesian_line(fk(ARM, q), fk(ARM, q), 3), q_start=beyond)
 
 
+@pytest.mark.parametrize("joint", range(6))
+@pytest.mark.parametrize("side", [0, 1])
+def test_a_path_that_holds_a_start_on_a_joint_limit_is_followed_to_its_end(joint, side):
+    """The pose's solutions come back a few ulps either side of the limit, and still count as on it."""
+    q = np.radians([10.0, -40.0, 20.0, 15.0, 30.0, 25.0])
+    q[joint] = ARM.qlim[joint, side]
+    T = fk(ARM, q)
+    path = tr.joint_path(ARM, np.array([T, T, T]), q_start=q)
+    assert path.feasible and path.followed == 3 and path.problems == ()
+    assert np.allclose(path.q, q, rtol=0, atol=1e-9) and path.admissible.all()
+
+
 def test_the_start_pose_itself_must_have_a_solution_within_the_limits():
     Ts = _line([0.0, 0.0, 0.3], [0.5, 0.0, 0.3], rotx(np.pi), 2)  # on the z0 axis, then well clear of it
     with pytest.raises(ValueError, match=r"^Ts\[0\] has no solution within the joint limits"):

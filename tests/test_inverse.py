@@ -1,6 +1,7 @@
 """Tests of robolib.inverse (Craig Chapter 4): the planar arm, the PUMA 560 closed form, and numeric IK."""
 
 import math
+import os
 from dataclasses import replace
 
 import numpy as np
@@ -90,6 +91,7 @@ def test_planar_origin_with_equal_links():
         sols = ik_planar3(0.0, 0.0, 0.5, 0.1, 0.1, method=method)
         assert len(sols) == 1
         np.testing.assert_allclose(abs(sols[0][1]), np.pi, atol=1e-12, rtol=0)
+        assert sols[0][0] == 0.0  # theta1 is free there, and the docstring promises theta1 = 0
         x, y, phi = planar_wrist(sols[0], 0.1, 0.1)
         assert abs(x) < 1e-12 and abs(y) < 1e-12 and angle_gap(phi, 0.5) < 1e-12
 
@@ -341,10 +343,13 @@ def test_geometric_jacobian_is_deprecated_but_still_answers():
 
     arm = puma560()
     q = np.linspace(0.1, 0.6, 6)
-    with pytest.warns(DeprecationWarning):
+    with pytest.warns(DeprecationWarning, match=r"^geometric_jacobian only repeats robolib\.velocity\.jacobian and fk"):
         J, T = geometric_jacobian(arm, q)
     np.testing.assert_array_equal(J, jacobian(arm, q))
     np.testing.assert_array_equal(T, fk(arm, q))
+    with pytest.warns(DeprecationWarning) as caught:
+        geometric_jacobian(arm, q)
+    assert os.path.basename(os.path.dirname(caught[0].filename)) != "robolib"  # stacklevel=2: it names the caller
 
 
 def test_a_four_decimal_target_gives_the_same_solutions_singly_and_in_a_batch_and_numerically():
@@ -629,3 +634,301 @@ def test_float_path_takes_numpy_scalars_and_checks_them_like_as_scalar():
             ik_puma560(PUMA, T, theta4_at_singularity=bad)
         with pytest.raises(error, match=words):
             ik_puma560(PUMA, T, tol=bad)
+
+
+# --- arguments named in messages, tolerances and edge cases ---------------------------------
+
+
+@pytest.mark.parametrize("name", ["x", "y", "phi", "L1", "L2"])
+def test_planar_names_the_argument_that_is_not_a_number(name):
+    args = {**dict(x=0.1, y=0.1, phi=0.0, L1=0.1, L2=0.1), name: "0.1"}
+    with pytest.raises(TypeError, match=rf"^{name} must be a real number"):
+        ik_planar3(**args)
+
+
+@pytest.mark.parametrize("L1, L2", [(0.1, 0.0), (0.1, -0.1), (-0.1, 0.1)])
+def test_planar_needs_both_lengths_positive(L1, L2):
+    with pytest.raises(ValueError, match="L1 and L2 must be > 0"):
+        ik_planar3(0.1, 0.1, 0.0, L1, L2)
+
+
+@pytest.mark.parametrize("method", ["algebraic", "geometric"])
+@pytest.mark.parametrize(
+    "L1, L2, c2, count",
+    [
+        (1.0, 1.0, 1 + 2e-12, 1),  # stretched out, a hair beyond the reach L1 + L2: still the boundary
+        (1.0, 1.0, 1 - 2e-12, 1),  # a hair inside: the two elbows are one
+        (1.0, 1.0, 1 + 4.5e-12, 0),  # beyond |c2| - 1 = 4 REACH_TOL: out of reach
+        (1.0, 1.0, 1 - 4.5e-12, 2),  # inside by more than 4 REACH_TOL: two elbows, theta2 = +-3e-6 rad
+        (2.0, 1.0, -1 - 2e-12, 1),  # folded back, a hair inside the hole of radius L1 - L2
+        (1.0, 2.0, -1 - 2e-12, 1),  # folded back with the second link the longer
+        (2.0, 1.0, -1 - 4.5e-12, 0),
+    ],
+)
+def test_planar_boundary_tolerance_is_4_reach_tol_on_c2(method, L1, L2, c2, count):
+    # Craig eq. 4.14 backwards: the target on the x axis at r^2 = L1^2 + L2^2 + 2 L1 L2 c2
+    x = math.sqrt(L1 * L1 + L2 * L2 + 2 * L1 * L2 * c2)
+    sols = ik_planar3(x, 0.0, 0.3, L1, L2, method=method)
+    assert len(sols) == count
+    for s in sols:
+        px, py, phi = planar_wrist(s, L1, L2)
+        assert abs(px - x) < 1e-11 and abs(py) < 1e-11 and angle_gap(phi, 0.3) < 1e-12
+    if count == 2:
+        np.testing.assert_allclose([s[1] for s in sols], [3e-6, -3e-6], rtol=1e-3)
+
+
+@pytest.mark.parametrize("method", ["algebraic", "geometric"])
+def test_planar_boundary_tolerance_is_inclusive(method):
+    # |c2| - 1 = 4 REACH_TOL exactly (y = 2^-25 makes x^2 + y^2 land on the double 2 c2 + 2) is still the boundary
+    c2 = 1 + 4 * inv.REACH_TOL
+    x, y = math.sqrt(2 * c2 + 2), 2.0**-25
+    assert (x * x + y * y - 1.0 - 1.0) / 2.0 == c2  # eq. 4.14 with L1 = L2 = 1
+    (s,) = ik_planar3(x, y, 0.0, 1.0, 1.0, method=method)
+    assert abs(s[1]) < 1e-12 and abs(s[0] - math.atan2(y, x)) < 1e-12
+
+
+@pytest.mark.parametrize("method", ["algebraic", "geometric"])
+def test_planar_boundary_solutions_point_the_arm_at_the_target(method):
+    # On the boundary k2 = L2 s2 = 0, but theta1 still comes from Atan2(y, x): straight up, and folded back down
+    (up,) = ik_planar3(0.0, 0.3, 1.0, 0.2, 0.1, method=method)
+    np.testing.assert_allclose(up, [np.pi / 2, 0.0, 1.0 - np.pi / 2], atol=1e-7, rtol=0)
+    (down,) = ik_planar3(0.0, -0.1, 1.0, 0.2, 0.1, method=method)
+    assert angle_gap(down, [-np.pi / 2, np.pi, 1.0 + np.pi / 2 - np.pi]) < 1e-7
+
+
+@pytest.mark.parametrize("method", ["algebraic", "geometric"])
+def test_planar_elbow_where_k1_vanishes(method):
+    # L1 = 0.1, L2 = 0.2, theta2 = +-120 deg: k1 = L1 + L2 c2 = 0, so theta1 = Atan2(y, x) -+ 90 deg = 120 -+ 90 deg
+    q = np.radians([30.0, 120.0, 10.0])
+    x, y, phi = planar_wrist(q, 0.1, 0.2)
+    sols = ik_planar3(x, y, phi, 0.1, 0.2, method=method)
+    np.testing.assert_allclose(np.degrees(sols[0]), [30.0, 120.0, 10.0], atol=1e-9, rtol=0)
+    np.testing.assert_allclose(np.degrees(sols[1]), [-150.0, -120.0, 70.0], atol=1e-9, rtol=0)
+
+
+@pytest.mark.parametrize("L1, L2", [(1.0, 1.0), (0.3, 0.2)])
+def test_planar_algebraic_route_is_exact_near_the_stretched_arm(L1, L2):
+    # Craig's Atan2 route keeps full precision where the law of cosines' acos of a number near -1 does not:
+    # with theta2 = 1e-5 rad the algebraic solutions put frame {3} on the target to rounding (1e-16).
+    q = np.array([0.4, 1e-5, 0.1])
+    x, y, phi = planar_wrist(q, L1, L2)
+    sols = ik_planar3(x, y, phi, L1, L2, method="algebraic")
+    assert len(sols) == 2
+    for s in sols:
+        px, py, _ = planar_wrist(s, L1, L2)
+        assert math.hypot(px - x, py - y) < 1e-14
+
+
+def _puma_with(row, **change):
+    """PUMA_FREE with one field of one link changed."""
+    links = list(PUMA_FREE.links)
+    links[row] = replace(links[row], **change)
+    return SerialArm(links)
+
+
+@pytest.mark.parametrize(
+    "row, field, value, expected",
+    [(row, "alpha", PUMA_FREE.links[row].alpha + delta, delta < 1e-12) for row in range(6) for delta in (1e-13, 1e-10)]
+    + [(row, field, delta, delta < 1e-12) for row in (0, 1, 4, 5) for field in ("a", "d") for delta in (1e-13, 1e-10)]
+    + [(row, "theta", delta, delta < 1e-12) for row in range(6) for delta in (1e-13, 1e-10)]
+    + [(2, "a", 0.0, False), (2, "a", -0.4318, False), (2, "a", 2.0, True)]  # a2 > 0
+    + [(3, "a", 0.0, True), (3, "a", -0.3, True), (2, "d", 0.0, True), (2, "d", -0.2, True), (3, "d", -0.1, True)]
+    + [(2, "joint", "prismatic", False)],
+)
+def test_is_puma560_like_one_dh_parameter_at_a_time(row, field, value, expected):
+    # Fig. 3.21: twists (0, -90, 0, -90, 90, -90) deg, a0 = a1 = a4 = a5 = 0, d1 = d2 = d5 = d6 = 0, no offsets,
+    # revolute joints, within 1e-12; a2 > 0, while a3, d3 and d4 are free.
+    assert is_puma560_like(_puma_with(row, **{field: value})) is expected
+
+
+def test_is_puma560_like_needs_a_six_joint_serial_arm():
+    tool = tf.transform(np.eye(3), [0.0, 0.0, 0.1])
+    assert is_puma560_like(PUMA_FREE) and is_puma560_like(SerialArm(PUMA_FREE.links, tool=tool))
+    assert not is_puma560_like(SerialArm(PUMA_FREE.links[:5]))
+    assert not is_puma560_like(SerialArm([*PUMA_FREE.links, Link(0.0, 0.0, 0.0)]))
+    assert not is_puma560_like("PUMA") and not is_puma560_like(None)
+
+
+def test_puma_default_theta4_at_the_wrist_singularity_is_zero():
+    # At sin(theta5) = 0 theta4 defaults to 0 (and the flipped wrist's to 180 deg), singly and in a batch
+    T = fk(PUMA_FREE, np.radians([15.0, -40.0, -50.0, 35.0, 0.0, 25.0]))
+    single = ik_puma560(PUMA_FREE, T, within_limits=False)
+    batch = ik_puma560_batch(PUMA_FREE, T)[0][0]
+    for sols in (single, batch):
+        singular = [s for s in sols if abs(np.sin(s[4])) < 1e-9]
+        assert len(singular) >= 2
+        for s in singular:
+            assert min(angle_gap(s[3], 0.0), angle_gap(s[3], np.pi)) < 1e-12
+
+
+def test_puma_solutions_at_the_shoulder_boundary_are_polished_to_1e_12():
+    # The wrist centre a hair (1e-12 relative) inside the cylinder of radius d3 about z0, where eq. 4.64's root
+    # is clamped to 0: the closed form is off by several 1e-12, and a few Gauss-Newton steps bring it back.
+    T = fk(PUMA_FREE, np.radians([140.0, 90.0, 100.0, 0.0, 140.0, -130.0]))
+    T[:2, 3] *= 0.15005 * (1 - 1e-12) / np.hypot(*T[:2, 3])
+    sols = ik_puma560(PUMA_FREE, T, within_limits=False)
+    assert len(sols) == 4  # the two shoulders coincide
+    for s in sols:
+        np.testing.assert_allclose(fk(PUMA_FREE, s), T, atol=1e-12, rtol=0)
+
+
+def test_distinct_candidates_near_the_elbow_boundary():
+    # theta3 0.1 rad from the stretched arm: eq. 4.68's two values differ by about 0.2 rad, theta1's by more;
+    # every candidate is distinct from the others, and _distinct_candidates says so.
+    a3, d4 = 0.0203, 0.4318
+    q = np.radians([30.0, -40.0, 0.0, 20.0, 50.0, 10.0])
+    q[2] = np.arctan2(-d4, a3) + 0.1
+    _, _, _, floats = inv._float_candidates(PUMA_FREE, fk(PUMA_FREE, q), ROTATION_TOL, 0.0)
+    assert all(angle_gap(floats[i], floats[j]) > 1e-3 for i in range(8) for j in range(i))
+    assert inv._distinct_candidates(floats)
+
+
+def test_dedupe_keeps_the_first_of_rows_equal_modulo_2pi():
+    a, b = [0.1, -0.2, 3.0], [0.1, -0.2, 2.0]
+    q = np.array([a, np.add(a, [0.0, 2 * np.pi, 0.0]), b, np.add(a, 1e-12), b])
+    np.testing.assert_array_equal(inv._dedupe(q), [a, b])
+
+
+@pytest.mark.parametrize(
+    "change, error, words",
+    [
+        (dict(theta4_at_singularity="0"), TypeError, "^theta4_at_singularity must be a real number"),
+        (dict(tol="1e-6"), TypeError, "^tol must be a real number"),
+        (dict(T=np.eye(3)), ValueError, r"^T must have shape \(4, 4\) or \(m, 4, 4\)"),
+    ],
+)
+def test_batch_names_the_bad_argument(change, error, words):
+    args = {**dict(arm=PUMA, T=np.eye(4)), **change}
+    with pytest.raises(error, match=words):
+        ik_puma560_batch(**args)
+
+
+TILTED = SerialArm([Link(0.0, 0.0, 0.0), Link(1e-9, 0.3, 0.0), Link(0.0, 0.2, 0.0)])  # alpha_1 = 1e-9 rad: not planar
+
+
+@pytest.mark.parametrize(
+    "change, error, words",
+    [
+        (dict(q0=np.zeros(5)), ValueError, r"^q0 must have shape \(6,\)"),
+        (dict(T=np.eye(3)), ValueError, r"^T must have shape \(4, 4\)"),
+        (dict(tol="1e-10"), TypeError, "^tol must be a real number"),
+        (dict(damping="0.01"), TypeError, "^damping must be a real number"),
+        (dict(max_iter="200"), TypeError, "^max_iter must be a real number"),
+        (dict(orth_tol="1e-6"), TypeError, "^orth_tol must be a real number"),
+        (dict(task="planar"), ValueError, r'^task="planar" needs a planar arm'),
+        (dict(arm=TILTED, q0=np.zeros(3), task="planar"), ValueError, r'^task="planar" needs a planar arm'),
+    ],
+)
+def test_numeric_names_the_bad_argument(change, error, words):
+    args = {**dict(arm=PUMA, T=np.eye(4), q0=np.zeros(6)), **change}
+    with pytest.raises(error, match=words):
+        ik_numeric(**args)
+
+
+def test_numeric_ik_repr_shows_its_four_fields():
+    result = NumericIK(q=np.array([0.5, -0.25]), converged=False, residual=1.2e-11, iterations=7)
+    assert repr(result) == "NumericIK(q=[ 0.5  -0.25], converged=False, residual=1.2e-11, iterations=7)"
+
+
+def test_numeric_at_the_goal_takes_no_step():
+    # |e| = 0 <= tol = 0 before the first step: converged, no iteration
+    arm = planar_3link(0.3, 0.2, 0.1)
+    q0 = np.array([0.2, 0.3, 0.4])
+    result = ik_numeric(arm, fk(arm, q0), q0, task="position", tol=0.0)
+    assert result.converged and result.iterations == 0 and result.residual == 0.0
+
+
+def test_numeric_stops_when_lambda_reaches_1e6():
+    # A goal 0.1 m above the plane of a planar arm already at its x and y: J^T e = 0, so every step is dq = 0
+    # and fails to lower |e|; lambda grows x4 from 1e-2 and reaches 1e6 at the 14th (1e-2 4^13 < 1e6 <= 1e-2 4^14).
+    arm = planar_3link(0.3, 0.2, 0.1)
+    q0 = np.array([0.2, 0.3, 0.4])
+    T = fk(arm, q0)
+    T[2, 3] += 0.1
+    result = ik_numeric(arm, T, q0, task="position")
+    assert not result.converged and result.iterations == 14
+    assert result.residual == pytest.approx(0.1, abs=1e-12)
+    np.testing.assert_allclose(result.q, q0, atol=1e-15, rtol=0)
+
+
+def test_numeric_takes_at_most_max_iter_steps():
+    # A goal 3 m above a 0.9 m arm: each damped step creeps towards it, so the search runs out of steps
+    far = tf.transform(np.eye(3), [0.3, 0.3, 3.0])
+    assert ik_numeric(PUMA, far, np.zeros(6), task="position", max_iter=3).iterations == 3
+    default = ik_numeric(PUMA, far, np.zeros(6), task="position")
+    # at most max_iter's default; exactly 200 only if no step fails before, which rounding may decide
+    assert not default.converged and default.iterations <= 200
+
+
+def test_numeric_position_task_matches_x_y_and_z_only():
+    q = np.radians([20.0, -50.0, -40.0, 30.0, 60.0, -20.0])
+    T = fk(PUMA, q)
+    T[:3, :3] = np.eye(3)  # an orientation the position task ignores
+    result = ik_numeric(PUMA, T, q + 0.2, task="position")
+    assert result.converged
+    np.testing.assert_allclose(fk(PUMA, result.q)[:3, 3], T[:3, 3], atol=1e-9, rtol=0)
+
+
+def test_numeric_wraps_revolute_joints_into_pi():
+    # Started at theta1 = 3.2 rad, the search walks on to 3.3 rad and returns it as 3.3 - 2 pi
+    arm = planar_3link(0.3, 0.2, 0.1)
+    q = np.array([3.3, 0.3, 0.2])
+    result = ik_numeric(arm, fk(arm, q), [3.2, 0.3, 0.2], task="planar")
+    assert result.converged and np.all(np.abs(result.q) <= np.pi)
+    np.testing.assert_allclose(result.q, [3.3 - 2 * np.pi, 0.3, 0.2], atol=1e-9, rtol=0)
+
+
+def test_pose_error_checks_both_transforms_by_name():
+    from robolib.inverse import pose_error
+
+    off = np.eye(4)
+    off[3, 0] = 1e-3  # last row off by more than 1e-6
+    skewed = np.diag([1.0, 1.0 + 1e-3, 1.0, 1.0])  # rotation block off by 2e-3
+    for args, words in (
+        ((np.eye(3), np.eye(4)), r"^T_target must have shape \(4, 4\)"),
+        ((np.eye(4), np.eye(3)), r"^T must have shape \(4, 4\)"),
+        ((off, np.eye(4)), r"^T_target must be homogeneous"),
+        ((np.eye(4), off), r"^T must be homogeneous"),
+        ((skewed, np.eye(4)), r"^the rotation block of T_target must be orthonormal"),
+    ):
+        with pytest.raises(ValueError, match=words):
+            pose_error(*args)
+    with pytest.raises(ValueError, match="orthonormal"):  # check=False still checks R_target R^T
+        pose_error(skewed, np.eye(4), check=False)
+
+
+def test_nearest_solution_names_the_bad_argument():
+    from robolib.inverse import nearest_solution
+
+    for args, error, words in (
+        (("abc", [0.0, 0.0]), TypeError, "^solutions must be numeric"),
+        (([[np.nan, 0.0]], [0.0, 0.0]), ValueError, "^solutions must be finite"),
+        (([[0.0, 0.0]], [0.0]), ValueError, r"^q_current must have shape \(2,\)"),
+        (([[0.0, 0.0]], [0.0, 0.0], [1.0]), ValueError, r"^weights must have shape \(2,\)"),
+    ):
+        with pytest.raises(error, match=words):
+            nearest_solution(*args)
+
+
+def test_nearest_solution_distance_worked_by_hand():
+    from robolib.inverse import nearest_solution
+
+    # |1.0 - 0.9| = 0.1 against |-1.0 - 0.9| = 1.9
+    assert nearest_solution([[1.0], [-1.0]], [0.9])[1] == 0
+    # weights may be 0 or below 1: costs 0.5 |0 - 0| + 0 |3 - 0| = 0 against 0.5 |1 - 0| = 0.5
+    assert nearest_solution([[0.0, 3.0], [1.0, 0.0]], [0.0, 0.0], weights=[0.5, 0.0])[1] == 0
+    # the revolute joint 1 is still compared modulo 2 pi with joint 2 prismatic: 3 is 2 pi - 6 = 0.28 from -3
+    assert nearest_solution([[3.0, 0.0], [-2.0, 0.0]], [-3.0, 0.0], revolute=[True, False])[1] == 0
+
+
+def test_puma_a_hair_inside_the_shoulder_cylinder_gives_solutions_not_an_error():
+    """The wrist centre 1e-12 inside radius d3 (the shoulder singularity): J^T J is singular to working precision
+    in the polishing step, which must damp more instead of raising; every solution found reproduces the pose."""
+    arm = puma560(limits=False)
+    d3 = arm.links[2].d
+    T = fk(arm, np.radians([90, -80, 80, -180, 100, -30]))
+    T[:2, 3] *= d3 * (1 - 1e-12) / np.hypot(*T[:2, 3])
+    solutions = ik_puma560(arm, T, within_limits=False)
+    assert len(solutions) >= 1
+    for q in solutions:
+        assert np.allclose(fk(arm, q), T, rtol=0, atol=1e-9)

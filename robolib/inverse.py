@@ -100,7 +100,12 @@ def ik_planar3(x: float, y: float, phi: float, L1: float, L2: float, method: str
         Link lengths, m, both > 0 (the a_1 and a_2 of the DH table).
     method : {"algebraic", "geometric"}, optional
         Craig's algebraic solution (eq. 4.14-4.28) or the law of cosines.
-        Both give the same solutions in the same order.
+        Both give the same solutions in the same order, except where theta1
+        is nearly free (L1 = L2 and the target at the origin to within
+        rounding, 1e-14 m say), where each may pick a different valid theta1.  Near the
+        stretched-out arm the algebraic route keeps full precision; the law of
+        cosines' arccos of a number near -1 loses digits (at theta2 = 1e-5
+        rad, wrist errors near 1e-11 m where the algebraic route has 1e-16).
 
     Returns
     -------

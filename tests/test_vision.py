@@ -5,7 +5,7 @@ import math
 import cv2
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from scipy import ndimage
@@ -74,7 +74,7 @@ def _otsu_agrees(img):
         return True
     # a genuine tie, which OpenCV's rounding breaks the other way: the criterion is equal at both
     s = vis.between_class_variance(vis.histogram(img))
-    return int(ref) > ours and math.isclose(s[ours], s[int(ref)], rel_tol=1e-12, rtol=0)
+    return int(ref) > ours and math.isclose(s[ours], s[int(ref)], rel_tol=1e-12)
 
 
 @settings(max_examples=200, deadline=None)
@@ -85,6 +85,7 @@ def test_otsu_equals_opencv_on_arbitrary_images(img):
 
 @settings(max_examples=100, deadline=None)
 @given(st.integers(0, 255), st.integers(0, 255), st.floats(0, 40), st.floats(0.05, 0.95), st.integers(0, 2**32 - 1))
+@example(a=134, b=134, sigma=0.140625, frac=0.5, seed=134)  # a tie: 133 and 134 split the image equally well
 def test_otsu_equals_opencv_on_two_level_images(a, b, sigma, frac, seed):
     rng = np.random.default_rng(seed)
     levels = np.where(rng.random((60, 80)) < frac, a, b) + rng.normal(0, sigma, (60, 80))

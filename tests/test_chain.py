@@ -11,7 +11,7 @@ from arm_strategies import angle, dh_links
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from robolib.chain import cross, link_rotations_origins, outward_velocities, rotate, rotate_transposed
+from robolib.chain import cross, link_rotations_origins, link_transforms, outward_velocities, rotate, rotate_transposed
 from robolib.dynamics import _data, _link_terms
 from robolib.kinematics import SerialArm, fk, link_frames, link_transform
 from robolib.transforms import rotz, transform
@@ -87,3 +87,10 @@ def test_batch_vector_helpers_against_numpy():
     np.testing.assert_allclose(cross(a, b), np.cross(a, b), rtol=0, atol=1e-15)
     np.testing.assert_allclose(rotate(R, a), np.array([Ri @ ai for Ri, ai in zip(R, a)]), rtol=0, atol=1e-15)
     np.testing.assert_allclose(rotate_transposed(R, a), np.array([Ri.T @ ai for Ri, ai in zip(R, a)]), rtol=0, atol=1e-15)
+
+
+def test_link_transforms_return_no_negative_zeros():
+    """The documented promise: -sin(0) d and the like come back as 0.0, not -0.0, so printed matrices show none."""
+    T = link_transforms(np.pi / 2, 0.0, np.array([0.5, 0.3]), np.array([0.0, -0.0]))
+    zeros = T == 0.0
+    assert zeros.any() and not np.signbit(T[zeros]).any(), T

@@ -1037,15 +1037,14 @@ def ik_numeric(
         Jt = J[rows]
         A = Jt.T @ Jt + lam * lam * np.eye(arm.n)
         try:
-            dq = np.linalg.solve(A, Jt.T @ e)
+            q_new = q + np.linalg.solve(A, Jt.T @ e)
         except np.linalg.LinAlgError:  # J^T J singular and lam too small to lift it: a failed step, damp more
-            dq = None
-        if dq is not None:
-            q_new = q + dq
+            err_new = math.inf
+        else:
             J_new, T_new = jacobian(arm, q_new, check=False), fk(arm, q_new, check=False)
             e_new = _task_error(task, T, T_new)
             err_new = float(np.linalg.norm(e_new))
-        if dq is not None and err_new < err:
+        if err_new < err:
             q, J, e, err = q_new, J_new, e_new, err_new
             lam = max(lam * 0.3, 1e-9)
         else:

@@ -50,6 +50,7 @@ __all__ = [
     "link_frames",
     "tool_in_station",
     "wrist_for_goal",
+    "LIMIT_TOL",
     "within_limits",
     "wrap_to_limits",
     "random_configurations",
@@ -58,6 +59,13 @@ __all__ = [
 
 #: The values ``Link.joint`` may take.
 JOINT_TYPES = ("revolute", "prismatic")
+
+#: How far past a joint limit a joint value may lie and still count as within it, rad or m
+#: (:func:`within_limits`, :func:`wrap_to_limits`).  Why 1e-9: an inverse-kinematics solution of a pose
+#: whose joint sits exactly on its limit comes back a few ulps to either side (about 1e-15), and a
+#: solution 4e-16 past -160 degrees must not be dropped; 1e-9 is far above that and far below anything
+#: a joint can resolve (a thousandth of a degree is 1.7e-5 rad).
+LIMIT_TOL = 1e-9
 
 
 def link_transform(alpha: float, a: float, d: float, theta: float) -> np.ndarray:
@@ -756,9 +764,11 @@ def wrap_to_limits(arm: SerialArm, q: ArrayLike) -> tuple[np.ndarray, bool | np.
 
     Returns ``(q_wrapped, ok)``: ``q_wrapped`` has the shape of ``q`` (n,) or
     (m, n); ``ok`` (a bool, or an (m,) array) says whether every joint is then
-    within its limits.  A revolute angle already within its limits is kept; one
-    outside is replaced by the representative theta + 2 pi k nearest the
-    middle of the range.  Prismatic joints are never shifted.
+    within its limits, read as :func:`within_limits` reads them (closed, and
+    widened by :data:`LIMIT_TOL` on each side).  A revolute angle already
+    within its limits is kept; one outside is replaced by the representative
+    theta + 2 pi k nearest the middle of the range.  Prismatic joints are
+    never shifted.
 
     Parameters
     ----------
@@ -803,11 +813,12 @@ def wrap_to_limits(arm: SerialArm, q: ArrayLike) -> tuple[np.ndarray, bool | np.
     q2, batched = as_joint_array(q, arm.n)
     lim = arm.qlim
     lo, hi = lim[:, 0], lim[:, 1]
-    inside = (q2 >= lo) & (q2 <= hi)
+    lo_tol, hi_tol = lo - LIMIT_TOL, hi + LIMIT_TOL
+    inside = (q2 >= lo_tol) & (q2 <= hi_tol)
     bounded = np.isfinite(lo) & np.isfinite(hi)
     mid = 0.5 * (np.where(bounded, lo, 0.0) + np.where(bounded, hi, 0.0))  # 0 without limits (no -inf + inf)
     shifted = q2 - 2 * np.pi * np.round((q2 - mid) / (2 * np.pi))
-    shifted_inside = (shifted >= lo) & (shifted <= hi)
+    shifted_inside = (shifted >= lo_tol) & (shifted <= hi_tol)
     use = arm._revolute & ~inside & shifted_inside
     out = np.where(use, shifted, q2)
     ok = np.all(inside | use, axis=1)
@@ -856,7 +867,7 @@ def wrap_to_limits_values(qs: Iterable[Iterable[float]], limits) -> list[list[fl
     moved by the multiple of 2 pi that brings it nearest the middle of its
     range, theta - 2 pi round((theta - middle) / 2 pi), and the joint vector is
     dropped if that does not fit either, or if a prismatic joint is out of its
-    limits.  No validation: the inputs come from robolib's own computations.
+    limits (with the slack :data:`LIMIT_TOL`, as there).  No validation: the inputs come from robolib's own computations.
 
     Parameters
     ----------
@@ -887,11 +898,12 @@ def wrap_to_limits_values(qs: Iterable[Iterable[float]], limits) -> list[list[fl
         q = list(q)
         for j, (lo, hi, mid, revolute) in enumerate(limits):
             x = q[j]
-            if not lo <= x <= hi:
+            lo_tol, hi_tol = lo - LIMIT_TOL, hi + LIMIT_TOL
+            if not lo_tol <= x <= hi_tol:
                 if not revolute:
                     break
                 x = x - tau * round((x - mid) / tau)
-                if not lo <= x <= hi:
+                if not lo_tol <= x <= hi_tol:
                     break
                 q[j] = x
         else:
@@ -902,8 +914,8 @@ def wrap_to_limits_values(qs: Iterable[Iterable[float]], limits) -> list[list[fl
 def within_limits(arm: SerialArm, q: ArrayLike) -> bool | np.ndarray:
     """True where every joint of ``q`` lies within its limits (no wrapping).
 
-    The limits are closed intervals ``Link.qlim``; a joint without limits is
-    always within them.
+    The limits are closed intervals ``Link.qlim``, widened by :data:`LIMIT_TOL`
+    on each side; a joint without limits is always within them.
 
     Parameters
     ----------
@@ -939,7 +951,7 @@ def within_limits(arm: SerialArm, q: ArrayLike) -> bool | np.ndarray:
     check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
     lim = arm.qlim
-    ok = np.all((q2 >= lim[:, 0]) & (q2 <= lim[:, 1]), axis=1)
+    ok = np.all((q2 >= lim[:, 0] - LIMIT_TOL) & (q2 <= lim[:, 1] + LIMIT_TOL), axis=1)
     return ok if batched else bool(ok[0])
 
 

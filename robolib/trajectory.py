@@ -43,6 +43,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ._validate import as_float_array, as_positive, as_transform, as_vector, check_arm, check_finite
+from .kinematics import LIMIT_TOL
 from .transforms import wrap_angle
 
 if TYPE_CHECKING:
@@ -71,15 +72,9 @@ __all__ = [
 #: meet in the middle and the linear segment has no length).
 ACC_TOL = 1e-12
 
-# How far past a joint limit an inverse-kinematics solution may lie and still count as on it, rad.  A solution
-# of a pose whose joint sits exactly on its limit comes back a few ulps to either side (about 1e-15 rad); 1e-9
-# is far above that and far below anything a joint could resolve (a thousandth of a degree is 1.7e-5 rad).
-_LIMIT_TOL = 1e-9
-
-
 def _within(q, lo, hi):
-    """Where joint values q lie within [lo, hi], with the slack _LIMIT_TOL."""
-    return (q >= lo - _LIMIT_TOL) & (q <= hi + _LIMIT_TOL)
+    """Where joint values q lie within [lo, hi], with kinematics' slack LIMIT_TOL (as within_limits reads them)."""
+    return (q >= lo - LIMIT_TOL) & (q <= hi + LIMIT_TOL)
 
 
 # --------------------------------------------------------------------------
@@ -1269,7 +1264,7 @@ def joint_path(
         err = np.max(np.abs(fk(arm, q0) - Ts[0]))
         if err > 1e-6:
             raise ValueError(f"q_start must reproduce Ts[0] (fk(arm, q_start) = Ts[0]), but it is off by {err:.3g}")
-        if np.any((q0 < lo) | (q0 > hi)):
+        if not np.all(_within(q0, lo, hi)):
             raise ValueError(f"q_start must be within the joint limits, got {np.degrees(q0).round(3).tolist()} deg")
         starts = [q0]
     else:

@@ -14,8 +14,10 @@ import pytest
 from robolib.inverse import REACH_TOL, ik_puma560, ik_puma560_batch
 from robolib.kinematics import SerialArm, fk
 from robolib.models import puma560
+from robolib.transforms import wrap_angle
 
 PUMA_FREE = puma560(limits=False)
+ARM = puma560()
 # A reachable wrist position of the PUMA 560 (the wrist centre of a generic configuration)
 P_REACH = fk(PUMA_FREE, np.radians([10.0, -30.0, 20.0, 40.0, 50.0, 60.0]))[:3, 3]
 
@@ -193,3 +195,16 @@ def test_reach_tol_is_relative_to_the_squared_sum_of_the_lengths(make, factor, r
         assert sols and _reproduces(WIDE, sols, T, atol=1e-5)
     else:
         assert ik_puma560(WIDE, T, within_limits=False) == [] and not ok.any()
+
+
+@pytest.mark.parametrize("joint", range(6))
+@pytest.mark.parametrize("side", [0, 1])
+def test_a_pose_with_a_joint_on_its_limit_keeps_that_solution_within_the_limits(joint, side):
+    """The solution comes back a few ulps either side of the limit (joint 1 at -160 deg: 4e-16 rad past it)."""
+    q = np.radians([10.0, -40.0, 30.0, 20.0, 30.0, 40.0])
+    q[joint] = ARM.qlim[joint, side]
+    T = fk(ARM, q)
+    sols = ik_puma560(ARM, T, within_limits=True)
+    assert min(np.max(np.abs(wrap_angle(np.asarray(s) - q))) for s in sols) < 1e-12
+    cand, ok = ik_puma560_batch(ARM, T[None], within_limits=True)
+    assert min(np.max(np.abs(wrap_angle(c - q))) for c in cand[0][ok[0]]) < 1e-12

@@ -481,7 +481,28 @@ def test_limits_are_closed_intervals():
         assert ok is True and wrapped.tolist() == q
         assert within_limits(arm, [q, q]).tolist() == [True, True]
     assert wrap_to_limits_values([[-4.0, 0.1], [4.0, 0.3]], limit_values(arm)) == [[-4.0, 0.1], [4.0, 0.3]]
-    assert within_limits(arm, [4.0, 0.30000000000000004]) is False
+
+
+@pytest.mark.parametrize("past, inside", [(0.5, True), (1.0, True), (2.0, False), (1e3, False)])
+def test_a_value_past_a_limit_by_at_most_limit_tol_is_within_it(past, inside):
+    """Each limit is widened by LIMIT_TOL (1e-9): a value past it by half that counts as on it, by twice not."""
+    from robolib.kinematics import LIMIT_TOL
+
+    assert LIMIT_TOL == 1e-9
+    # revolute limits closer than 2 pi, so that no shift brings a value that is out back in
+    arm = SerialArm([Link(0, 1, 0, qlim=(-2.0, 2.0)), Link(0, 0, 0, joint="prismatic", qlim=(0.1, 0.3))])
+    d = past * LIMIT_TOL
+    for q in ([-2.0 - d, 0.2], [2.0 + d, 0.2], [0.0, 0.1 - d], [0.0, 0.3 + d]):
+        assert within_limits(arm, q) is inside
+        wrapped, ok = wrap_to_limits(arm, q)
+        assert ok is inside and wrapped.tolist() == q  # kept as it is, not clamped
+        assert wrap_to_limits_values([q], limit_values(arm)) == ([q] if inside else [])
+    # a shift of 2 pi that lands within LIMIT_TOL past a limit is taken too
+    wide = SerialArm([Link(0, 1, 0, qlim=(0.0, 1.0))])
+    q = [1.0 + d + 2 * np.pi]
+    wrapped, ok = wrap_to_limits(wide, q)
+    assert ok is inside and (wrapped[0] == pytest.approx(1.0 + d, abs=1e-14) if inside else wrapped.tolist() == q)
+    assert len(wrap_to_limits_values([q], limit_values(wide))) == int(inside)
 
 
 @pytest.mark.parametrize("qlim, q", [((0.0, 1.0), 2 * np.pi), ((-1.0, 0.0), -2 * np.pi)])

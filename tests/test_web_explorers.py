@@ -12,6 +12,7 @@ Chapter 11, the histogram and the 2-D FFT.  tests/browser/test_explorers.py
 does the same through the sliders of the built pages.
 """
 
+import itertools
 import json
 import re
 import shutil
@@ -209,8 +210,14 @@ def test_the_page_ik_is_robolibs():
     Ts = fk(arm, random_configurations(arm, 150, seed=2))
     far = Ts[0].copy()
     far[:3, 3] = [2.0, 0.0, 0.0]
-    Ts = list(Ts) + [far]
+    on_limits = []  # each joint on each of its limits: the solutions come back a few ulps to either side
+    for joint, side in itertools.product(range(6), range(2)):
+        q = np.radians([10.0, -40.0, 30.0, 20.0, 30.0, 40.0])
+        q[joint] = arm.qlim[joint, side]
+        on_limits.append(fk(arm, q))
+    Ts = list(Ts) + [far] + on_limits
     got = node([["ikPuma560", [spec, params, T.tolist()]] for T in Ts])
+    assert len(got[-12]) == len(ik_puma560(arm, on_limits[0])) == 2  # joint 1 at -160 deg keeps its solution
     for T, g in zip(Ts, got):
         want = ik_puma560(arm, T)
         assert len(g) == len(want) and np.allclose(np.reshape(g, (-1, 6)), np.reshape(want, (-1, 6)), rtol=0, atol=1e-9)

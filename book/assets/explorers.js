@@ -279,11 +279,13 @@
     });
     return out;
   }
-  /** robolib.inverse._wrap_to_limits_values: shifted by 2 pi into the limits, or null. */
+  /** robolib.kinematics.LIMIT_TOL: how far past a limit a joint value still counts as within it. */
+  var LIMIT_TOL = 1e-9;
+  /** robolib.kinematics.wrap_to_limits_values: shifted by 2 pi into the limits, or null. */
   function wrapToLimits(q, limits) {
     var out = [];
     for (var i = 0; i < q.length; i++) {
-      var x = q[i], lo = limits[i][0], hi = limits[i][1];
+      var x = q[i], lo = limits[i][0] - LIMIT_TOL, hi = limits[i][1] + LIMIT_TOL;
       if (!(lo <= x && x <= hi)) {
         var mid = isFinite(lo) && isFinite(hi) ? 0.5 * (lo + hi) : 0;
         x = x - TAU * Math.round((x - mid) / TAU);

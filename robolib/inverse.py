@@ -44,8 +44,9 @@ __all__ = [
     "nearest_solution",
 ]
 
-#: Relative tolerance under which the argument of a square root in the
-#: closed forms counts as zero (a target on the boundary of the workspace).
+#: Relative tolerance at or under which a negative argument of a square root
+#: in the closed forms counts as zero (a target on the boundary of the
+#: workspace): -REACH_TOL * scale itself is still in reach, anything below it not.
 #: Why 1e-12: the arguments are differences of squared lengths, so a target
 #: computed by fk from a configuration on the boundary (an arm stretched out)
 #: gives about -1e-16 times the squared reach from rounding alone, and must
@@ -256,7 +257,8 @@ def _puma_arm_pairs(px, py, pz, a2, a3, d3, d4, ops):
 
     ``px, py, pz`` are floats (``ops = _PUMA_MATH``) or arrays (``_PUMA_NUMPY``).
     Returns ``((theta1, theta1'), (theta3, theta3'), reach)``; ``reach`` is False
-    where the argument of a square root is negative beyond :data:`REACH_TOL`.
+    where the argument of a square root is below -:data:`REACH_TOL` times the
+    squared sum of the lengths (exactly that much below is still in reach).
     """
     scale = (abs(a2) + abs(a3) + abs(d3) + abs(d4)) ** 2
     # eq. 4.64: theta1, two values
@@ -908,6 +910,13 @@ class NumericIK:
         The norm of the final task-space error, metres and radians combined.
     iterations : int
         The number of steps taken.
+
+    Notes
+    -----
+    The repr prints ``q`` to 6 decimals (a value under 5e-7 in size shows as
+    0, or -0 when negative) and the residual to two significant figures, so
+    that a printed result is the same on every machine (the last digits of
+    an iteration differ with the BLAS); the attributes keep the full values.
 
     Examples
     --------

@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
@@ -161,13 +161,39 @@ def test_overdamped_decays_at_the_slow_root():
     assert np.isclose(slope, -1.0, rtol=1e-5)
 
 
+def _fastest_root(m, b, k):
+    """|s| of the fastest root of m s^2 + b s + k, 1/s."""
+    return float(np.max(np.abs(np.roots([m, b, k]))))
+
+
 @settings(max_examples=20, deadline=None)
 @given(pos, nonneg, nonneg, st.floats(0.0, 40.0), st.floats(0.0, 15.0), st.floats(-1, 1), st.floats(-1, 1))
 def test_pd_simulation_matches_the_closed_form(m, b, k, kp, kv, x0, xd0):
+    # RK4's error grows as (dt |s|)^4: at dt |s| = 0.17 (m = 0.2, b + kv = 35) the velocity is 9e-6 off the
+    # closed form.  Below 0.05 the tolerances hold; the step itself is checked exactly in the next test.
+    assume(1e-3 * _fastest_root(m, b + kv, k + kp) <= 0.05)
     r = ctl.pd_control(m, b, k, kp, kv, x0=x0, xd0=xd0, duration=2.0, dt=1e-3)
     x, xd = ctl.free_response(m, b + kv, k + kp, x0, xd0, r.t)
     assert np.allclose(r.x, x, atol=1e-7, rtol=0)
     assert np.allclose(r.xd, xd, atol=1e-6, rtol=0)
+
+
+@settings(max_examples=20, deadline=None)
+@given(pos, nonneg, nonneg, st.floats(0.0, 40.0), st.floats(0.0, 15.0), st.floats(-1, 1), st.floats(-1, 1))
+def test_pd_simulation_is_rk4_of_the_linear_loop_step_for_step(m, b, k, kp, kv, x0, xd0):
+    """On y' = A y one RK4 step is y <- P(h A) y, P(z) = 1 + z + z^2/2 + z^3/6 + z^4/24: exact for any dt |s|."""
+    dt = 1e-3
+    r = ctl.pd_control(m, b, k, kp, kv, x0=x0, xd0=xd0, duration=0.5, dt=dt)
+    A = np.array([[0.0, 1.0], [-(k + kp) / m, -(b + kv) / m]])
+    Z = dt * A
+    P = np.eye(2) + Z + Z @ Z / 2 + Z @ Z @ Z / 6 + Z @ Z @ Z @ Z / 24
+    y = np.array([x0, xd0])
+    want = [y]
+    for _ in range(len(r.t) - 1):
+        y = P @ y
+        want.append(y)
+    want = np.array(want)
+    assert np.allclose(np.column_stack([r.x, r.xd]), want, rtol=0, atol=1e-12)
 
 
 # ----------------------------------------------------------------------------

@@ -1813,9 +1813,10 @@ class Simulation:
 
 
 def _torque_function(torque, n):
+    """The torque as a function (t, q, qd) -> list of n floats: None is zero, an array is held constant."""
     if torque is None:
         zero = [0.0] * n
-        return lambda t, q, qd: zero, True
+        return lambda t, q, qd: zero
     if callable(torque):
 
         def f(t, q, qd):
@@ -1824,9 +1825,9 @@ def _torque_function(torque, n):
                 raise ValueError(f"torque(t, q, qd) must return shape ({n},), got shape {out.shape}")
             return check_finite(out, "torque(t, q, qd)").tolist()
 
-        return f, False
+        return f
     const = as_vector(torque, n, "torque").tolist()
-    return lambda t, q, qd: const, True
+    return lambda t, q, qd: const
 
 
 #: Runs with at least this many steps may show a progress bar (if they also take over 2 s).
@@ -1935,7 +1936,7 @@ def simulate(
         raise ValueError(f'method must be "euler" or "rk4", got {method!r}')
     g = as_vector(gravity, 3, "gravity").tolist()
     c = _data(arm)
-    tau_fn, _ = _torque_function(torque, n)
+    tau_fn = _torque_function(torque, n)
     steps = int(round(duration / dt))
     # Relative slack for the rounding of duration / dt: 0.3 / 0.1 is off by about 1e-16 of the
     # duration.  A duration that really ends a fraction f of a step past the grid is off by

@@ -1,5 +1,7 @@
 """Tests of robolib.dynamics (Chapter 6)."""
 
+import re
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -25,6 +27,7 @@ from robolib.dynamics import (
     parallel_axis,
     point_mass_inertia,
     potential_energy,
+    rotate_inertia,
     simulate,
     total_energy,
     velocity_products,
@@ -477,3 +480,155 @@ def test_simulate_applies_a_time_varying_torque_at_its_own_time():
 def test_simulate_refuses_a_duration_that_is_not_a_whole_number_of_steps(dt, duration):
     with pytest.raises(ValueError, match="whole number of steps"):
         simulate(planar_2link(1, 1), None, [0, 0], [0, 0], dt, duration)
+
+
+# ----------------------------------------------------------------------------- every message names its argument
+
+_Z3, _I3 = [0.0, 0.0, 0.0], np.eye(3)
+_A2 = planar_2link(1.0, 0.6, 2.0, 1.0)
+#: A valid call of each public function, by keyword; each argument in turn is then made bad.
+_VALID_CALLS = [
+    (cylinder_mass, dict(radius=0.1, length=1.0, density=7800.0)),
+    (cylinder_inertia, dict(mass=2.0, radius=0.1, length=1.0)),
+    (box_inertia, dict(mass=2.0, x=0.1, y=0.2, z=0.3)),
+    (parallel_axis, dict(inertia_c=_I3, mass=2.0, p=[0.1, 0.0, 0.0])),
+    (rotate_inertia, dict(inertia=_I3, R_A_C=_I3)),
+    (outward_step, dict(R=_I3, omega=_Z3, omegadot=_Z3, vdot=_Z3, P=_Z3, qd=0.5, qdd=0.5)),
+    (link_forces, dict(omega=_Z3, omegadot=_Z3, vdot=_Z3, com=_Z3, mass=2.0, inertia=_I3)),
+    (inward_step, dict(R=_I3, f_next=_Z3, n_next=_Z3, F=_Z3, N=_Z3, P=_Z3, com=_Z3)),
+    (newton_euler, dict(arm=_A2, q=[0.1, 0.2], qd=[0.1, 0.2], qdd=[0.1, 0.2], gravity=_Z3, f_tip=_Z3, n_tip=_Z3)),
+    (mass_matrix, dict(arm=_A2, q=[0.1, 0.2])),
+    (velocity_terms, dict(arm=_A2, q=[0.1, 0.2], qd=[0.1, 0.2])),
+    (gravity_terms, dict(arm=_A2, q=[0.1, 0.2], gravity=_Z3)),
+    (configuration_space, dict(arm=_A2, q=[0.1, 0.2], gravity=_Z3)),
+    (velocity_products, dict(qd=[0.1, 0.2])),
+    (forward_dynamics, dict(arm=_A2, q=[0.1, 0.2], qd=[0.1, 0.2], tau=[0.1, 0.2], gravity=_Z3, f_tip=_Z3, n_tip=_Z3)),
+    (simulate, dict(arm=_A2, torque=[0.1, 0.2], q0=[0.1, 0.2], qd0=[0.1, 0.2], dt=0.01, duration=0.05,
+                    gravity=_Z3, progress=False)),
+    (kinetic_energy, dict(arm=_A2, q=[0.1, 0.2], qd=[0.1, 0.2])),
+    (potential_energy, dict(arm=_A2, q=[0.1, 0.2], gravity=_Z3)),
+    (total_energy, dict(arm=_A2, q=[0.1, 0.2], qd=[0.1, 0.2], gravity=_Z3)),
+]
+_NOT_NUMBERS = {"arm", "progress"}
+
+
+def _bad_values(value):
+    """A string, NaN in every entry, and (for an array) the array with two more axes, a shape nothing takes."""
+    if np.ndim(value) == 0:
+        return ["x", float("nan")]
+    a = np.asarray(value, dtype=float)
+    return ["x", np.full(a.shape, np.nan), a[None, ..., None]]
+
+
+_BAD_ARGUMENTS = [
+    pytest.param(f, kwargs, name, bad, id=f"{f.__name__}-{name}-{i}")
+    for f, kwargs in _VALID_CALLS
+    for name in kwargs
+    if name not in _NOT_NUMBERS
+    for i, bad in enumerate(_bad_values(kwargs[name]))
+]
+
+
+@pytest.mark.parametrize("f, kwargs", [pytest.param(f, k, id=f.__name__) for f, k in _VALID_CALLS])
+def test_each_valid_call_of_the_message_table_runs(f, kwargs):
+    f(**kwargs)
+
+
+@pytest.mark.parametrize("f, kwargs, name, bad", _BAD_ARGUMENTS)
+def test_every_bad_argument_is_named_first_in_its_message(f, kwargs, name, bad):
+    with pytest.raises((TypeError, ValueError)) as err:
+        f(**{**kwargs, name: bad})
+    assert re.match(rf"{name}\b", str(err.value)), str(err.value)
+
+
+def test_check_inertia_names_the_argument_it_is_given():
+    with pytest.raises(ValueError, match=r"^I_c1 must be symmetric"):
+        check_inertia([[1, 2, 0], [0, 1, 0], [0, 0, 1]], "I_c1")
+    with pytest.raises(TypeError, match=r"^I_c1 must be numeric"):
+        check_inertia("x", "I_c1")
+
+
+def test_the_energies_of_the_two_link_arm_worked_by_hand():
+    """Point masses 2 kg at (1, 0) and 1 kg at (1, 0.6) (q = (0, 90 deg)), turning about the base at 1 rad/s."""
+    arm, q, qd, g = _A2, [0.0, np.pi / 2], [1.0, 0.0], (0.0, -9.81, 0.0)
+    ke = 0.5 * 2.0 * 1.0**2 + 0.5 * 1.0 * (1.0**2 + 0.6**2)  # each speed is its distance from the base
+    pe = 1.0 * 9.81 * 0.6  # only the outer mass is above the base
+    assert kinetic_energy(arm, q, qd) == pytest.approx(ke, abs=1e-12)
+    assert potential_energy(arm, q, g) == pytest.approx(pe, abs=1e-12)
+    assert total_energy(arm, q, qd, g) == pytest.approx(ke + pe, abs=1e-12)
+    # the default gravity points along -z, in which the planar arm's masses do not move
+    assert total_energy(arm, q, qd) == pytest.approx(ke, abs=1e-12)
+    assert total_energy(arm, q, qd, (0.0, 9.81, 0.0)) == pytest.approx(ke - pe, abs=1e-12)
+
+
+def test_a_point_mass_has_a_three_by_three_zero_inertia():
+    I = point_mass_inertia()
+    assert I.shape == (3, 3) and I.dtype == float and not I.any()
+
+
+@pytest.mark.parametrize("step", ["outward", "inward"])
+def test_a_step_takes_a_rotation_typed_to_four_decimals_and_refuses_one_further_off(step):
+    """The documented 1e-3 slack on R R^T - I: four printed decimals pass (about 1e-4 off), 1% scaling does not."""
+    R = np.round(rotx(0.7), 4)
+    assert 1e-5 < np.max(np.abs(R @ R.T - np.eye(3))) < 1e-3  # really off, within the slack
+    args = dict(omega=_Z3, omegadot=_Z3, vdot=_Z3, P=[1.0, 0.0, 0.0])
+    call = (lambda R: outward_step(R, qd=0.5, qdd=0.5, **args)) if step == "outward" else (
+        lambda R: inward_step(R, f_next=[1.0, 0.0, 0.0], n_next=_Z3, F=_Z3, N=_Z3, P=[1.0, 0.0, 0.0], com=_Z3))
+    call(R)
+    with pytest.raises(ValueError, match=r"^R must be orthonormal \(max \|R R\^T - I\| <= 0\.001\), got max "
+                                         r"\|R R\^T - I\| = 0\.0201$"):
+        call(1.01 * rotx(0.7))
+
+
+def test_simulate_with_friction_is_the_dynamics_with_the_friction_torque_taken_off():
+    """Against solve_ivp of qdd = forward_dynamics(q, qd, tau - F(q, qd)); F depends on both q and qd."""
+    arm, g = planar_2link(1.0, 0.8, 1.5, 1.0), (0.0, -9.81, 0.0)
+
+    def friction(q, qd):
+        assert isinstance(q, np.ndarray) and isinstance(qd, np.ndarray) and q.shape == qd.shape == (2,)
+        return np.array([0.6, 0.3]) * qd + 0.2 * np.sin(q) * qd
+
+    def tau(t, q, qd):
+        return np.array([4.0 * np.cos(3.0 * t), 1.0 + q[0]])
+
+    q0, qd0 = [0.3, -0.2], [0.5, -1.0]
+    sim = simulate(arm, tau, q0, qd0, 0.005, 1.0, gravity=g, friction=friction, progress=False)
+
+    def rhs(t, y):
+        q, qd = y[:2], y[2:]
+        return np.concatenate([qd, forward_dynamics(arm, q, qd, tau(t, q, qd) - friction(q, qd), g)])
+
+    ref = solve_ivp(rhs, (0.0, 1.0), q0 + qd0, t_eval=sim.t, rtol=1e-11, atol=1e-12)
+    np.testing.assert_allclose(sim.q, ref.y[:2].T, rtol=0, atol=1e-7)
+    np.testing.assert_allclose(sim.qd, ref.y[2:].T, rtol=0, atol=1e-6)
+    # tau is what the motors give, before friction; qdd is what the arm does with tau - F
+    np.testing.assert_allclose(sim.tau, [tau(t, q, qd) for t, q, qd in zip(sim.t, sim.q, sim.qd)], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(sim.qdd[-1], rhs(1.0, np.concatenate([sim.q[-1], sim.qd[-1]]))[2:], rtol=0, atol=1e-9)
+
+
+def test_simulate_refuses_a_friction_of_the_wrong_shape_by_name():
+    with pytest.raises(ValueError, match=r"^friction\(q, qd\) must have shape \(2,\)"):
+        simulate(_A2, None, [0, 0], [0, 0], 0.01, 0.05, friction=lambda q, qd: np.zeros(3), progress=False)
+
+
+def test_a_batch_of_velocity_terms_is_craigs_closed_form_row_by_row():
+    """Craig eq. 6.61 (point masses at the link ends): V1 = -m2 l1 l2 s2 (qd2^2 + 2 qd1 qd2), V2 = m2 l1 l2 s2 qd1^2."""
+    l1, l2, m2 = 1.0, 0.6, 1.0
+    rng = np.random.default_rng(7)
+    q, qd = rng.uniform(-3, 3, (5, 2)), rng.uniform(-2, 2, (5, 2))
+    s2 = np.sin(q[:, 1])
+    want = np.column_stack([-m2 * l1 * l2 * s2 * (qd[:, 1] ** 2 + 2 * qd[:, 0] * qd[:, 1]),
+                            m2 * l1 * l2 * s2 * qd[:, 0] ** 2])
+    got = velocity_terms(_A2, q, qd)
+    assert got.shape == (5, 2)
+    np.testing.assert_allclose(got, want, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("value, error, message", [
+    ("x", TypeError, r"^torque\(t, q, qd\) must be numeric"),
+    ([0.0, np.nan], ValueError, r"^torque\(t, q, qd\) must be finite"),
+    ([0.0, 0.0, 0.0], ValueError, r"^torque\(t, q, qd\) must return shape \(2,\), got shape \(3,\)$"),
+])
+def test_simulate_names_a_torque_function_that_returns_nonsense(value, error, message):
+    with pytest.raises(error, match=message):
+        simulate(_A2, lambda t, q, qd: value, [0, 0], [0, 0], 0.01, 0.05, progress=False)

@@ -46,7 +46,7 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._validate import as_float_array, as_nonnegative, as_positive, as_scalar, check_arm, check_finite
+from ._validate import as_float_array, as_nonnegative, as_positive, as_scalar, as_vector, check_arm, check_finite
 from .integrate import integrate, rk4_step
 from .trajectory import Trajectory, cubic_trajectory, quintic_trajectory  # Chapter 7's; kept here under their old names
 
@@ -1438,8 +1438,8 @@ def computed_torque(
     h = t[1] - t[0]
     staged = [np.asarray(a, dtype=float).reshape(steps, 3, n) for a in _staged_reference(reference, t)]
     qr, vr, ar = (np.asarray(a, dtype=float).reshape(len(t), n) for a in _reference(reference, t))
-    q0 = qr[0].copy() if q0 is None else check_finite(as_float_array(q0, "q0").reshape(n), "q0")
-    qd0 = vr[0].copy() if qd0 is None else check_finite(as_float_array(qd0, "qd0").reshape(n), "qd0")
+    q0 = qr[0].copy() if q0 is None else as_vector(q0, n, "q0")
+    qd0 = vr[0].copy() if qd0 is None else as_vector(qd0, n, "qd0")
 
     law_fn = _computed_torque if law == "computed-torque" else _feedforward
     plant, controller = FloatDynamics(arm), FloatDynamics(model)

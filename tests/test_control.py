@@ -6,12 +6,14 @@ differences, and the closed-form results of Craig Sec. 9.2-9.7 derived by hand.
 """
 
 import math
+import re
 
 import numpy as np
 import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
+from message_table import assert_named_first, bad_arguments, valid_calls_params
 
 from robolib import control as ctl
 
@@ -520,3 +522,457 @@ def test_control_laws_reject_bad_input(kw, exc, word):
         with pytest.raises(exc, match=word):
             law(**args)
 
+
+
+# ----------------------------------------------------------------------------
+# boundaries documented in the docstrings
+# ----------------------------------------------------------------------------
+
+
+def _relative_disc(m, b, k):
+    """|b^2 - 4 m k| / (b^2 + 4 m |k|), the quantity DAMPING_TOL bounds (its comment in control.py)."""
+    return abs(b * b - 4.0 * m * k) / (b * b + 4.0 * m * abs(k))
+
+
+# (m, b, k) with |b^2 - 4mk| == DAMPING_TOL * (b^2 + 4mk) exactly in floating point, found by a search over
+# b^2 = X, 4k = Y with X - Y a multiple of ulp(X) and 1e-9 (X + Y) rounding onto it: one with b^2 > 4mk, one below.
+_AT_THE_TOLERANCE = [(1.0, 8.390469866404386, 17.599996109560017), (1.0, 9.12140338409455, 20.79999996544288)]
+
+
+@pytest.mark.parametrize("m, b, k", _AT_THE_TOLERANCE)
+def test_a_discriminant_exactly_at_the_tolerance_counts_as_critical(m, b, k):
+    """The DAMPING_TOL comment: |b^2 - 4mk| <= DAMPING_TOL (b^2 + 4mk) is critical, the bound itself included."""
+    assert abs(b * b - 4.0 * m * k) == ctl.DAMPING_TOL * (b * b + 4.0 * m * k)  # the case really is the bound
+    assert ctl.classify(m, b, k) == "critically damped"
+    s1, s2 = ctl.characteristic_roots(m, b, k)
+    assert s1 == s2 == -b / (2 * m)  # the repeated root of the docstring, exactly
+    # one float further from critical (|disc| grows, the bound does not) it is a distinct pair
+    k_out = math.nextafter(k, 0.0) if b * b > 4 * m * k else math.nextafter(k, math.inf)
+    assert abs(b * b - 4.0 * m * k_out) > ctl.DAMPING_TOL * (b * b + 4.0 * m * k_out)
+    assert ctl.classify(m, b, k_out) == ("overdamped" if b * b > 4 * m * k else "underdamped")
+    s1, s2 = ctl.characteristic_roots(m, b, k_out)
+    assert s1 != s2
+
+
+@pytest.mark.parametrize("side", [+1, -1])  # k above critical (underdamped side) and below (overdamped side)
+def test_near_critical_systems_are_critical_just_inside_the_tolerance_and_not_just_outside(side):
+    """m = 2, b = 8, k = 8 (1 + eps) is critical at eps = 0; its relative discriminant is |eps| / (2 + eps)."""
+    m, b = 2.0, 8.0
+    for rho, critical in [(1e-3, True), (0.9, True), (1.1, False)]:
+        k = 8.0 * (1 + side * 2 * rho * ctl.DAMPING_TOL)
+        assert math.isclose(_relative_disc(m, b, k), rho * ctl.DAMPING_TOL, rel_tol=1e-3)
+        expected = "critically damped" if critical else "underdamped" if side > 0 else "overdamped"
+        assert ctl.classify(m, b, k) == expected, (rho, side)
+        s1, s2 = ctl.characteristic_roots(m, b, k)
+        assert (s1 == s2) == critical
+        # the roots are those of np.roots either way, taken as the repeated -b / 2m inside the tolerance
+        ref = np.sort_complex(np.roots([m, b, k]).astype(complex))
+        np.testing.assert_allclose(np.sort_complex(np.array([s1, s2])), ref, rtol=0, atol=1e-3)
+        if critical:
+            assert s1 == -b / (2 * m)
+
+
+def test_overdamped_with_a_small_discriminant_is_overdamped():
+    """m = 1, b = 2.1, k = 1: b^2 - 4mk = 0.41, real roots (-2.1 +- 0.64) / 2, far outside the tolerance."""
+    assert ctl.classify(1.0, 2.1, 1.0) == "overdamped"
+    r = ctl.characteristic_roots(1.0, 2.1, 1.0)
+    np.testing.assert_allclose(r, [(-2.1 + math.sqrt(0.41)) / 2, (-2.1 - math.sqrt(0.41)) / 2], rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize("m, b, k", [(1.0, 5.0, 6.0), (1.0, 8.0, 16.0), (1.0, 2.0, 5.0)])
+def test_characteristic_roots_are_complex_in_every_case(m, b, k):
+    """The docstring: 'numpy.ndarray of complex, shape (2,)', for real roots too."""
+    r = ctl.characteristic_roots(m, b, k)
+    assert r.dtype == np.complex128 and r.shape == (2,)
+
+
+def test_natural_frequency_of_a_zero_stiffness_is_zero():
+    """k >= 0 is allowed (docstring), and sqrt(0 / m) = 0; a negative k is refused with the reason."""
+    assert ctl.natural_frequency(2.0, 0.0) == 0.0
+    with pytest.raises(ValueError, match=r"^k must be >= 0 for a natural frequency, got -1\.0"):
+        ctl.natural_frequency(1.0, -1.0)
+    with pytest.raises(ValueError, match=r"^k must be > 0 for a damping ratio, got 0\.0"):
+        ctl.damping_ratio(1.0, 1.0, 0.0)
+
+
+def test_peak_overshoot_at_and_around_critical_damping():
+    """0 for zeta >= 1, zeta = 1 included (docstring); just below 1 a small positive overshoot; 1 when undamped."""
+    assert ctl.peak_overshoot(1.0) == 0.0
+    assert ctl.peak_overshoot(1.5) == 0.0
+    assert ctl.peak_overshoot(3.0) == 0.0
+    z = 0.99  # the docstring's exp(-pi zeta / sqrt(1 - zeta^2)) = exp(-22.0475) = 2.66e-10: small, but not 0
+    assert math.isclose(ctl.peak_overshoot(z), math.exp(-math.pi * z / math.sqrt(1 - z * z)), rel_tol=1e-12)
+    assert ctl.peak_overshoot(z) > 2e-10
+    assert ctl.peak_overshoot(0.0) == 1.0
+
+
+def test_steady_state_error_defaults_to_a_unit_mass_and_any_integral_gain_removes_it():
+    """The docstring's examples: f_dist / kp = 2 / 10 for the default m = 1; 0 for every ki > 0."""
+    assert ctl.steady_state_error(10, 2.0) == pytest.approx(0.2, abs=1e-15)
+    for ki in (1e-6, 0.5, 1.0, 5.0):
+        assert ctl.steady_state_error(10, 2.0, ki=ki) == 0.0
+    assert ctl.steady_state_error(10, 2.0, ki=0.0) == pytest.approx(0.2, abs=1e-15)
+
+
+def test_pid_stability_at_the_routh_hurwitz_boundaries():
+    """kv kp = ki is marginal: s^3 + 3 s^2 + 2 s + 6 = (s + 3)(s^2 + 2) has roots +-i sqrt(2) on the axis."""
+    assert not ctl.pid_is_stable(2.0, 3.0, 6.0)
+    assert abs(np.roots([1.0, 3.0, 2.0, 6.0]).real.max()) < 1e-12
+    assert ctl.pid_is_stable(2.0, 3.0, 6.0 * (1 - 1e-9))
+    # ki = 0: s (s^2 + 6 s + 11), a root at the origin (the docstring's example): not stable
+    assert not ctl.pid_is_stable(11.0, 6.0, 0.0)
+    assert ctl.pid_is_stable(11.0, 6.0, 6.0)
+
+
+def test_closed_loop_accepts_zero_and_small_coefficients():
+    """Only a negative b' or k' is refused (docstring): b' = k' = 0 and b' = k' = 0.5 are returned."""
+    assert ctl.closed_loop(1.0, 1.0, 1.0, -1.0, -1.0) == (0.0, 0.0)
+    assert ctl.closed_loop(1.0, 1.0, 1.0, -0.5, -0.5) == (0.5, 0.5)
+
+
+_B = "the closed loop would be unstable, its error growing instead of dying out"
+_K = "the closed loop would be unstable, pushed away from its set point"
+
+
+@pytest.mark.parametrize(
+    "b, k, kp, kv, message",
+    [
+        (1.0, 1.0, 15.0, -2.0, f"kv = -2 makes b' = b + kv = 1 - 2 = -1 negative (Craig eq. 9.38): {_B}"),
+        (-1.0, 1.0, 15.0, 0.0, f"kv = 0 makes b' = b + kv = -1 + 0 = -1 negative (Craig eq. 9.38): {_B}"),
+        (-1.0, 1.0, 15.0, 0.5, f"kv = 0.5 makes b' = b + kv = -1 + 0.5 = -0.5 negative (Craig eq. 9.38): {_B}"),
+        (1.0, 1.0, -2.0, 7.0, f"kp = -2 makes k' = k + kp = 1 - 2 = -1 negative (Craig eq. 9.38): {_K}"),
+        (1.0, -1.0, 0.0, 7.0, f"kp = 0 makes k' = k + kp = -1 + 0 = -1 negative (Craig eq. 9.38): {_K}"),
+        (1.0, -1.0, 0.5, 7.0, f"kp = 0.5 makes k' = k + kp = -1 + 0.5 = -0.5 negative (Craig eq. 9.38): {_K}"),
+    ],
+)
+def test_closed_loop_explains_a_rejected_gain_in_the_documented_words(b, k, kp, kv, message):
+    """The docstring's example message 'kv = -2 makes b' = b + kv = 1 - 2 = -1 negative (Craig eq. 9.38): ...'."""
+    with pytest.raises(ValueError) as err:
+        ctl.closed_loop(1.0, b, k, kp, kv)
+    assert str(err.value) == message
+
+
+def test_time_grid_allows_a_single_step_of_the_whole_duration():
+    """dt <= duration (docstring): dt = duration is the grid [0, dt]; a longer dt is refused, naming both."""
+    assert ctl.time_grid(1.0, 1.0).tolist() == [0.0, 1.0]
+    with pytest.raises(ValueError, match=r"^dt must be <= duration, got dt = 2 and duration = 1$"):
+        ctl.time_grid(1.0, 2.0)
+
+
+def test_rk4_takes_a_grid_of_two_times_and_refuses_a_grid_that_does_not_increase():
+    """One step h = 1 of y' = -y is P(-1) = 1 - 1 + 1/2 - 1/6 + 1/24 = 0.375 (RK4's stability polynomial)."""
+    y = ctl.rk4(lambda t, y: -y, [1.0], [0.0, 1.0])
+    np.testing.assert_allclose(y[:, 0], [1.0, 0.375], rtol=0, atol=1e-15)
+    for t in ([0.0, 1.0, 1.0], [0.0, 1.0, 0.5], [0.0]):
+        with pytest.raises(ValueError, match=r"^t must be an increasing 1-D grid of at least 2 times"):
+            ctl.rk4(lambda t, y: -y, [1.0], t)
+
+
+def test_rk4_keeps_the_shape_of_a_matrix_state():
+    """Y' = A Y for a 2 x 2 state Y: fun is called with Y's shape, and Y(t) = expm(A t) Y0."""
+    from scipy.linalg import expm
+
+    A = np.array([[0.0, 1.0], [-4.0, -0.5]])
+    Y0 = np.array([[1.0, 0.0], [0.5, 2.0]])
+    t = np.linspace(0.0, 2.0, 201)
+    Y = ctl.rk4(lambda t, Y: A @ Y, Y0, t)  # A @ Y fails unless Y arrives as a 2 x 2 matrix
+    assert Y.shape == (201, 2, 2)
+    np.testing.assert_allclose(Y[-1], expm(2.0 * A) @ Y0, rtol=0, atol=1e-8)
+
+
+# ----------------------------------------------------------------------------
+# every message names its argument
+# ----------------------------------------------------------------------------
+
+
+def _arm2():
+    from robolib.models import planar_2link
+
+    return planar_2link(1.0, 0.6, 2.0, 1.0)
+
+
+_ARM2 = _arm2()
+_PATH2 = ctl.quintic_trajectory([0.0, 0.0], [0.5, -0.5], 0.1)
+_LAW_CALL = dict(model=_ARM2, q=[0.1, 0.2], qd=[0.1, 0.2], q_d=[0.2, 0.1], qd_d=[0.1, 0.2], qdd_d=[0.1, 0.2],
+                 kp=10.0, kv=[1.0, 2.0], gravity=[0.0, -9.81, 0.0])
+#: A valid call of each public function, by keyword; each numeric argument in turn is then made bad.
+_VALID_CALLS = [
+    (ctl.characteristic_roots, dict(m=1.0, b=2.0, k=5.0)),
+    (ctl.natural_frequency, dict(m=1.0, k=16.0)),
+    (ctl.damping_ratio, dict(m=1.0, b=2.0, k=16.0)),
+    (ctl.classify, dict(m=1.0, b=2.0, k=16.0)),
+    (ctl.free_response, dict(m=1.0, b=2.0, k=16.0, x0=1.0, xd0=0.0, t=[0.0, 0.5])),
+    (ctl.peak_overshoot, dict(zeta=0.5)),
+    (ctl.closed_loop, dict(m=1.0, b=1.0, k=1.0, kp=15.0, kv=7.0)),
+    (ctl.critical_gains, dict(m=1.0, b=1.0, k=1.0, stiffness=16.0)),
+    (ctl.gains_for, dict(m=1.0, b=0.0, k=0.0, wn=10.0, zeta=0.5)),
+    (ctl.steady_state_error, dict(kp=10.0, f_dist=2.0, m=2.0, ki=0.0)),
+    (ctl.pid_roots, dict(kp=11.0, kv=6.0, ki=6.0)),
+    (ctl.pid_is_stable, dict(kp=11.0, kv=6.0, ki=6.0)),
+    (ctl.time_grid, dict(duration=1.0, dt=0.25)),
+    (ctl.rk4, dict(fun=lambda t, y: -y, y0=[1.0], t=[0.0, 0.5, 1.0])),
+    (ctl.pd_control, dict(m=1.0, b=1.0, k=1.0, kp=15.0, kv=7.0, x0=1.0, xd0=0.0, f_dist=0.0, duration=0.1, dt=0.05)),
+    (ctl.servo, dict(m=1.0, b=0.0, k=0.0, kp=100.0, kv=20.0, ki=1.0, reference=1.0, x0=0.0, xd0=0.0, f_dist=0.0,
+                     model=(1.0, 0.0, 0.0), duration=0.1, dt=0.05)),
+    (ctl.computed_torque_law, _LAW_CALL),
+    (ctl.feedforward_law, _LAW_CALL),
+    (ctl.computed_torque, dict(arm=_ARM2, reference=_PATH2, kp=10.0, kv=[1.0, 2.0], q0=[0.1, 0.2], qd0=[0.1, 0.2],
+                               model=_ARM2, law="feedforward", gravity=[0.0, -9.81, 0.0], duration=0.1, dt=0.05)),
+]
+_NOT_NUMBERS = {"fun", "model", "arm", "law"}
+#: Arguments that take any shape: free_response's t and rk4's y0.
+_ANY_SHAPE = {("free_response", "t"), ("rk4", "y0")}
+
+
+@pytest.mark.parametrize("f, kwargs", valid_calls_params(_VALID_CALLS))
+def test_each_valid_call_of_the_message_table_runs(f, kwargs):
+    f(**kwargs)
+
+
+@pytest.mark.parametrize("f, kwargs, name, bad", bad_arguments(_VALID_CALLS, _NOT_NUMBERS, _ANY_SHAPE))
+def test_every_bad_argument_is_named_first_in_its_message(f, kwargs, name, bad):
+    assert_named_first(f, kwargs, name, bad)
+
+
+def test_the_arm_model_law_and_reference_of_computed_torque_are_named_in_their_messages():
+    from robolib.models import planar_3link
+
+    kw = dict(_VALID_CALLS[-1][1])
+    with pytest.raises(TypeError, match=r"^arm must be a SerialArm, got str$"):
+        ctl.computed_torque(**{**kw, "arm": "the arm"})
+    with pytest.raises(TypeError, match=r"^model must be a SerialArm, got str$"):
+        ctl.computed_torque(**{**kw, "model": "the arm"})
+    with pytest.raises(ValueError, match=r"^model must have the arm's 2 joints, got 3$"):
+        ctl.computed_torque(**{**kw, "model": planar_3link(1.0, 1.0, 1.0)})
+    with pytest.raises(ValueError, match=r"^law must be 'computed-torque' or 'feedforward', got 'pid'$"):
+        ctl.computed_torque(**{**kw, "law": "pid"})
+    with pytest.raises(TypeError) as err:
+        ctl.computed_torque(**{**kw, "reference": 1.0})
+    assert str(err.value) == "reference must be a callable t -> (q_d, qd_d, qdd_d), such as a Trajectory"
+    for law in (ctl.computed_torque_law, ctl.feedforward_law):
+        with pytest.raises(TypeError, match=r"^model must be a SerialArm, got str$"):
+            law(**{**_LAW_CALL, "model": "arm"})
+
+
+def test_servo_names_a_model_that_is_not_three_numbers():
+    with pytest.raises(ValueError, match=r"^model must be \(m, b, k\), got \(1, 2\)$"):
+        ctl.servo(1.0, 0.0, 0.0, 10.0, 5.0, model=(1, 2))
+
+
+def _bad_output(j, value):
+    """A reference for t -> (x_d, x_d', x_d'') = (t, 1, 0) whose output j is replaced by value(t)."""
+
+    def reference(t):
+        out = [np.asarray(t, dtype=float), np.ones_like(t), np.zeros_like(t)]
+        out[j] = value(t)
+        return tuple(out)
+
+    return reference
+
+
+@pytest.mark.parametrize("j, name", [(0, "x_d"), (1, "xd_d"), (2, "xdd_d")])
+def test_a_bad_reference_output_is_named_in_the_message(j, name):
+    cases = [
+        (lambda t: "x", TypeError, "must be numeric"),
+        (lambda t: np.full(np.shape(t), np.nan), ValueError, "must be finite"),
+        (lambda t: np.zeros(3), ValueError, r"must start with the shape of t"),
+    ]
+    for value, exc, words in cases:
+        with pytest.raises(exc, match=rf"^reference\(t\)'s {name} {words}"):
+            ctl.servo(1.0, 0.0, 0.0, 100.0, 20.0, reference=_bad_output(j, value), duration=0.01, dt=0.005)
+
+
+def test_a_reference_must_return_a_tuple_of_three():
+    """The docstring: TypeError if reference(t) 'does not return a tuple of three arrays' (a list does not do)."""
+    for ref in (lambda t: [t, np.ones_like(t), np.zeros_like(t)], lambda t: (t, np.ones_like(t))):
+        with pytest.raises(TypeError, match=r"^reference\(t\) must return a tuple \(x_d, xd_d, xdd_d\)$"):
+            ctl.servo(1.0, 0.0, 0.0, 100.0, 20.0, reference=ref, duration=0.01, dt=0.005)
+
+
+@pytest.mark.parametrize("name", ["q0", "qd0"])
+@pytest.mark.parametrize("value", [[0.1, 0.2, 0.3], [[0.1, 0.2]]])
+def test_computed_torque_names_an_initial_state_of_the_wrong_shape(name, value):
+    """Found by the message table: numpy's reshape used to refuse a wrong size without naming the argument."""
+    kw = dict(_VALID_CALLS[-1][1])
+    with pytest.raises(ValueError, match=rf"^{name} must have shape \(2,\), got shape {re.escape(str(np.shape(value)))}$"):
+        ctl.computed_torque(**{**kw, name: value})
+
+
+# ----------------------------------------------------------------------------
+# simulations: defaults and every field of the Response
+# ----------------------------------------------------------------------------
+
+
+def _assert_default_grid(r, duration, dt):
+    """The grid 0, dt, ..., duration (time_grid's docstring)."""
+    n = int(round(duration / dt))
+    assert len(r.t) == n + 1
+    np.testing.assert_allclose(r.t, np.arange(n + 1) * dt, rtol=0, atol=1e-12)
+
+
+def test_pd_control_defaults_and_its_response():
+    """Defaults xd0 = 0, f_dist = 0, duration = 3 s, dt = 1 ms: the notes' loop (1 + 4t) e^{-4t} (k' = 16, b' = 8)."""
+    r = ctl.pd_control(1.0, 1.0, 1.0, 15.0, 7.0, x0=1.0)
+    _assert_default_grid(r, 3.0, 1e-3)
+    x = (1 + 4 * r.t) * np.exp(-4 * r.t)  # critically damped, x(0) = 1, x'(0) = 0, worked by hand
+    xd = -16 * r.t * np.exp(-4 * r.t)
+    np.testing.assert_allclose(r.x, x, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(r.xd, xd, rtol=0, atol=1e-8)
+    np.testing.assert_allclose(r.f, -15.0 * x - 7.0 * xd, rtol=0, atol=1e-7)  # f = -kp x - kv x' (docstring)
+    for a in (r.x_des, r.xd_des, r.xdd_des, r.integral):
+        assert a.shape == r.t.shape and not np.any(a)
+    assert r.label == "PD regulation"
+    assert repr(r) == "Response(PD regulation, 3001 samples over 3 s, x 3001)"
+
+
+def test_servo_defaults_hold_x_at_zero():
+    """Defaults ki = 0, reference None (hold x = 0), f_dist = 0, duration 3 s, dt 1 ms.
+
+    From x0 = 0.5 the error e = -x obeys e'' + 20 e' + 100 e = 0: e = -0.5 (1 + 10 t) e^{-10 t} by hand.
+    """
+    r = ctl.servo(2.0, 0.5, 3.0, 100.0, 20.0, x0=0.5)
+    _assert_default_grid(r, 3.0, 1e-3)
+    assert r.label == "PD servo"
+    for a in (r.x_des, r.xd_des, r.xdd_des):
+        assert a.shape == r.t.shape and not np.any(a)
+    np.testing.assert_allclose(r.e, -0.5 * (1 + 10 * r.t) * np.exp(-10 * r.t), rtol=0, atol=1e-9)
+    # integral of e from 0 to t, by hand: -0.5 [ (1 - e^{-10t}) / 10 + (1 - (1 + 10 t) e^{-10 t}) / 10 ]
+    ez = np.exp(-10 * r.t)
+    np.testing.assert_allclose(r.integral, -0.05 * ((1 - ez) + (1 - (1 + 10 * r.t) * ez)), rtol=0, atol=1e-9)
+    assert repr(ctl.servo(1.0, 0.0, 0.0, 100.0, 20.0, reference=1.0, x0=0.0, duration=1.0, dt=0.01)) == (
+        "Response(PD servo, 101 samples over 1 s, x 101)")  # the Response docstring's example
+
+
+def _sine(t, amplitude=0.3, w=5.0):
+    """x_d = A sin(w t) and its derivatives, by hand."""
+    t = np.asarray(t, dtype=float)
+    return amplitude * np.sin(w * t), amplitude * w * np.cos(w * t), -amplitude * w * w * np.sin(w * t)
+
+
+def test_servo_starts_on_the_reference_by_default():
+    """x(0) = x_d(0) = 0 and x'(0) = x_d'(0) = A w = 1.5 by default, so with an exact model e stays 0."""
+    r = ctl.servo(1.5, 0.4, 3.0, 64.0, 16.0, reference=_sine, duration=1.0, dt=0.01)
+    assert r.x[0] == 0.0 and r.xd[0] == 1.5
+    assert np.max(np.abs(r.e)) < 1e-6 and np.max(np.abs(r.ed)) < 1e-5  # RK4's truncation error only
+
+
+def test_servo_matches_solve_ivp_in_every_field():
+    """A model error in all of m, b, k, an integral term, a disturbance and an off-reference start, against
+    solve_ivp of the plant m x'' + b x' + k x = f - f_dist under f = m^ f' + b^ x' + k^ x (the docstring)."""
+    m, b, k, kp, kv, ki, f_dist = 1.5, 0.4, 3.0, 64.0, 16.0, 0.5, 0.7
+    mh, bh, kh = 1.2, 0.9, 2.0
+
+    def force(t, x, v, z):
+        xr, vr, ar = _sine(t)
+        return mh * (ar + kv * (vr - v) + kp * (xr - x) + ki * z) + bh * v + kh * x
+
+    def f(t, y):
+        x, v, z = y
+        return [v, (force(t, x, v, z) - f_dist - b * v - k * x) / m, _sine(t)[0] - x]
+
+    r = ctl.servo(m, b, k, kp, kv, ki=ki, reference=_sine, x0=0.1, xd0=-0.2, f_dist=f_dist, model=(mh, bh, kh),
+                  duration=2.0, dt=2e-3)
+    ref = solve_ivp(f, (0, 2), [0.1, -0.2, 0.0], t_eval=r.t, rtol=1e-11, atol=1e-12, method="DOP853").y
+    np.testing.assert_allclose(r.x, ref[0], rtol=0, atol=1e-8)
+    np.testing.assert_allclose(r.xd, ref[1], rtol=0, atol=1e-7)
+    np.testing.assert_allclose(r.integral, ref[2], rtol=0, atol=1e-9)
+    for got, want in zip((r.x_des, r.xd_des, r.xdd_des), _sine(r.t)):
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(r.f, force(r.t, *ref), rtol=0, atol=1e-5)
+    assert r.label == "PID servo"  # any ki > 0, here 0.5
+
+
+def test_servo_gains_are_checked_as_the_unit_mass_loop():
+    """b' = kv and k' = kp must not be negative whatever the plant's b, k (docstring); zero is allowed."""
+    for kp, kv, word in [(10.0, -0.5, "kv"), (-0.5, 10.0, "kp")]:
+        with pytest.raises(ValueError, match=rf"^{word} = -0.5 makes"):
+            ctl.servo(1.0, 5.0, 5.0, kp, kv, duration=0.01, dt=0.005)
+    r = ctl.servo(1.0, 0.0, 0.0, 0.0, 0.0, reference=None, x0=0.2, xd0=0.0, duration=0.01, dt=0.005)
+    np.testing.assert_allclose(r.x, 0.2, rtol=0, atol=1e-15)  # no gain, no force: the block stays put
+
+
+def test_response_repr_names_the_servo_its_samples_span_and_shape():
+    t = np.array([0.0, 0.25, 0.5])
+    z = np.zeros((3, 2))
+    r = ctl.Response(t, z, z, z, z, z, z, z)
+    assert repr(r) == "Response(servo, 3 samples over 0.5 s, x 3x2)"  # an unlabelled Response is a "servo"
+    r = ctl.Response(t, z, z, z, z, z, z, z, label="PD servo")
+    assert repr(r) == "Response(PD servo, 3 samples over 0.5 s, x 3x2)"
+
+
+def test_computed_torque_duration_defaults_to_one_and_a_half_tf_and_dt_to_5_ms(arm):
+    """Docstring: duration 1.5 reference.tf (1.5 s without a tf), dt 0.005 s, law computed-torque."""
+    path = ctl.quintic_trajectory([0.0, 0.0], [0.5, -0.5], 0.4)
+    r = ctl.computed_torque(arm, path, kp=100.0, kv=20.0)
+    _assert_default_grid(r, 0.6, 0.005)
+    assert r.label == "computed-torque"
+    no_tf = ctl.computed_torque(arm, lambda t: path(t), kp=100.0, kv=20.0)
+    _assert_default_grid(no_tf, 1.5, 0.005)
+
+
+def test_feedforward_simulation_matches_solve_ivp_in_every_field(arm):
+    """law="feedforward" with a wrong model, per-joint gains and an off-path start (q0 and qd0), against solve_ivp
+    of tau = M^(q_d) q_d'' + V^ + G^ (Newton-Euler on the model) + Kp e + Kv e' driving the true arm."""
+    from scipy.integrate import cumulative_trapezoid
+
+    from robolib import dynamics
+    from robolib.models import planar_2link
+
+    model = planar_2link(1.0, 0.8, 2.0, 1.2)
+    path = ctl.quintic_trajectory([0.0, 0.0], [1.0, -0.5], 0.5)
+    kp, kv = np.array([100.0, 64.0]), np.array([20.0, 16.0])
+    q0, qd0 = np.array([0.1, -0.05]), np.array([0.3, -0.2])
+
+    def tau(t, q, qd):
+        qr, vr, ar = (np.reshape(a, 2) for a in path(np.array([t])))
+        return dynamics.newton_euler(model, qr, vr, ar, gravity=G) + kp * (qr - q) + kv * (vr - qd)
+
+    def f(t, y):
+        q, qd = y[:2], y[2:]
+        return np.concatenate([qd, dynamics.forward_dynamics(arm, q, qd, tau(t, q, qd), G)])
+
+    r = ctl.computed_torque(arm, path, kp=kp, kv=kv, q0=q0, qd0=qd0, model=model, law="feedforward",
+                            duration=0.5, dt=0.0025)
+    ref = solve_ivp(f, (0, 0.5), np.concatenate([q0, qd0]), t_eval=r.t, rtol=1e-10, atol=1e-12, method="DOP853").y
+    np.testing.assert_allclose(r.q, ref[:2].T, rtol=0, atol=1e-7)
+    np.testing.assert_allclose(r.qd, ref[2:].T, rtol=0, atol=5e-6)  # RK4: 2.9e-5 at dt = 5 ms, 1.6e-6 at 2.5 ms
+    for got, want in zip((r.x_des, r.xd_des, r.xdd_des), path(r.t)):
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-12)
+    assert r.f.shape == (201, 2)
+    want = np.array([tau(t, q, qd) for t, q, qd in zip(r.t, r.q, r.qd)])
+    np.testing.assert_allclose(r.f, want, rtol=0, atol=1e-9)
+    # the running integral of e = q_d - q, trapezoidal (scipy's), from 0
+    np.testing.assert_allclose(r.integral, cumulative_trapezoid(path(r.t)[0] - ref[:2].T, r.t, axis=0, initial=0),
+                               rtol=0, atol=1e-8)
+    assert r.label == "feedforward"
+    assert repr(r) == "Response(feedforward, 201 samples over 0.5 s, x 201x2)"
+
+
+def test_gains_for_defaults_to_critical_damping():
+    """zeta = 1 by default: kp = wn^2 = 100 and kv = 2 wn = 20 for the unit mass (the docstring's example)."""
+    assert ctl.gains_for(1, 0, 0, 10) == (100.0, 20.0)
+    assert ctl.gains_for(2, 1, 3, 5) == (2 * 25 - 3, 2 * 2 * 5 - 1)  # m wn^2 - k, 2 zeta m wn - b, by hand
+
+
+def test_pid_roots_are_complex_and_ordered_as_documented():
+    """(s + 1)(s + 2)(s + 3) and (s + 2)(s^2 + 2 s + 5), the docstring's factorizations: a complex array even
+    for real roots, by decreasing real part, and of a pair the positive imaginary part first."""
+    r = ctl.pid_roots(11, 6, 6)
+    assert r.dtype == np.complex128
+    np.testing.assert_allclose(r, [-1.0, -2.0, -3.0], rtol=0, atol=1e-9)
+    r = ctl.pid_roots(9, 4, 10)
+    np.testing.assert_allclose(r, [-1 + 2j, -1 - 2j, -2.0], rtol=0, atol=1e-9)
+
+
+def test_characteristic_roots_print_as_in_their_docstring():
+    """The docstring's three examples, printed: the repeated root as two equal roots with +0 imaginary parts."""
+    assert repr(ctl.characteristic_roots(1, 5, 6)) == "array([-2.+0.j, -3.+0.j])"
+    assert repr(ctl.characteristic_roots(1, 2, 5)) == "array([-1.+2.j, -1.-2.j])"
+    assert repr(ctl.characteristic_roots(1, 8, 16)) == "array([-4.+0.j, -4.+0.j])"
+
+
+def test_pd_control_disturbance_pushes_towards_minus_x():
+    """f_dist is subtracted in the plant (docstring): with k' = 16, b' = 8, y = x + f_dist / k' obeys
+    y'' + 8 y' + 16 y = 0 from y(0) = 0.25, y'(0) = 0, so x = -0.25 + 0.25 (1 + 4t) e^{-4t} (by hand)."""
+    r = ctl.pd_control(1.0, 1.0, 1.0, 15.0, 7.0, x0=0.0, f_dist=4.0, duration=2.0, dt=1e-3)
+    np.testing.assert_allclose(r.x, -0.25 + 0.25 * (1 + 4 * r.t) * np.exp(-4 * r.t), rtol=0, atol=1e-9)

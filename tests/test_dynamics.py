@@ -1,13 +1,12 @@
 """Tests of robolib.dynamics (Chapter 6)."""
 
-import re
-
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 from arm_strategies import angle, dh_links
+from message_table import assert_named_first, bad_arguments, valid_calls_params
 
 from robolib.dynamics import (
     FloatDynamics,
@@ -503,42 +502,28 @@ _VALID_CALLS = [
     (configuration_space, dict(arm=_A2, q=[0.1, 0.2], gravity=_Z3)),
     (velocity_products, dict(qd=[0.1, 0.2])),
     (forward_dynamics, dict(arm=_A2, q=[0.1, 0.2], qd=[0.1, 0.2], tau=[0.1, 0.2], gravity=_Z3, f_tip=_Z3, n_tip=_Z3)),
+    # the batch path (and the one with friction), which validates apart from the float path of one pose
+    (forward_dynamics, dict(arm=_A2, q=[[0.1, 0.2]] * 2, qd=[[0.1, 0.2]] * 2, tau=[[0.1, 0.2]] * 2, gravity=_Z3,
+                            f_tip=_Z3, n_tip=_Z3)),
+    (forward_dynamics, dict(arm=_A2, q=[0.1, 0.2], qd=[0.1, 0.2], tau=[0.1, 0.2], gravity=_Z3, f_tip=_Z3, n_tip=_Z3,
+                            friction=lambda q, qd: np.zeros(2))),
     (simulate, dict(arm=_A2, torque=[0.1, 0.2], q0=[0.1, 0.2], qd0=[0.1, 0.2], dt=0.01, duration=0.05,
                     gravity=_Z3, progress=False)),
     (kinetic_energy, dict(arm=_A2, q=[0.1, 0.2], qd=[0.1, 0.2])),
     (potential_energy, dict(arm=_A2, q=[0.1, 0.2], gravity=_Z3)),
     (total_energy, dict(arm=_A2, q=[0.1, 0.2], qd=[0.1, 0.2], gravity=_Z3)),
 ]
-_NOT_NUMBERS = {"arm", "progress"}
+_NOT_NUMBERS = {"arm", "progress", "friction"}
 
 
-def _bad_values(value):
-    """A string, NaN in every entry, and (for an array) the array with two more axes, a shape nothing takes."""
-    if np.ndim(value) == 0:
-        return ["x", float("nan")]
-    a = np.asarray(value, dtype=float)
-    return ["x", np.full(a.shape, np.nan), a[None, ..., None]]
-
-
-_BAD_ARGUMENTS = [
-    pytest.param(f, kwargs, name, bad, id=f"{f.__name__}-{name}-{i}")
-    for f, kwargs in _VALID_CALLS
-    for name in kwargs
-    if name not in _NOT_NUMBERS
-    for i, bad in enumerate(_bad_values(kwargs[name]))
-]
-
-
-@pytest.mark.parametrize("f, kwargs", [pytest.param(f, k, id=f.__name__) for f, k in _VALID_CALLS])
+@pytest.mark.parametrize("f, kwargs", valid_calls_params(_VALID_CALLS))
 def test_each_valid_call_of_the_message_table_runs(f, kwargs):
     f(**kwargs)
 
 
-@pytest.mark.parametrize("f, kwargs, name, bad", _BAD_ARGUMENTS)
+@pytest.mark.parametrize("f, kwargs, name, bad", bad_arguments(_VALID_CALLS, _NOT_NUMBERS))
 def test_every_bad_argument_is_named_first_in_its_message(f, kwargs, name, bad):
-    with pytest.raises((TypeError, ValueError)) as err:
-        f(**{**kwargs, name: bad})
-    assert re.match(rf"{name}\b", str(err.value)), str(err.value)
+    assert_named_first(f, kwargs, name, bad)
 
 
 def test_check_inertia_names_the_argument_it_is_given():
@@ -632,3 +617,73 @@ def test_a_batch_of_velocity_terms_is_craigs_closed_form_row_by_row():
 def test_simulate_names_a_torque_function_that_returns_nonsense(value, error, message):
     with pytest.raises(error, match=message):
         simulate(_A2, lambda t, q, qd: value, [0, 0], [0, 0], 0.01, 0.05, progress=False)
+
+
+_A3 = planar_3link(1.0, 0.8, 0.5)
+
+
+def _spatial_3link():
+    """Three revolute links with twists and offsets, mass properties off every axis: nothing cancels."""
+    return SerialArm([
+        Link(0.0, 0.0, 0.1, mass=2.0, com=(0.2, 0.05, -0.03), inertia=box_inertia(2.0, 0.4, 0.1, 0.12)),
+        Link(np.pi / 2, 0.1, 0.0, mass=1.5, com=(0.3, -0.02, 0.04), inertia=box_inertia(1.5, 0.5, 0.08, 0.1)),
+        Link(-np.pi / 3, 0.5, 0.05, mass=0.8, com=(0.1, 0.03, 0.02), inertia=box_inertia(0.8, 0.25, 0.06, 0.07)),
+    ], tool=transform(rotx(0.3), [0.1, 0.02, 0.0]))
+
+
+def test_forward_dynamics_inverts_newton_euler_with_gravity_and_a_load_at_the_hand():
+    """tau = RNEA(q, qd, FD(q, qd, tau)) with every argument non-zero: one pose, a batch, and with friction."""
+    arm = _spatial_3link()
+    rng = np.random.default_rng(11)
+    q, qd, tau = rng.uniform(-2, 2, (3, 4, 3))
+    g, f_tip, n_tip = [0.5, -9.0, 1.5], [3.0, -1.0, 2.0], [0.4, 0.7, -0.2]
+    for i in range(4):  # one pose at a time: the float path
+        qdd = forward_dynamics(arm, q[i], qd[i], tau[i], g, f_tip, n_tip)
+        np.testing.assert_allclose(newton_euler(arm, q[i], qd[i], qdd, g, f_tip, n_tip), tau[i], rtol=0, atol=1e-9)
+    qdd = forward_dynamics(arm, q, qd, tau, g, f_tip, n_tip)  # the batch path
+    assert qdd.shape == (4, 3)
+    np.testing.assert_allclose(newton_euler(arm, q, qd, qdd, g, f_tip, n_tip), tau, rtol=0, atol=1e-9)
+    # per-row gravity and loads, shape (m, 3)
+    G, Ft, Nt = rng.uniform(-5, 5, (3, 4, 3))
+    qdd = forward_dynamics(arm, q, qd, tau, G, Ft, Nt)
+    for i in range(4):
+        np.testing.assert_allclose(newton_euler(arm, q[i], qd[i], qdd[i], G[i], Ft[i], Nt[i]), tau[i], rtol=0, atol=1e-9)
+
+
+def test_forward_dynamics_with_friction_on_a_batch_calls_it_with_the_batch():
+    arm = _spatial_3link()
+    rng = np.random.default_rng(12)
+    q, qd, tau = rng.uniform(-2, 2, (3, 4, 3))
+    seen = []
+
+    def friction(q, qd):
+        seen.append((np.shape(q), np.shape(qd)))
+        return 0.3 * np.asarray(qd) + 0.1 * np.sin(q)
+
+    qdd = forward_dynamics(arm, q, qd, tau, friction=friction)
+    assert seen == [((4, 3), (4, 3))] and qdd.shape == (4, 3)
+    np.testing.assert_allclose(newton_euler(arm, q, qd, qdd) + friction(q, qd), tau, rtol=0, atol=1e-9)
+    one = forward_dynamics(arm, q[1], qd[1], tau[1], friction=friction)
+    assert seen[-1] == ((3,), (3,)) and one.shape == (3,)
+    np.testing.assert_allclose(newton_euler(arm, q[1], qd[1], one) + friction(q[1], qd[1]), tau[1], rtol=0, atol=1e-9)
+
+
+def test_forward_dynamics_takes_gravity_and_loads_per_row_only_for_a_batch():
+    """(3,) always; (m, 3) for a batch of m > 1; anything else is refused with the shapes it would take."""
+    arm = _spatial_3link()
+    rng = np.random.default_rng(13)
+    q, qd, tau = rng.uniform(-2, 2, (3, 2, 3))
+    G, Ft, Nt = rng.uniform(-5, 5, (3, 2, 3))
+    qdd = forward_dynamics(arm, q, qd, tau, G, Ft, Nt)  # m = 2: one gravity and one load per row
+    for i in range(2):
+        np.testing.assert_allclose(newton_euler(arm, q[i], qd[i], qdd[i], G[i], Ft[i], Nt[i]), tau[i], rtol=0, atol=1e-9)
+    with pytest.raises(ValueError, match=r"^gravity must have shape \(3,\) or \(2, 3\), got shape \(3, 3\)$"):
+        forward_dynamics(arm, q, qd, tau, np.zeros((3, 3)))
+    # one pose, with friction (the path that validates the loads as arrays): only (3,)
+    friction = lambda q, qd: 0.2 * qd  # noqa: E731
+    for name in ("gravity", "f_tip", "n_tip"):
+        with pytest.raises(ValueError, match=rf"^{name} must have shape \(3,\), got shape \(1, 3\)$"):
+            forward_dynamics(arm, q[0], qd[0], tau[0], friction=friction, **{name: np.zeros((1, 3))})
+    qdd = forward_dynamics(arm, q[0], qd[0], tau[0], G[0], Ft[0], Nt[0], friction=friction)
+    np.testing.assert_allclose(newton_euler(arm, q[0], qd[0], qdd, G[0], Ft[0], Nt[0]) + 0.2 * qd[0], tau[0],
+                               rtol=0, atol=1e-9)

@@ -687,3 +687,30 @@ def test_forward_dynamics_takes_gravity_and_loads_per_row_only_for_a_batch():
     qdd = forward_dynamics(arm, q[0], qd[0], tau[0], G[0], Ft[0], Nt[0], friction=friction)
     np.testing.assert_allclose(newton_euler(arm, q[0], qd[0], qdd, G[0], Ft[0], Nt[0]) + 0.2 * qd[0], tau[0],
                                rtol=0, atol=1e-9)
+
+
+def test_a_batch_of_mass_matrices_is_craigs_closed_form_row_by_row():
+    """Craig eq. 6.60 (point masses at the link ends), for each q of a batch."""
+    l1, l2, m1, m2 = 1.0, 0.6, 2.0, 1.0
+    q = np.random.default_rng(8).uniform(-3, 3, (6, 2))
+    c2 = np.cos(q[:, 1])
+    M11 = l2**2 * m2 + 2 * l1 * l2 * m2 * c2 + l1**2 * (m1 + m2)
+    M12 = l2**2 * m2 + l1 * l2 * m2 * c2
+    want = np.stack([np.column_stack([M11, M12]), np.column_stack([M12, np.full(6, l2**2 * m2)])], axis=1)
+    got = mass_matrix(_A2, q)
+    assert got.shape == (6, 2, 2)
+    np.testing.assert_allclose(got, want, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("links", [
+    [Link(0, 0, 0)],  # one massless link: M = [[0]]
+    [Link(0, 0, 0, mass=1.0, com=(0.5, 0, 0)), Link(0, 1, 0)],  # the outer link massless: det M = 0 exactly
+    [Link(0, 0, 0, mass=1.0, com=(0.5, 0, 0)), Link(0, 1, 0, mass=1.0, com=(0.5, 0, 0)), Link(0, 1, 0)],
+], ids=["one link", "two links", "three links"])
+def test_forward_dynamics_refuses_a_singular_mass_matrix_by_name(links):
+    """A link that nothing moves is massless: no acceleration follows from the torques (Craig eq. 6.115)."""
+    arm = SerialArm(links)
+    n = arm.n
+    with pytest.raises(ValueError, match=r"^the mass matrix is singular at q = \[0\.0(, 0\.0)*\]: give every moving "
+                                         r"link some mass or inertia$"):
+        forward_dynamics(arm, np.zeros(n), np.zeros(n), np.ones(n))

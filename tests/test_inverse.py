@@ -1,6 +1,7 @@
 """Tests of robolib.inverse (Craig Chapter 4): the planar arm, the PUMA 560 closed form, and numeric IK."""
 
 import math
+import os
 from dataclasses import replace
 
 import numpy as np
@@ -348,7 +349,9 @@ def test_geometric_jacobian_is_deprecated_but_still_answers():
     np.testing.assert_array_equal(T, fk(arm, q))
     with pytest.warns(DeprecationWarning) as caught:
         geometric_jacobian(arm, q)
-    assert caught[0].filename == __file__  # stacklevel=2: it names the line that called it, in this file
+    # stacklevel=2: the warning names the caller, not robolib.  (Not "== __file__": under mutation testing,
+    # mutmut's trampoline is the caller.)
+    assert os.path.basename(os.path.dirname(caught[0].filename)) != "robolib"
 
 
 def test_a_four_decimal_target_gives_the_same_solutions_singly_and_in_a_batch_and_numerically():

@@ -40,3 +40,14 @@ def dh_links(draw, max_links, massive=False):
             )
         )
     return links
+
+
+#: Every joint of the PUMA 560 and each of its two limits, (joint, 0 for the lower or 1 for the upper).
+JOINT_LIMITS = [(joint, side) for joint in range(6) for side in (0, 1)]
+
+
+def on_limit(arm, joint, side, q_deg=(10.0, -40.0, 30.0, 20.0, 30.0, 40.0)):
+    """A configuration of ``arm`` (rad) with ``joint`` exactly on its lower (side 0) or upper (side 1) limit."""
+    q = np.radians(q_deg)
+    q[joint] = arm.qlim[joint, side]
+    return q

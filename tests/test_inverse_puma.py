@@ -10,6 +10,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from arm_strategies import JOINT_LIMITS, on_limit
 
 from robolib.inverse import REACH_TOL, ik_puma560, ik_puma560_batch
 from robolib.kinematics import SerialArm, fk
@@ -197,12 +198,10 @@ def test_reach_tol_is_relative_to_the_squared_sum_of_the_lengths(make, factor, r
         assert ik_puma560(WIDE, T, within_limits=False) == [] and not ok.any()
 
 
-@pytest.mark.parametrize("joint", range(6))
-@pytest.mark.parametrize("side", [0, 1])
+@pytest.mark.parametrize("joint, side", JOINT_LIMITS)
 def test_a_pose_with_a_joint_on_its_limit_keeps_that_solution_within_the_limits(joint, side):
     """The solution comes back a few ulps either side of the limit (joint 1 at -160 deg: 4e-16 rad past it)."""
-    q = np.radians([10.0, -40.0, 30.0, 20.0, 30.0, 40.0])
-    q[joint] = ARM.qlim[joint, side]
+    q = on_limit(ARM, joint, side)
     T = fk(ARM, q)
     sols = ik_puma560(ARM, T, within_limits=True)
     assert min(np.max(np.abs(wrap_angle(np.asarray(s) - q))) for s in sols) < 1e-12

@@ -15,6 +15,7 @@ import re
 
 import numpy as np
 import pytest
+from arm_strategies import JOINT_LIMITS, on_limit
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
@@ -796,12 +797,10 @@ def test_a_start_on_its_joint_limits_is_within_them_and_one_beyond_is_refused():
         tr.joint_path(ARM, tr.cartesian_line(fk(ARM, q), fk(ARM, q), 3), q_start=beyond)
 
 
-@pytest.mark.parametrize("joint", range(6))
-@pytest.mark.parametrize("side", [0, 1])
+@pytest.mark.parametrize("joint, side", JOINT_LIMITS)
 def test_a_path_that_holds_a_start_on_a_joint_limit_is_followed_to_its_end(joint, side):
     """The pose's solutions come back a few ulps either side of the limit, and still count as on it."""
-    q = np.radians([10.0, -40.0, 20.0, 15.0, 30.0, 25.0])
-    q[joint] = ARM.qlim[joint, side]
+    q = on_limit(ARM, joint, side, (10.0, -40.0, 20.0, 15.0, 30.0, 25.0))
     T = fk(ARM, q)
     path = tr.joint_path(ARM, np.array([T, T, T]), q_start=q)
     assert path.feasible and path.followed == 3 and path.problems == ()

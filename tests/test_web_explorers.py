@@ -12,7 +12,6 @@ Chapter 11, the histogram and the 2-D FFT.  tests/browser/test_explorers.py
 does the same through the sliders of the built pages.
 """
 
-import itertools
 import json
 import re
 import shutil
@@ -24,6 +23,7 @@ import matplotlib
 matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+from arm_strategies import JOINT_LIMITS, on_limit  # noqa: E402
 
 from robolib import control as ctl  # noqa: E402
 from robolib import transforms as tf  # noqa: E402
@@ -210,11 +210,8 @@ def test_the_page_ik_is_robolibs():
     Ts = fk(arm, random_configurations(arm, 150, seed=2))
     far = Ts[0].copy()
     far[:3, 3] = [2.0, 0.0, 0.0]
-    on_limits = []  # each joint on each of its limits: the solutions come back a few ulps to either side
-    for joint, side in itertools.product(range(6), range(2)):
-        q = np.radians([10.0, -40.0, 30.0, 20.0, 30.0, 40.0])
-        q[joint] = arm.qlim[joint, side]
-        on_limits.append(fk(arm, q))
+    # each joint on each of its limits: the solutions come back a few ulps to either side
+    on_limits = [fk(arm, on_limit(arm, joint, side)) for joint, side in JOINT_LIMITS]
     Ts = list(Ts) + [far] + on_limits
     got = node([["ikPuma560", [spec, params, T.tolist()]] for T in Ts])
     assert len(got[-12]) == len(ik_puma560(arm, on_limits[0])) == 2  # joint 1 at -160 deg keeps its solution

@@ -574,7 +574,7 @@ def test_simulate_with_friction_is_the_dynamics_with_the_friction_torque_taken_o
         return np.array([0.6, 0.3]) * qd + 0.2 * np.sin(q) * qd
 
     def tau(t, q, qd):
-        return np.array([4.0 * np.cos(3.0 * t), 1.0 + q[0]])
+        return np.array([4.0 * np.cos(3.0 * t), 1.0 + q[0] - 0.5 * qd[1]])
 
     q0, qd0 = [0.3, -0.2], [0.5, -1.0]
     sim = simulate(arm, tau, q0, qd0, 0.005, 1.0, gravity=g, friction=friction, progress=False)
@@ -714,3 +714,69 @@ def test_forward_dynamics_refuses_a_singular_mass_matrix_by_name(links):
     with pytest.raises(ValueError, match=r"^the mass matrix is singular at q = \[0\.0(, 0\.0)*\]: give every moving "
                                          r"link some mass or inertia$"):
         forward_dynamics(arm, np.zeros(n), np.zeros(n), np.ones(n))
+
+
+class _RecordingBar:
+    """Stands in for tqdm: records how it was made, each update, and whether it was closed."""
+
+    made = []
+
+    def __init__(self, **kwargs):
+        self.kwargs, self.n, self.updates, self.closed = kwargs, 0, [], False
+        _RecordingBar.made.append(self)
+
+    def update(self, k):
+        self.updates.append(k)
+        self.n += k
+
+    def close(self):
+        self.closed = True
+
+
+@pytest.mark.parametrize("progress, steps, shown, delay", [
+    (True, 1234, True, 0), (False, 20_000, False, None), (None, 19_999, False, None), (None, 20_000, True, 2.0),
+])
+def test_simulate_shows_a_progress_bar_when_asked_or_on_a_long_run(monkeypatch, progress, steps, shown, delay):
+    """The docstring: progress=True shows a bar, False never, None only from 20000 steps (and after 2 s)."""
+    import tqdm.auto
+
+    _RecordingBar.made = []
+    monkeypatch.setattr(tqdm.auto, "tqdm", _RecordingBar)
+    arm = SerialArm([Link(0, 0, 0, mass=1.0, com=(0.5, 0, 0))])  # one link: a fast step
+    sim = simulate(arm, [1.0], [0.0], [0.0], 1e-4, steps * 1e-4, gravity=_Z3, progress=progress)
+    assert len(sim.t) == steps + 1
+    if not shown:
+        assert _RecordingBar.made == []
+        return
+    (bar,) = _RecordingBar.made
+    assert bar.kwargs == dict(total=steps, delay=delay, desc="simulate (rk4)", unit="step", leave=False)
+    # brought up to date every 500 steps and at the last one, and closed
+    assert np.cumsum(bar.updates).tolist() == list(range(500, steps, 500)) + [steps] and bar.closed
+
+
+def test_simulate_takes_a_duration_within_its_relative_slack_of_the_grid():
+    """1e-9 of the duration: 1000 steps of 0.1 s + 1e-12 end 1e-9 s past 100 s, well inside 1e-7 s."""
+    arm = SerialArm([Link(0, 0, 0, mass=1.0, com=(0.5, 0, 0))])
+    sim = simulate(arm, None, [0.0], [0.0], 0.1 + 1e-12, 100.0, gravity=_Z3, progress=False)
+    assert len(sim.t) == 1001
+    with pytest.raises(ValueError, match=r"^duration must be a whole number of steps dt, got duration = 1 s and "
+                                         r"dt = 0\.3 s \(3\.33333 steps\)$"):
+        simulate(arm, None, [0.0], [0.0], 0.3, 1.0, progress=False)
+
+
+def test_the_energies_of_a_batch_are_those_of_a_turning_rod_row_by_row():
+    """One link, mass 2 kg at r = 0.5 m with Izz = 0.1 about its centre: KE = (Izz + m r^2) w^2 / 2, PE = m g r sin q."""
+    m, r, izz = 2.0, 0.5, 0.1
+    arm = SerialArm([Link(0, 0, 0, mass=m, com=(r, 0, 0), inertia=np.diag([0.05, 0.08, izz]))])
+    q, w = np.array([[0.0], [0.4], [-1.1]]), np.array([[1.0], [-2.0], [3.0]])
+    ke = 0.5 * (izz + m * r**2) * w[:, 0] ** 2
+    pe = m * 9.81 * r * np.sin(q[:, 0])
+    np.testing.assert_allclose(kinetic_energy(arm, q, w), ke, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(potential_energy(arm, q, (0.0, -9.81, 0.0)), pe, rtol=0, atol=1e-12)
+    assert kinetic_energy(arm, q, w).shape == potential_energy(arm, q, (0.0, -9.81, 0.0)).shape == (3,)
+
+
+@pytest.mark.parametrize("method", ["euler", "rk4"])
+def test_a_simulation_records_its_method_and_step(method):
+    sim = simulate(_A2, None, [0.1, 0.2], [0.0, 0.0], 0.02, 0.1, method=method, progress=False)
+    assert sim.method == method and sim.dt == 0.02

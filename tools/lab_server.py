@@ -51,7 +51,9 @@ def lab_server(tmp_dir):
         server.wait(timeout=30)
 
 
-def open_notebook(context, base, token, name, timeout=60):
+# 180 s: on a loaded two-core machine JupyterLab took over 60 s to render the first MyST cell of Chapters 2-6
+# (in a fresh clone's make test); each of them passed when run again on its own.
+def open_notebook(context, base, token, name, timeout=180):
     """Open ``name`` in a fresh workspace and wait until its kernel is idle; returns the page."""
     page = context.new_page()
     page.goto(f"{base}/lab/workspaces/{name[:-6]}/tree/notebooks/{name}?token={token}&reset")

@@ -867,7 +867,8 @@ def wrap_to_limits_values(qs: Iterable[Iterable[float]], limits) -> list[list[fl
     moved by the multiple of 2 pi that brings it nearest the middle of its
     range, theta - 2 pi round((theta - middle) / 2 pi), and the joint vector is
     dropped if that does not fit either, or if a prismatic joint is out of its
-    limits (with the slack :data:`LIMIT_TOL`, as there).  No validation: the inputs come from robolib's own computations.
+    limits (with the slack :data:`LIMIT_TOL`, as there).  No validation: the
+    inputs come from robolib's own computations.
 
     Parameters
     ----------
@@ -894,11 +895,11 @@ def wrap_to_limits_values(qs: Iterable[Iterable[float]], limits) -> list[list[fl
     """
     tau = 2.0 * math.pi
     kept = []
+    widened = [(lo - LIMIT_TOL, hi + LIMIT_TOL, mid, revolute) for lo, hi, mid, revolute in limits]
     for q in qs:
         q = list(q)
-        for j, (lo, hi, mid, revolute) in enumerate(limits):
+        for j, (lo_tol, hi_tol, mid, revolute) in enumerate(widened):
             x = q[j]
-            lo_tol, hi_tol = lo - LIMIT_TOL, hi + LIMIT_TOL
             if not lo_tol <= x <= hi_tol:
                 if not revolute:
                     break

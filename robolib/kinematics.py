@@ -51,6 +51,7 @@ __all__ = [
     "tool_in_station",
     "wrist_for_goal",
     "LIMIT_TOL",
+    "in_limits",
     "within_limits",
     "wrap_to_limits",
     "random_configurations",
@@ -61,11 +62,46 @@ __all__ = [
 JOINT_TYPES = ("revolute", "prismatic")
 
 #: How far past a joint limit a joint value may lie and still count as within it, rad or m
-#: (:func:`within_limits`, :func:`wrap_to_limits`).  Why 1e-9: an inverse-kinematics solution of a pose
-#: whose joint sits exactly on its limit comes back a few ulps to either side (about 1e-15), and a
-#: solution 4e-16 past -160 degrees must not be dropped; 1e-9 is far above that and far below anything
-#: a joint can resolve (a thousandth of a degree is 1.7e-5 rad).
+#: (:func:`in_limits`, and through it :func:`within_limits` and :func:`wrap_to_limits`).
+#: Why 1e-9: an inverse-kinematics solution of a pose whose joint sits exactly on its limit
+#: comes back a few ulps to either side (about 1e-15), and a solution 4e-16 past -160 degrees
+#: must not be dropped; 1e-9 is far above that and far below anything a joint can resolve
+#: (a thousandth of a degree is 1.7e-5 rad).
 LIMIT_TOL = 1e-9
+
+
+def in_limits(q: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Where joint values ``q`` lie within the closed interval [lo, hi], widened by :data:`LIMIT_TOL` on each side.
+
+    The one test of a value against its limits, shared by :func:`within_limits`,
+    :func:`wrap_to_limits` and trajectory planning.  No validation: the caller
+    passes arrays that broadcast against each other (an arm's ``qlim[:, 0]`` and
+    ``qlim[:, 1]`` against an (m, n) batch, say).
+
+    Parameters
+    ----------
+    q : array_like
+        Joint values, rad or m.
+    lo, hi : array_like
+        Lower and upper limits, broadcast against ``q``; infinite for no limit.
+
+    Returns
+    -------
+    numpy.ndarray of bool
+        Elementwise ``lo - LIMIT_TOL <= q <= hi + LIMIT_TOL``, in the broadcast shape.
+
+    See Also
+    --------
+    within_limits : the same test for a whole configuration of an arm, validated.
+
+    Examples
+    --------
+    A value a few ulps past its limit counts as on it; a microradian past does not:
+
+    >>> in_limits(np.array([1.0 + 1e-15, 1.0 + 1e-6, -np.inf]), -1.0, 1.0).tolist()
+    [True, False, False]
+    """
+    return (q >= lo - LIMIT_TOL) & (q <= hi + LIMIT_TOL)
 
 
 def link_transform(alpha: float, a: float, d: float, theta: float) -> np.ndarray:
@@ -813,12 +849,11 @@ def wrap_to_limits(arm: SerialArm, q: ArrayLike) -> tuple[np.ndarray, bool | np.
     q2, batched = as_joint_array(q, arm.n)
     lim = arm.qlim
     lo, hi = lim[:, 0], lim[:, 1]
-    lo_tol, hi_tol = lo - LIMIT_TOL, hi + LIMIT_TOL
-    inside = (q2 >= lo_tol) & (q2 <= hi_tol)
+    inside = in_limits(q2, lo, hi)
     bounded = np.isfinite(lo) & np.isfinite(hi)
     mid = 0.5 * (np.where(bounded, lo, 0.0) + np.where(bounded, hi, 0.0))  # 0 without limits (no -inf + inf)
     shifted = q2 - 2 * np.pi * np.round((q2 - mid) / (2 * np.pi))
-    shifted_inside = (shifted >= lo_tol) & (shifted <= hi_tol)
+    shifted_inside = in_limits(shifted, lo, hi)
     use = arm._revolute & ~inside & shifted_inside
     out = np.where(use, shifted, q2)
     ok = np.all(inside | use, axis=1)
@@ -952,7 +987,7 @@ def within_limits(arm: SerialArm, q: ArrayLike) -> bool | np.ndarray:
     check_arm(arm)
     q2, batched = as_joint_array(q, arm.n)
     lim = arm.qlim
-    ok = np.all((q2 >= lim[:, 0] - LIMIT_TOL) & (q2 <= lim[:, 1] + LIMIT_TOL), axis=1)
+    ok = np.all(in_limits(q2, lim[:, 0], lim[:, 1]), axis=1)
     return ok if batched else bool(ok[0])
 
 

@@ -43,7 +43,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ._validate import as_float_array, as_positive, as_transform, as_vector, check_arm, check_finite
-from .kinematics import LIMIT_TOL
+from .kinematics import in_limits
 from .transforms import wrap_angle
 
 if TYPE_CHECKING:
@@ -71,10 +71,6 @@ __all__ = [
 #: ours by a few ulps (about 1e-16 relative), and must be accepted (the two blends then
 #: meet in the middle and the linear segment has no length).
 ACC_TOL = 1e-12
-
-def _within(q, lo, hi):
-    """Where joint values q lie within [lo, hi], with kinematics' slack LIMIT_TOL (as within_limits reads them)."""
-    return (q >= lo - LIMIT_TOL) & (q <= hi + LIMIT_TOL)
 
 
 # --------------------------------------------------------------------------
@@ -1122,7 +1118,7 @@ def _track(start, cand, ok, lo, hi, jump_tol):
             return q, i, (i, "unreachable", None)
         step = wrap_angle(c - prev, check=False)
         new = prev + step
-        inside = np.all(_within(new, lo, hi), axis=1)
+        inside = np.all(in_limits(new, lo, hi), axis=1)
         size = np.max(np.abs(step), axis=1)
         near = size <= jump_tol
         good = near & inside
@@ -1132,9 +1128,9 @@ def _track(start, cand, ok, lo, hi, jump_tol):
             continue
         if np.any(near):
             j = int(np.argmin(np.where(near, size, np.inf)))
-            joint = int(np.argmax(~_within(new[j], lo, hi)))
+            joint = int(np.argmax(~in_limits(new[j], lo, hi)))
             # the continuation leaves the limits: does another solution exist here?
-            others = np.any(np.all(_within(_wrap_into(c, lo, hi), lo, hi), axis=1))
+            others = np.any(np.all(in_limits(_wrap_into(c, lo, hi), lo, hi), axis=1))
             return q, i, (i, "solution" if others else "limits", joint)
         return q, i, (i, "jump", int(np.argmax(np.abs(step[int(np.argmin(size))]))))
     return q, m, None
@@ -1257,14 +1253,14 @@ def joint_path(
     lim = arm.qlim
     lo, hi = lim[:, 0], lim[:, 1]
     wrapped = _wrap_into(cand, lo, hi)
-    inside = ok & np.all(_within(wrapped, lo, hi), axis=2)
+    inside = ok & np.all(in_limits(wrapped, lo, hi), axis=2)
     reachable, admissible = ok.any(axis=1), inside.any(axis=1)
     if q_start is not None:
         q0 = as_vector(q_start, 6, "q_start")
         err = np.max(np.abs(fk(arm, q0) - Ts[0]))
         if err > 1e-6:
             raise ValueError(f"q_start must reproduce Ts[0] (fk(arm, q_start) = Ts[0]), but it is off by {err:.3g}")
-        if not np.all(_within(q0, lo, hi)):
+        if not np.all(in_limits(q0, lo, hi)):
             raise ValueError(f"q_start must be within the joint limits, got {np.degrees(q0).round(3).tolist()} deg")
         starts = [q0]
     else:

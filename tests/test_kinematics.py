@@ -11,6 +11,7 @@ from robolib.kinematics import (
     Link,
     SerialArm,
     fk,
+    in_limits,
     limit_values,
     link_frames,
     link_transform,
@@ -494,6 +495,7 @@ def test_a_value_past_a_limit_by_at_most_limit_tol_is_within_it(past, inside):
     d = past * LIMIT_TOL
     for q in ([-2.0 - d, 0.2], [2.0 + d, 0.2], [0.0, 0.1 - d], [0.0, 0.3 + d]):
         assert within_limits(arm, q) is inside
+        assert in_limits(np.array(q), arm.qlim[:, 0], arm.qlim[:, 1]).all() == inside
         wrapped, ok = wrap_to_limits(arm, q)
         assert ok is inside and wrapped.tolist() == q  # kept as it is, not clamped
         assert wrap_to_limits_values([q], limit_values(arm)) == ([q] if inside else [])

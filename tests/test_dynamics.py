@@ -253,6 +253,120 @@ def test_planar_2link_against_the_closed_form_M_V_G():
         np.testing.assert_allclose(cs.C, [[0.0, -m2 * l1 * l2 * s2], [m2 * l1 * l2 * s2, 0.0]], atol=1e-12, rtol=0)
 
 
+def _level_two_link_trace():
+    """The two-link arm with unit lengths and point masses held level, at rest, under g = 9.81 down -Y."""
+    arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    return newton_euler(arm, [0, 0], [0, 0], [0, 0], gravity=(0, -9.81, 0), trace=True)[1]
+
+
+#: The level arm's trace worked by hand: every frame is parallel to the base and accelerates up at g; each mass
+#: feels F = m g up; link 2 carries its own weight (f2 = 9.81 N, n2 = 1 m x 9.81 N), link 1 both
+#: (f1 = 19.62 N, n1 = n2 + 1 m x 9.81 N + 1 m x 9.81 N = 29.43 N m); tau_i is the Z of n_i.
+LEVEL_BY_HAND = {
+    1: {"omega": [0, 0, 0], "omegadot": [0, 0, 0], "vdot": [0, 9.81, 0], "vdot_c": [0, 9.81, 0],
+        "F": [0, 9.81, 0], "N": [0, 0, 0], "f": [0, 19.62, 0], "n": [0, 0, 29.43], "tau": 29.43},
+    2: {"omega": [0, 0, 0], "omegadot": [0, 0, 0], "vdot": [0, 9.81, 0], "vdot_c": [0, 9.81, 0],
+        "F": [0, 9.81, 0], "N": [0, 0, 0], "f": [0, 9.81, 0], "n": [0, 0, 9.81], "tau": 9.81},
+}
+
+
+def test_trace_link_rows_are_the_hand_worked_vectors():
+    tr = _level_two_link_trace()
+    for i, row in LEVEL_BY_HAND.items():
+        got = tr.link(i)
+        assert tr.tau[i - 1] == pytest.approx(row["tau"], abs=1e-12)
+        assert list(got) == ["omega", "omegadot", "vdot", "vdot_c", "F", "N", "f", "n"]
+        for key, value in got.items():
+            assert value.shape == (3,)
+            np.testing.assert_allclose(value, row[key], atol=1e-12, rtol=0, err_msg=f"link {i} {key}")
+    for i in (0, 3, -1):
+        with pytest.raises(ValueError, match=rf"^i must be a link number 1\.\.2, got {i}$"):
+            tr.link(i)
+    arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    _, batch = newton_euler(arm, np.zeros((3, 2)), np.zeros((3, 2)), np.zeros((3, 2)), trace=True)
+    with pytest.raises(ValueError, match=r"^link\(i\) needs the trace of one state, not of a batch$"):
+        batch.link(1)
+
+
+def test_trace_repr_is_the_table_of_the_hand_worked_vectors():
+    expected = "\n".join([
+        "base: vdot_0 = [0.0000, 9.8100, 0.0000]",
+        "link 1:",
+        "  omega    [0.0000, 0.0000, 0.0000]  rad/s",
+        "  omegadot [0.0000, 0.0000, 0.0000]  rad/s\u00b2",
+        "  vdot     [0.0000, 9.8100, 0.0000]  m/s\u00b2",
+        "  vdot_c   [0.0000, 9.8100, 0.0000]  m/s\u00b2",
+        "  F        [0.0000, 9.8100, 0.0000]  N",
+        "  N        [0.0000, 0.0000, 0.0000]  N m",
+        "  f        [0.0000, 19.6200, 0.0000]  N",
+        "  n        [0.0000, 0.0000, 29.4300]  N m",
+        "  tau      29.4300",
+        "link 2:",
+        "  omega    [0.0000, 0.0000, 0.0000]  rad/s",
+        "  omegadot [0.0000, 0.0000, 0.0000]  rad/s\u00b2",
+        "  vdot     [0.0000, 9.8100, 0.0000]  m/s\u00b2",
+        "  vdot_c   [0.0000, 9.8100, 0.0000]  m/s\u00b2",
+        "  F        [0.0000, 9.8100, 0.0000]  N",
+        "  N        [0.0000, 0.0000, 0.0000]  N m",
+        "  f        [0.0000, 9.8100, 0.0000]  N",
+        "  n        [0.0000, 0.0000, 9.8100]  N m",
+        "  tau      9.8100",
+    ])
+    assert repr(_level_two_link_trace()) == expected
+    arm = planar_2link(1.0, 1.0, 1.0, 1.0)
+    _, batch = newton_euler(arm, np.zeros((3, 2)), np.zeros((3, 2)), np.zeros((3, 2)), trace=True)
+    assert repr(batch) == "NewtonEulerTrace(batch of 3 states, 2 links)"
+    assert batch._repr_html_() == "NewtonEulerTrace(batch of 3 states, 2 links)"
+
+
+def test_trace_html_is_the_notes_table_of_the_hand_worked_vectors():
+    from html.parser import HTMLParser
+
+    class Table(HTMLParser):
+        """The table's class, its header cells and its body rows, as text (entities decoded)."""
+
+        def __init__(self):
+            super().__init__(convert_charrefs=True)
+            self.classes, self.head, self.rows, self.cell, self.codes, self.in_body = [], [], [], None, 0, False
+
+        def handle_starttag(self, tag, attrs):
+            if tag == "table":
+                self.classes.append(dict(attrs).get("class"))
+            elif tag == "tbody":
+                self.in_body = True
+            elif tag == "tr" and self.in_body:
+                self.rows.append([])
+            elif tag in ("th", "td"):
+                self.cell = ""
+            elif tag == "br":
+                self.cell += " "
+            elif tag == "code":
+                self.codes += 1
+
+        def handle_endtag(self, tag):
+            if tag == "th":
+                self.head.append(self.cell)
+            elif tag == "td":
+                self.rows[-1].append(self.cell)
+
+        def handle_data(self, data):
+            if self.cell is not None:
+                self.cell += data
+
+    parsed = Table()
+    parsed.feed(_level_two_link_trace()._repr_html_())
+    assert parsed.classes == ["robolib-trace"]
+    assert parsed.head == ["i", "\u03c9i (rad/s)", "\u03c9\u0307i (rad/s\u00b2)", "v\u0307i (m/s\u00b2)",
+                           "v\u0307Ci (m/s\u00b2)", "Fi (N)", "Ni (N m)", "fi (N)", "ni (N m)", "\u03c4i"]
+    zero, up = "[0.0000, 0.0000, 0.0000]", "[0.0000, 9.8100, 0.0000]"
+    assert parsed.rows == [
+        ["0", "[0, 0, 0]", "[0, 0, 0]", up, "", "", "", "", "", ""],
+        ["1", zero, zero, up, up, up, zero, "[0.0000, 19.6200, 0.0000]", "[0.0000, 0.0000, 29.4300]", "29.4300"],
+        ["2", zero, zero, up, up, up, zero, up, "[0.0000, 0.0000, 9.8100]", "9.8100"],
+    ]
+    assert parsed.codes == 3 + 2 * 9  # every value in <code>, the base's three and each link's nine
+
+
 def test_the_notes_three_link_arm():
     """The notes' dynamics example, with their inputs (and the tip force in their program's log).
 

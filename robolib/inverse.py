@@ -313,7 +313,7 @@ def _puma_flip(th4, th5, th6):
     return th4 + np.pi, -th5, th6 + np.pi
 
 
-def _puma_closed_form(R, p, a2, a3, d3, d4, theta4_singular=0.0):
+def _puma_closed_form(R, p, a2, a3, d3, d4, theta4_singular):
     """Craig eq. 4.64-4.83 vectorised over m poses: R (m, 3, 3), p (m, 3).
 
     Returns ``q`` of shape (m, 8, 6), angles in (-pi, pi], and ``reach`` (m, 8),

@@ -830,6 +830,9 @@ def test_numeric_names_the_bad_argument(change, error, words):
 def test_numeric_ik_repr_shows_its_four_fields():
     result = NumericIK(q=np.array([0.5, -0.25]), converged=False, residual=1.2e-11, iterations=7)
     assert repr(result) == "NumericIK(q=[ 0.5  -0.25], converged=False, residual=1.2e-11, iterations=7)"
+    # q rounds to 6 decimals, and a joint within 1e-6 of zero prints as 0, not in scientific notation
+    result = NumericIK(q=np.array([1.23456789, 3e-9]), converged=True, residual=0.0, iterations=0)
+    assert repr(result) == "NumericIK(q=[1.234568 0.      ], converged=True, residual=0.0e+00, iterations=0)"
 
 
 def test_numeric_at_the_goal_takes_no_step():

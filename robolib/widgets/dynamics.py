@@ -583,7 +583,9 @@ def torque_web(
     tau_max, strobe = as_positive(tau_max, "tau_max"), as_nonnegative(strobe, "strobe")
     steps = int(round(duration / dt))
     if abs(steps * dt - duration) > 1e-9 * duration:
-        raise ValueError(f"duration must be a whole number of steps dt, got duration = {duration:g} s and dt = {dt:g} s")
+        raise ValueError(
+            f"duration must be a whole number of steps dt, got duration = {duration:g} s and dt = {dt:g} s"
+        )
     G = gravity_terms(arm, q0, g)
     tau = G if tau is None else as_vector(tau, arm.n, "tau")
     if np.any(np.abs(tau) > tau_max) or np.any(np.abs(G) > tau_max):
@@ -599,7 +601,9 @@ def torque_web(
     data = {
         "arm": arm_dynamics_data(arm), "q0": q0, "gravity": g, "dt": dt, "steps": steps, "method": "rk4",
         "every": view.every, "reach": _reach(arm), "G": G, "sliders": sliders,
-        "labelArm": "The arm at rest at the start, every tenth of a second after it and at the time t, with the tip's path",
+        "labelArm": (
+            "The arm at rest at the start, every tenth of a second after it and at the time t, with the tip's path"
+        ),
         "labelAngles": "The joint angles against time, with the time t marked",
     }
     title = title or "A torque-driven arm, simulated in the page"

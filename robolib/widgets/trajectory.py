@@ -153,7 +153,9 @@ class ViaExplorer:
         if values is not None:
             v = np.asarray(values, dtype=float)
             if v.shape != (len(self.points) - 2,):
-                raise ValueError(f"values must hold the {len(self.points) - 2} interior via points, got shape {v.shape}")
+                raise ValueError(
+                    f"values must hold the {len(self.points) - 2} interior via points, got shape {v.shape}"
+                )
             self.points[1:-1] = v
         if scheme == "lspb":
             return tr.lspb_via(self.points, self.times, self.acc)

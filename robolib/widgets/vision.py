@@ -479,7 +479,10 @@ def filter_explorer(image: ArrayLike, cutoff: float = 0.2, shape: str = "gaussia
 
 
 def _filter_figure(ex, shape, cutoff):
-    """``(fig, update)``: low-pass and high-pass images and the two gains over the spectrum; ``update(cutoff)`` redraws."""
+    """``(fig, update)``: low-pass and high-pass images and the two gains over the spectrum.
+
+    ``update(cutoff)`` redraws them.
+    """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -665,7 +668,9 @@ def filter_web(
                          scale="log10", digits=3)],
         "labelLow": f"The image after the low-pass filter, {w} by {h} pixels",
         "labelHigh": "The image after the high-pass filter, mid-gray where it is zero",
-        "labelSpectrum": "The image's spectrum, zero frequency in the middle, dimmed where the low-pass filter removes it",
+        "labelSpectrum": (
+            "The image's spectrum, zero frequency in the middle, dimmed where the low-pass filter removes it"
+        ),
     }
     cutoff = 10.0 ** data["sliders"][0]["value"]  # where the page starts: on the slider's grid of log10 values
     title = title or "Frequency-domain filters, computed in the page"

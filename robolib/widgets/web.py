@@ -231,7 +231,8 @@ def still_png(fig: Figure, setting: str, dpi: float = 72, colors: int = 96) -> b
     note = fig.text((box.x0 + 0.05) / width, (box.y0 - 0.12) / height, text,
                     ha="left", va="top", fontsize=9, style="italic", color="0.3")
     try:
-        png = figure_to_png(fig, dpi, Bbox.from_extents(box.x0, box.y0 - 0.25 - 0.16 * text.count("\n"), box.x1, box.y1))
+        bottom = box.y0 - 0.25 - 0.16 * text.count("\n")
+        png = figure_to_png(fig, dpi, Bbox.from_extents(box.x0, bottom, box.x1, box.y1))
     finally:
         note.remove()
     image = Image.open(io.BytesIO(png)).convert("RGB").quantize(colors=int(colors), dither=Image.Dither.NONE)
@@ -327,7 +328,8 @@ def slider(name: str, label: str, lo: float, hi: float, step: float, value: floa
         raise ValueError(f"slider {name!r}: need lo <= hi and step > 0, got {lo}, {hi}, {step}")
     if digits is None:
         digits = max(0, -int(math.floor(math.log10(step) + 1e-9)))
-    lo, hi = round(float(lo), 9), round(float(hi), 9)  # no rounding noise in the page's range (-0.22, not -0.22000000000000003)
+    # no rounding noise in the page's range (-0.22, not -0.22000000000000003)
+    lo, hi = round(float(lo), 9), round(float(hi), 9)
     # On the slider's grid lo + k step, as the browser would snap it.
     value = min(max(float(lo) + round((float(value) - lo) / step) * step, float(lo)), float(hi))
     return {"name": name, "label": label, "min": float(lo), "max": float(hi), "step": float(step),

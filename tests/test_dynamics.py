@@ -328,6 +328,7 @@ def test_trace_html_is_the_notes_table_of_the_hand_worked_vectors():
         def __init__(self):
             super().__init__(convert_charrefs=True)
             self.classes, self.head, self.rows, self.cell, self.codes, self.in_body = [], [], [], None, 0, False
+            self.stray = []
 
         def handle_starttag(self, tag, attrs):
             if tag == "table":
@@ -348,10 +349,14 @@ def test_trace_html_is_the_notes_table_of_the_hand_worked_vectors():
                 self.head.append(self.cell)
             elif tag == "td":
                 self.rows[-1].append(self.cell)
+            if tag in ("th", "td"):
+                self.cell = None
 
         def handle_data(self, data):
             if self.cell is not None:
                 self.cell += data
+            else:
+                self.stray.append(data)  # text between the cells
 
     parsed = Table()
     parsed.feed(_level_two_link_trace()._repr_html_())
@@ -365,6 +370,7 @@ def test_trace_html_is_the_notes_table_of_the_hand_worked_vectors():
         ["2", zero, zero, up, up, up, zero, up, "[0.0000, 0.0000, 9.8100]", "9.8100"],
     ]
     assert parsed.codes == 3 + 2 * 9  # every value in <code>, the base's three and each link's nine
+    assert parsed.stray == []
 
 
 def test_the_notes_three_link_arm():

@@ -557,6 +557,42 @@ def test_float_check_of_a_target_is_check_target(q, noise, shear, bottom, tol, b
         assert inv._target_values(T, tol) == expected
 
 
+@pytest.mark.parametrize(
+    "defect",
+    ["norm 0", "norm 1", "norm 2", "dot 0 1", "dot 0 2", "dot 1 2", "bottom 0", "bottom 1", "bottom 2", "bottom 3"],
+)
+def test_float_check_of_a_target_with_one_defect_is_check_target(defect):
+    """Each of the float check's ten terms on its own: one row of R 1e-10 too long, two rows 1e-10 rad off
+    orthogonal (the other products exact), or one entry of the last row 1e-3 off.  The first two are within
+    tol = 1e-6 but above the float path's 1e-14, so R is made orthonormal; the last is past tol and refused."""
+    T = fk(PUMA, np.radians([10.0, -30.0, 20.0, 40.0, 50.0, 60.0]))
+    kind, *index = defect.split()
+    R = T[:3, :3]
+    if kind == "norm":
+        R[int(index[0])] *= 1 + 1e-10
+    elif kind == "dot":
+        i, j = map(int, index)
+        eps = 1e-10
+        R[j] = np.cos(eps) * R[j] + np.sin(eps) * R[i]
+    else:
+        T[3, int(index[0])] += 1e-3
+    if kind != "bottom":  # the defect is the one term of R R^T - I off zero
+        i, j = (int(index[0]),) * 2 if kind == "norm" else map(int, index)
+        big = np.argwhere(np.abs(R @ R.T - np.eye(3)) > 1e-13).tolist()
+        assert sorted(map(tuple, big)) == sorted({(i, j), (j, i)})
+    try:
+        expected = inv._check_target(T, 1e-6).ravel().tolist()
+    except ValueError as exc:
+        assert kind == "bottom"
+        with pytest.raises(ValueError) as info:
+            inv._target_values(T, 1e-6)
+        assert str(info.value) == str(exc)
+    else:
+        assert kind != "bottom"
+        assert expected != T.ravel().tolist()  # made orthonormal
+        assert inv._target_values(T, 1e-6) == expected
+
+
 @settings(max_examples=200, deadline=None)
 @given(
     **dict(trouble, arm=puma_like_arms(tool_reach=2.0)),  # a long tool, whose position error outweighs the rotation's

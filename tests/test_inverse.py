@@ -557,6 +557,20 @@ def test_float_check_of_a_target_is_check_target(q, noise, shear, bottom, tol, b
         assert inv._target_values(T, tol) == expected
 
 
+def test_float_check_of_a_target_refuses_every_reflection():
+    """Thirty orthonormal R with det = -1 (a rotation with one column negated): the float check must find the
+    sign of the determinant from all six of its products, and refuse each with _check_target's message."""
+    rng = np.random.default_rng(7)
+    for q in rng.uniform(-np.pi, np.pi, (30, 6)):
+        T = fk(PUMA, q)
+        T[:3, rng.integers(3)] *= -1
+        with pytest.raises(ValueError) as expected:
+            inv._check_target(T, 1e-6)
+        with pytest.raises(ValueError) as info:
+            inv._target_values(T, 1e-6)
+        assert str(info.value) == str(expected.value)
+
+
 @pytest.mark.parametrize(
     "defect",
     ["norm 0", "norm 1", "norm 2", "dot 0 1", "dot 0 2", "dot 1 2", "bottom 0", "bottom 1", "bottom 2", "bottom 3"],

@@ -373,6 +373,53 @@ def test_trace_html_is_the_notes_table_of_the_hand_worked_vectors():
     assert parsed.stray == []
 
 
+@pytest.mark.parametrize("scale", [1.0, 10.0])
+def test_inertia_check_tolerances_at_their_edges(scale):
+    """Each tolerance of check_inertia just inside and just outside, for a tensor whose largest entry is below
+    1 kg m^2 (absolute tolerances) and one whose largest entry is 10 (tolerances times 10)."""
+    k = 0.5 if scale == 1.0 else 10.0  # the largest moment: scale is max(1, 0.5 * 2 / 2) = 1, or 10
+
+    def asymmetric(by):
+        I = np.diag([k, k, k])
+        I[0, 1], I[1, 0] = 0.1 * k, 0.1 * k + by * scale
+        return I
+
+    check_inertia(asymmetric(0.9e-9))
+    with pytest.raises(ValueError, match="must be symmetric"):
+        check_inertia(asymmetric(1.1e-9))
+    # a thin rod (one moment zero) and eigvalsh's noise below zero pass; a moment 1.1e-12 below zero does not
+    for low in (0.0, -0.9e-12):
+        check_inertia(np.diag([low * scale, k, k]))
+    with pytest.raises(ValueError, match="positive semi-definite"):
+        check_inertia(np.diag([-1.1e-12 * scale, k, k]))
+    # a flat plate (I1 + I2 = I3 exactly) and rounding just past it pass; more does not, with I1 < I2
+    for past in (0.0, 0.9e-9):
+        check_inertia(np.diag([0.25 * k, 0.75 * k, k + past * scale]))
+    with pytest.raises(ValueError, match="triangle inequality"):
+        check_inertia(np.diag([0.25 * k, 0.75 * k, k + 1.1e-9 * scale]))
+
+
+def test_batch_with_a_load_per_row_and_its_trace_are_the_rows_one_at_a_time():
+    L, masses = (0.4, 0.3, 0.2), (1.0, 0.8, 0.5)
+    arm = planar_3link(*L, m=masses, com=[(x / 2, 0.01, 0) for x in L],
+                       inertia=[cylinder_inertia(mi, 0.02, x) for mi, x in zip(masses, L)])
+    rng = np.random.default_rng(11)
+    m = 3
+    Q, QD, QDD = rng.uniform(-2, 2, (3, m, 3))
+    g, ft, nt = rng.normal(0, 5, (3, m, 3))
+    tau, tr = newton_euler(arm, Q, QD, QDD, gravity=g, f_tip=ft, n_tip=nt, trace=True)
+    np.testing.assert_array_equal(tau, newton_euler(arm, Q, QD, QDD, gravity=g, f_tip=ft, n_tip=nt))
+    np.testing.assert_array_equal(tr.tau, tau)
+    np.testing.assert_array_equal(tr.vdot_0, -g)
+    assert tau.shape == (m, 3) and tr.omega.shape == (m, 3, 3)
+    for k in range(m):
+        tau_k, tr_k = newton_euler(arm, Q[k], QD[k], QDD[k], gravity=g[k], f_tip=ft[k], n_tip=nt[k], trace=True)
+        np.testing.assert_allclose(tau[k], tau_k, atol=1e-12, rtol=0)
+        for name in ("omega", "omegadot", "vdot", "vdot_c", "F", "N", "f", "n"):
+            np.testing.assert_allclose(getattr(tr, name)[k], getattr(tr_k, name), atol=1e-12, rtol=0, err_msg=name)
+        np.testing.assert_array_equal(tr_k.vdot_0, -g[k])
+
+
 def test_the_notes_three_link_arm():
     """The notes' dynamics example, with their inputs (and the tip force in their program's log).
 

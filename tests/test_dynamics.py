@@ -34,7 +34,7 @@ from robolib.dynamics import (
 )
 from robolib.kinematics import Link, SerialArm
 from robolib.models import planar_2link, planar_3link
-from robolib.transforms import rotx, transform
+from robolib.transforms import rotx, roty, rotz, transform
 from robolib.velocity import jacobian, static_torques
 
 
@@ -45,7 +45,9 @@ def massive_arms(draw, max_links=5):
     links = draw(dh_links(max_links, massive=True))
     tool = None
     if draw(st.booleans()):
-        tool = transform(rotx(draw(angle)), draw(st.lists(st.floats(-0.2, 0.2), min_size=3, max_size=3)))
+        # a rotation about all three axes, so that every entry of the tool's R enters the tip load
+        R = rotz(draw(angle)) @ roty(draw(angle)) @ rotx(draw(angle))
+        tool = transform(R, draw(st.lists(st.floats(-0.2, 0.2), min_size=3, max_size=3)))
     return SerialArm(links, tool=tool)
 
 

@@ -291,28 +291,26 @@ def test_trace_link_rows_are_the_hand_worked_vectors():
 
 
 def test_trace_repr_is_the_table_of_the_hand_worked_vectors():
+    def link_rows(f, n, tau):
+        """The rows of one link: at rest, both frames accelerating up at g, so all but f, n and tau are shared."""
+        return [
+            "  omega    [0.0000, 0.0000, 0.0000]  rad/s",
+            "  omegadot [0.0000, 0.0000, 0.0000]  rad/s\u00b2",
+            "  vdot     [0.0000, 9.8100, 0.0000]  m/s\u00b2",
+            "  vdot_c   [0.0000, 9.8100, 0.0000]  m/s\u00b2",
+            "  F        [0.0000, 9.8100, 0.0000]  N",
+            "  N        [0.0000, 0.0000, 0.0000]  N m",
+            f"  f        {f}  N",
+            f"  n        {n}  N m",
+            f"  tau      {tau}",
+        ]
+
     expected = "\n".join([
         "base: vdot_0 = [0.0000, 9.8100, 0.0000]",
         "link 1:",
-        "  omega    [0.0000, 0.0000, 0.0000]  rad/s",
-        "  omegadot [0.0000, 0.0000, 0.0000]  rad/s\u00b2",
-        "  vdot     [0.0000, 9.8100, 0.0000]  m/s\u00b2",
-        "  vdot_c   [0.0000, 9.8100, 0.0000]  m/s\u00b2",
-        "  F        [0.0000, 9.8100, 0.0000]  N",
-        "  N        [0.0000, 0.0000, 0.0000]  N m",
-        "  f        [0.0000, 19.6200, 0.0000]  N",
-        "  n        [0.0000, 0.0000, 29.4300]  N m",
-        "  tau      29.4300",
+        *link_rows("[0.0000, 19.6200, 0.0000]", "[0.0000, 0.0000, 29.4300]", "29.4300"),
         "link 2:",
-        "  omega    [0.0000, 0.0000, 0.0000]  rad/s",
-        "  omegadot [0.0000, 0.0000, 0.0000]  rad/s\u00b2",
-        "  vdot     [0.0000, 9.8100, 0.0000]  m/s\u00b2",
-        "  vdot_c   [0.0000, 9.8100, 0.0000]  m/s\u00b2",
-        "  F        [0.0000, 9.8100, 0.0000]  N",
-        "  N        [0.0000, 0.0000, 0.0000]  N m",
-        "  f        [0.0000, 9.8100, 0.0000]  N",
-        "  n        [0.0000, 0.0000, 9.8100]  N m",
-        "  tau      9.8100",
+        *link_rows("[0.0000, 9.8100, 0.0000]", "[0.0000, 0.0000, 9.8100]", "9.8100"),
     ])
     assert repr(_level_two_link_trace()) == expected
     arm = planar_2link(1.0, 1.0, 1.0, 1.0)

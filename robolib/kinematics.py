@@ -70,7 +70,7 @@ JOINT_TYPES = ("revolute", "prismatic")
 LIMIT_TOL = 1e-9
 
 
-def in_limits(q: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+def in_limits(q: np.ndarray, lo: np.ndarray | float, hi: np.ndarray | float) -> np.ndarray:
     """Where joint values ``q`` lie within the closed interval [lo, hi], widened by :data:`LIMIT_TOL` on each side.
 
     The one test of a value against its limits, shared by :func:`within_limits`,
@@ -80,9 +80,9 @@ def in_limits(q: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
 
     Parameters
     ----------
-    q : array_like
+    q : numpy.ndarray
         Joint values, rad or m.
-    lo, hi : array_like
+    lo, hi : numpy.ndarray or float
         Lower and upper limits, broadcast against ``q``; infinite for no limit.
 
     Returns

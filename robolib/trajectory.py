@@ -1316,7 +1316,6 @@ def joint_path(
                 f"the arm's solution runs into the limit of joint {joint + 1} and no solution within the "
                 "limits reaches this point",
             ))
-        elif reachable[i]:  # every candidate exists but none was followed: should not happen
-            problems.append(PathProblem("unreachable", i, float(times[i]), "the path cannot be followed here"))
+        # why == "unreachable": point i has no solution at all, reported with the points outside the workspace
     problems.sort(key=lambda p: p.index)
     return JointPath(times, q, qd, reachable, admissible, cand, ok, followed, max_rate, tuple(problems))

@@ -52,6 +52,7 @@ __all__ = [
     "wrist_for_goal",
     "LIMIT_TOL",
     "in_limits",
+    "shift_to_middle",
     "within_limits",
     "wrap_to_limits",
     "random_configurations",
@@ -102,6 +103,44 @@ def in_limits(q: np.ndarray, lo: np.ndarray | float, hi: np.ndarray | float) -> 
     [True, False, False]
     """
     return (q >= lo - LIMIT_TOL) & (q <= hi + LIMIT_TOL)
+
+
+def shift_to_middle(q: np.ndarray, lo: np.ndarray | float, hi: np.ndarray | float) -> np.ndarray:
+    """Each angle moved by the multiple of 2 pi that brings it nearest the middle of [lo, hi].
+
+    theta - 2 pi round((theta - middle) / 2 pi), with the middle taken as 0
+    where either limit is infinite (no -inf + inf).  The shift that
+    :func:`wrap_to_limits` tries for a revolute joint out of its limits, and
+    that trajectory planning applies to every candidate.  No validation, as
+    :func:`in_limits`.
+
+    Parameters
+    ----------
+    q : numpy.ndarray
+        Angles, rad.
+    lo, hi : numpy.ndarray or float
+        Lower and upper limits, rad, broadcast against ``q``; infinite for no limit.
+
+    Returns
+    -------
+    numpy.ndarray
+        The shifted angles, rad, in the broadcast shape.
+
+    See Also
+    --------
+    wrap_to_limits : shifts only the revolute joints that are out of their limits, validated.
+
+    Examples
+    --------
+    Around a middle of 90 degrees, 300 degrees becomes -60; with no limits, the middle is 0:
+
+    >>> np.degrees(shift_to_middle(np.radians([300.0, 300.0]), np.radians([0.0, -np.inf]),
+    ...                            np.radians([180.0, np.inf]))).round(6).tolist()
+    [-60.0, -60.0]
+    """
+    bounded = np.isfinite(lo) & np.isfinite(hi)
+    mid = 0.5 * (np.where(bounded, lo, 0.0) + np.where(bounded, hi, 0.0))  # 0 without limits (no -inf + inf)
+    return q - 2 * np.pi * np.round((q - mid) / (2 * np.pi))
 
 
 def link_transform(alpha: float, a: float, d: float, theta: float) -> np.ndarray:
@@ -850,9 +889,7 @@ def wrap_to_limits(arm: SerialArm, q: ArrayLike) -> tuple[np.ndarray, bool | np.
     lim = arm.qlim
     lo, hi = lim[:, 0], lim[:, 1]
     inside = in_limits(q2, lo, hi)
-    bounded = np.isfinite(lo) & np.isfinite(hi)
-    mid = 0.5 * (np.where(bounded, lo, 0.0) + np.where(bounded, hi, 0.0))  # 0 without limits (no -inf + inf)
-    shifted = q2 - 2 * np.pi * np.round((q2 - mid) / (2 * np.pi))
+    shifted = shift_to_middle(q2, lo, hi)
     shifted_inside = in_limits(shifted, lo, hi)
     use = arm._revolute & ~inside & shifted_inside
     out = np.where(use, shifted, q2)

@@ -43,7 +43,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ._validate import as_float_array, as_positive, as_transform, as_vector, check_arm, check_finite
-from .kinematics import in_limits
+from .kinematics import in_limits, shift_to_middle
 from .transforms import wrap_angle
 
 if TYPE_CHECKING:
@@ -1130,17 +1130,10 @@ def _track(start, cand, ok, lo, hi, jump_tol):
             j = int(np.argmin(np.where(near, size, np.inf)))
             joint = int(np.argmax(~in_limits(new[j], lo, hi)))
             # the continuation leaves the limits: does another solution exist here?
-            others = np.any(np.all(in_limits(_wrap_into(c, lo, hi), lo, hi), axis=1))
+            others = np.any(np.all(in_limits(shift_to_middle(c, lo, hi), lo, hi), axis=1))
             return q, i, (i, "solution" if others else "limits", joint)
         return q, i, (i, "jump", int(np.argmax(np.abs(step[int(np.argmin(size))]))))
     return q, m, None
-
-
-def _wrap_into(c, lo, hi):
-    """Each angle shifted by a multiple of 2 pi towards the middle of its range (as wrap_to_limits does)."""
-    finite = np.isfinite(lo) & np.isfinite(hi)
-    mid = 0.5 * (np.where(finite, lo, 0.0) + np.where(finite, hi, 0.0))  # no inf - inf for an unlimited joint
-    return c - 2 * np.pi * np.round((c - mid) / (2 * np.pi))
 
 
 def joint_path(
@@ -1252,7 +1245,7 @@ def joint_path(
     cand, ok = ik_puma560_batch(arm, Ts)  # (m, 8, 6), (m, 8): angles in (-pi, pi]
     lim = arm.qlim
     lo, hi = lim[:, 0], lim[:, 1]
-    wrapped = _wrap_into(cand, lo, hi)
+    wrapped = shift_to_middle(cand, lo, hi)
     inside = ok & np.all(in_limits(wrapped, lo, hi), axis=2)
     reachable, admissible = ok.any(axis=1), inside.any(axis=1)
     if q_start is not None:

@@ -12,6 +12,7 @@ from robolib.kinematics import (
     SerialArm,
     fk,
     in_limits,
+    shift_to_middle,
     limit_values,
     link_frames,
     link_transform,
@@ -482,6 +483,18 @@ def test_limits_are_closed_intervals():
         assert ok is True and wrapped.tolist() == q
         assert within_limits(arm, [q, q]).tolist() == [True, True]
     assert wrap_to_limits_values([[-4.0, 0.1], [4.0, 0.3]], limit_values(arm)) == [[-4.0, 0.1], [4.0, 0.3]]
+
+
+def test_shift_to_middle_moves_by_whole_turns_to_within_half_a_turn_of_the_middle():
+    rng = np.random.default_rng(3)
+    q = rng.uniform(-20.0, 20.0, (200, 3))
+    lo = np.array([-2.0, 0.5, -np.inf])
+    hi = np.array([1.0, 6.0, np.inf])
+    shifted = shift_to_middle(q, lo, hi)
+    turns = (q - shifted) / (2 * np.pi)
+    np.testing.assert_allclose(turns, np.round(turns), atol=1e-12, rtol=0)
+    middle = np.array([-0.5, 3.25, 0.0])  # the middle of each range, 0 for the joint with no limits
+    assert np.all(np.abs(shifted - middle) <= np.pi + 1e-12)
 
 
 @pytest.mark.parametrize("past, inside", [(0.5, True), (1.0, True), (2.0, False), (1e3, False)])

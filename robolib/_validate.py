@@ -263,6 +263,32 @@ def as_nonnegative(x, name):
     return value
 
 
+def whole_steps(duration, dt):
+    """The number of steps ``dt`` in ``duration`` (both checked floats, s), refused unless it is whole.
+
+    The relative slack is for the rounding of duration / dt: 0.3 / 0.1 is off
+    by about 1e-16 of the duration.  A duration that really ends a fraction f
+    of a step past the grid is off by f / steps; 1e-9 lets that through only
+    when f < 1e-9 steps, a negligible part of a step.
+
+    Examples
+    --------
+    >>> whole_steps(0.3, 0.1)
+    3
+    >>> whole_steps(1.0, 0.3)
+    Traceback (most recent call last):
+        ...
+    ValueError: duration must be a whole number of steps dt, got duration = 1 s and dt = 0.3 s (3.33333 steps)
+    """
+    steps = int(round(duration / dt))
+    if abs(steps * dt - duration) > 1e-9 * duration:
+        raise ValueError(
+            f"duration must be a whole number of steps dt, got duration = {duration:g} s and dt = {dt:g} s "
+            f"({duration / dt:g} steps)"
+        )
+    return steps
+
+
 def check_arm(arm, name="arm"):
     """``arm`` must be a :class:`robolib.kinematics.SerialArm`; returns it.
 

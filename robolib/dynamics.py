@@ -48,6 +48,7 @@ from ._validate import (
     as_vector,
     check_arm,
     check_finite,
+    whole_steps,
 )
 from .integrate import integrate
 from .kinematics import link_frames
@@ -1937,15 +1938,7 @@ def simulate(
     g = as_vector(gravity, 3, "gravity").tolist()
     c = _data(arm)
     tau_fn = _torque_function(torque, n)
-    steps = int(round(duration / dt))
-    # Relative slack for the rounding of duration / dt: 0.3 / 0.1 is off by about 1e-16 of the
-    # duration.  A duration that really ends a fraction f of a step past the grid is off by
-    # f / steps; 1e-9 lets that through only when f < 1e-9 steps, a negligible part of a step.
-    if abs(steps * dt - duration) > 1e-9 * duration:
-        raise ValueError(
-            f"duration must be a whole number of steps dt, got duration = {duration:g} s and dt = {dt:g} s "
-            f"({duration / dt:g} steps)"
-        )
+    steps = whole_steps(duration, dt)
     if friction is None:
 
         def acc(t, q, qd):

@@ -572,7 +572,7 @@ def torque_web(
     >>> [round(g, 2) for g in e.data["G"]], e.data["sliders"][2]["label"]
     ([29.43, 9.81], 'time t (s)')
     """
-    from .._validate import as_nonnegative, as_positive
+    from .._validate import as_nonnegative, as_positive, whole_steps
     from ..dynamics import gravity_terms
     from .web import arm_dynamics_data, setting_text, slider, table_slider, web_explorer
 
@@ -581,11 +581,7 @@ def torque_web(
     g = as_vector(gravity, 3, "gravity")
     dt, duration = as_positive(dt, "dt"), as_positive(duration, "duration")
     tau_max, strobe = as_positive(tau_max, "tau_max"), as_nonnegative(strobe, "strobe")
-    steps = int(round(duration / dt))
-    if abs(steps * dt - duration) > 1e-9 * duration:
-        raise ValueError(
-            f"duration must be a whole number of steps dt, got duration = {duration:g} s and dt = {dt:g} s"
-        )
+    steps = whole_steps(duration, dt)
     G = gravity_terms(arm, q0, g)
     tau = G if tau is None else as_vector(tau, arm.n, "tau")
     if np.any(np.abs(tau) > tau_max) or np.any(np.abs(G) > tau_max):

@@ -16,6 +16,7 @@ from scipy.integrate import solve_ivp
 from message_table import assert_named_first, bad_arguments, valid_calls_params
 
 from robolib import control as ctl
+from robolib.models import planar_2link
 
 pos = st.floats(0.2, 20.0, allow_nan=False)
 nonneg = st.floats(0.0, 20.0, allow_nan=False)
@@ -353,8 +354,6 @@ G = (0.0, -9.81, 0.0)
 
 @pytest.fixture(scope="module")
 def arm():
-    from robolib.models import planar_2link
-
     return planar_2link(1.0, 0.8, 2.0, 1.5)
 
 
@@ -383,8 +382,6 @@ def test_computed_torque_decouples_the_joints_into_the_unit_mass_error_equation(
 def test_computed_torque_steady_state_error_from_a_wrong_payload(arm, path):
     """At rest M^(q) Kp e = G(q) - G^(q): the model's missing weight is held by a position error."""
     from robolib import dynamics
-    from robolib.models import planar_2link
-
     model = planar_2link(1.0, 0.8, 2.0, 1.5 * 0.7)
     kp = 100.0
     r = ctl.computed_torque(arm, path, kp=kp, kv=20.0, model=model, duration=4.0, dt=0.005)
@@ -398,8 +395,6 @@ def test_computed_torque_steady_state_error_from_a_wrong_payload(arm, path):
 
 
 def test_open_loop_feedforward_tracks_only_with_a_perfect_model(arm, path):
-    from robolib.models import planar_2link
-
     exact = ctl.computed_torque(arm, path, kp=0.0, kv=0.0, law="feedforward", duration=1.0, dt=0.0025)
     assert np.max(np.abs(exact.e)) < 1e-6
     model = planar_2link(1.0, 0.8, 2.0, 1.5 * 0.9)
@@ -411,8 +406,6 @@ def test_open_loop_feedforward_tracks_only_with_a_perfect_model(arm, path):
 
 def test_computed_torque_matches_solve_ivp(arm, path):
     from robolib import dynamics
-    from robolib.models import planar_2link
-
     model = planar_2link(1.1, 0.8, 2.0, 1.2)  # joints the same, masses wrong
     kp, kv = 64.0, 16.0
     r = ctl.computed_torque(arm, path, kp=kp, kv=kv, model=model, q0=[0.1, 0.0], duration=1.5, dt=0.005)
@@ -489,8 +482,6 @@ def test_free_response_velocity_is_the_derivative_of_its_position(m, b, k):
 def test_computed_torque_law_is_newton_euler_at_the_servoed_acceleration():
     """With q'' = q_d'' + Kv e' + Kp e, the law's torque is what Newton-Euler needs for that acceleration."""
     from robolib.dynamics import newton_euler
-    from robolib.models import planar_2link
-
     arm = planar_2link(1.0, 0.6, 2.0, 1.5)
     q, qd = np.array([0.3, -0.5]), np.array([1.0, 0.4])
     q_d, qd_d, qdd_d = np.array([0.5, -0.2]), np.array([0.2, 0.9]), np.array([-1.0, 2.0])
@@ -514,8 +505,6 @@ def test_computed_torque_law_is_newton_euler_at_the_servoed_acceleration():
     ],
 )
 def test_control_laws_reject_bad_input(kw, exc, word):
-    from robolib.models import planar_2link
-
     args = {"model": planar_2link(1, 1), "q": [0, 0], "qd": [0, 0], "q_d": [0, 0], "qd_d": [0, 0], "qdd_d": [0, 0],
             "kp": 10.0, "kv": 2.0, **kw}
     for law in (ctl.computed_torque_law, ctl.feedforward_law):
@@ -685,13 +674,7 @@ def test_rk4_keeps_the_shape_of_a_matrix_state():
 # ----------------------------------------------------------------------------
 
 
-def _arm2():
-    from robolib.models import planar_2link
-
-    return planar_2link(1.0, 0.6, 2.0, 1.0)
-
-
-_ARM2 = _arm2()
+_ARM2 = planar_2link(1.0, 0.6, 2.0, 1.0)
 _PATH2 = ctl.quintic_trajectory([0.0, 0.0], [0.5, -0.5], 0.1)
 _LAW_CALL = dict(model=_ARM2, q=[0.1, 0.2], qd=[0.1, 0.2], q_d=[0.2, 0.1], qd_d=[0.1, 0.2], qdd_d=[0.1, 0.2],
                  kp=10.0, kv=[1.0, 2.0], gravity=[0.0, -9.81, 0.0])
@@ -916,8 +899,6 @@ def test_feedforward_simulation_matches_solve_ivp_in_every_field(arm):
     from scipy.integrate import cumulative_trapezoid
 
     from robolib import dynamics
-    from robolib.models import planar_2link
-
     model = planar_2link(1.0, 0.8, 2.0, 1.2)
     path = ctl.quintic_trajectory([0.0, 0.0], [1.0, -0.5], 0.5)
     kp, kv = np.array([100.0, 64.0]), np.array([20.0, 16.0])

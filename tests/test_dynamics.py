@@ -377,7 +377,7 @@ def test_trace_html_is_the_notes_table_of_the_hand_worked_vectors():
 def test_inertia_check_tolerances_at_their_edges(scale):
     """Each tolerance of check_inertia just inside and just outside, for a tensor whose largest entry is below
     1 kg m^2 (absolute tolerances) and one whose largest entry is 10 (tolerances times 10)."""
-    k = 0.5 if scale == 1.0 else 10.0  # the largest moment: scale is max(1, 0.5 * 2 / 2) = 1, or 10
+    k = 0.5 if scale == 1.0 else 10.0  # the largest entry, so scale = max(1, k) is 1, or 10
 
     def asymmetric(by):
         I = np.diag([k, k, k])

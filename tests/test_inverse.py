@@ -14,7 +14,15 @@ from hypothesis.extra.numpy import arrays
 from robolib import inverse as inv  # the private helpers of ik_puma560's float path
 from robolib import transforms as tf
 from robolib._validate import ROTATION_TOL
-from robolib.inverse import NumericIK, ik_numeric, ik_planar3, ik_puma560, ik_puma560_batch, is_puma560_like
+from robolib.inverse import (
+    WRIST_SINGULAR_TOL,
+    NumericIK,
+    ik_numeric,
+    ik_planar3,
+    ik_puma560,
+    ik_puma560_batch,
+    is_puma560_like,
+)
 from robolib.kinematics import (
     Link,
     SerialArm,
@@ -507,6 +515,10 @@ def test_float_path_ik_equals_the_batch_path_away_from_the_edges(arm, q, kind, d
     batch, ok = ik_puma560_batch(arm, T, within_limits=True)
     every, _ = ik_puma560_batch(arm, T)
     assume(ok.any() and inv._pose_errors(fk(arm, every[0]), T).max() < 1e-13 and len(inv._dedupe(every[0], 1e-6)) == 8)
+    # and away from the wrist's threshold: with |sin theta5| within rounding (1e-14) of WRIST_SINGULAR_TOL, the float
+    # and numpy paths may fall on different sides of it; both answers reproduce T, but theta4 differs (it is free
+    # there), and with it which flipped wrist fits joint 4's limits
+    assume(np.all(np.abs(np.abs(np.sin(every[0][:, 4])) - WRIST_SINGULAR_TOL) > 1e-14))
     single = ik_puma560(arm, T)
     assert len(single) == ok[0].sum()
     for s, b in zip(single, batch[0][ok[0]]):
